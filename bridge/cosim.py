@@ -238,7 +238,7 @@ class EgoEngine:
             self._mrm_plan(t_plan)
             return
         tp = time.perf_counter()
-        plan = self.planner.plan(EgoState(m.X, m.Y, m.psi, m.vx), self.ref, self._plan_obstacles)
+        plan = self.planner.plan(EgoState(m.X, m.Y, m.psi, m.vx, m.vy, m.r), self.ref, self._plan_obstacles)
         dt_plan = time.perf_counter() - tp
         self._dt_plan = dt_plan
         self.timings["planner_s"] += dt_plan

@@ -58,23 +58,179 @@ def zoh(A: np.ndarray, B: np.ndarray, ts_s: float) -> tuple[np.ndarray, np.ndarr
     return E[:n, :n], E[:n, n:]
 
 
-def lti_discrete(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = VehicleParams()
-                 ) -> tuple[np.ndarray, np.ndarray]:
+def lti_discrete(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = VehicleParams(),
+                 gains: tuple[float, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
     """A_d, B_d of the kinematic model at v_nom, in closed form.
 
     The model is nilpotent (A^3 = 0), so the ZOH integrals are finite polynomials in ts: this is
-    `zoh(lti_matrices(v), ts)` exactly (tested), without an expm per planner step."""
+    `zoh(lti_matrices(v), ts)` exactly (tested), without an expm per planner step.
+    gains: (beta / delta, L psi' / (v delta)) in place of the kinematic (lr / L, 1), e.g. the linear
+    single-track model's steady state (`steady_state_gains`); None: the paper's kinematic model."""
     L = vehicle.wheelbase_m
     v, t = v_nom_mps, ts_s
+    g_beta, g_yaw = (vehicle.lr_m / L, 1.0) if gains is None else gains
     Ad = np.eye(4)
     Ad[0, 2] = t
     Ad[1, 3] = v * t
     Bd = np.zeros((4, 2))
     Bd[0, 1] = 0.5 * t * t
-    Bd[1, 0] = v * vehicle.lr_m / L * t + v * v / L * 0.5 * t * t
+    Bd[1, 0] = v * g_beta * t + v * v * g_yaw / L * 0.5 * t * t
     Bd[2, 1] = t
-    Bd[3, 0] = v / L * t
+    Bd[3, 0] = v * g_yaw / L * t
     return Ad, Bd
+
+
+def lti_discrete_delayed(v_nom_mps: float, ts_s: float, delay_s: float, vehicle: VehicleParams = VehicleParams(),
+                         gains: tuple[float, float] | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """`lti_discrete` with the steering acting delay_s (0 <= delay <= ts) late: over step k the road wheels
+    hold delta_{k-1} for the first delay_s, then delta_k (a zero-order hold with a fractional input delay;
+    Franklin, Powell & Workman, "Digital Control of Dynamic Systems", 3rd ed., sec. 4.3.4):
+
+        xi_{k+1} = A_d(ts) xi_k + B_0 u_k + b_1 delta_{k-1}
+        B_0 = [B_d(ts - delay)[:, delta], B_d(ts)[:, a_x]],   b_1 = A_d(ts - delay) B_d(delay)[:, delta]
+
+    Returns (A_d, B_0, b_1); delay 0 gives lti_discrete and b_1 = 0. The steering actuator's slew over a
+    planner step and its lag make the wheels follow a step of the command ~0.1 s late (measured on the
+    ISO 3888-2 course: the one-step heading prediction erred by up to 0.04 rad in the lane changes)."""
+    if not 0.0 <= delay_s <= ts_s + 1e-12:
+        raise ValueError(f"steering delay {delay_s} s must be within [0, ts = {ts_s}] s")
+    Ad, Bd = lti_discrete(v_nom_mps, ts_s, vehicle, gains)
+    if delay_s <= 0.0:
+        return Ad, Bd, np.zeros(4)
+    A_rest, B_rest = lti_discrete(v_nom_mps, ts_s - delay_s, vehicle, gains)
+    B0 = Bd.copy()
+    B0[:, 0] = B_rest[:, 0]
+    b1 = A_rest @ lti_discrete(v_nom_mps, delay_s, vehicle, gains)[1][:, 0]
+    return Ad, B0, b1
+
+
+def steady_state_gains(v_mps: float, front_stiffness_npr: float, rear_stiffness_npr: float,
+                       vehicle: VehicleParams = VehicleParams()) -> tuple[float, float]:
+    """(beta / delta, L psi' / (v delta)) of the linear single-track model in steady cornering at v, axle
+    cornering stiffnesses C_f, C_r [N/rad] (Rajamani 2012, "Vehicle Dynamics and Control", sec. 3.3:
+    delta = L / R + K_v a_y with K_v = m (lr / C_f - lf / C_r) / L, beta = lr / R - lf m v^2 / (C_r L R)):
+
+        beta / delta = (lr - m lf v^2 / (C_r L)) / (L + K_v v^2),   L psi' / (v delta) = L / (L + K_v v^2)
+
+    At v -> 0 both are the kinematic model's (lr / L, 1). With speed the rear axle needs a slip angle to
+    carry the lateral force, so the CG's side slip turns negative: at 60 km/h ~ -0.41 delta for the paper's
+    car on dry road, where the kinematic model says +0.46 delta (the car moves sideways the wrong way in
+    the prediction, measured on the ISO 3888-2 course: the plan lagged the line by ~0.5 m)."""
+    m, lf, lr, L = vehicle.mass_kg, vehicle.lf_m, vehicle.lr_m, vehicle.wheelbase_m
+    v2 = v_mps * v_mps
+    k_v = m * (lr / front_stiffness_npr - lf / rear_stiffness_npr) / L
+    den = L + k_v * v2
+    return (lr - m * lf * v2 / (rear_stiffness_npr * L)) / den, L / den
+
+
+def heading_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.ndarray,
+                         vehicle: VehicleParams = VehicleParams(), gains: list | None = None, delay_s: float = 0.0
+                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The kinematic model linearised about a guessed speed v_bar_k and heading psi_bar_k per step instead
+    of the frame's one speed and psi = 0 (a linear time-varying prediction, as in Falcone et al. 2007,
+    "Predictive active steering control for autonomous vehicle systems", IEEE TCST 15(3)): over step k
+    the exact ZOH model of `lti_discrete_delayed` at v_bar_k holds in axes turned by psi_bar_k, with the
+    heading error psi - psi_bar_k small there. Turned back (R: the rotation by psi_bar_k),
+
+        p_{k+1} = p_k + R [t v_k + t^2/2 a_k,  v_bar_k t (psi_k - psi_bar_k) + b_y,k delta_k + b1_y,k delta_{k-1}]
+        v_{k+1}, psi_{k+1} as in lti_discrete_delayed at v_bar_k
+
+    so xi_{k+1} = A_k xi_k + B_k u_k + b1_k delta_{k-1} + c_k with
+    c_k = v_bar_k t psi_bar_k (sin psi_bar_k, -cos psi_bar_k, 0, 0). psi_bar = 0 and one speed give
+    lti_discrete_delayed (with the same gains and delay) exactly. gains: per step, as for lti_discrete, or
+    None. Returns (A (n, 4, 4), B (n, 4, 2), b1 (n, 4), c (n, 4)). Needed where the heading turns by
+    tenths of a radian within the horizon (ISO 3888-2's lane changes: ~0.4 rad; the small-angle model's
+    x' = v then runs ~8 % ahead of the car and reads as a lateral error of ~0.4 m against the turned
+    reference) or the speed changes much (braking through the course)."""
+    psi_bar = np.asarray(psi_bar_rad, dtype=float)
+    v = np.broadcast_to(np.asarray(v_bar_mps, dtype=float), psi_bar.shape)
+    n = psi_bar.size
+    Ad = np.empty((n, 4, 4))
+    Bd = np.empty((n, 4, 2))
+    b1 = np.empty((n, 4))
+    for k in range(n):
+        Ad[k], Bd[k], b1[k] = lti_discrete_delayed(float(v[k]), ts_s, delay_s, vehicle,
+                                                   None if gains is None else gains[k])
+    c, s = np.cos(psi_bar), np.sin(psi_bar)
+    t = ts_s
+    by, bx, b1y = Bd[:, 1, 0].copy(), Bd[:, 0, 1].copy(), b1[:, 1].copy()  # lateral gains of delta; t^2/2 of a_x
+    Ad[:, 0, 2], Ad[:, 0, 3] = t * c, -v * t * s
+    Ad[:, 1, 2], Ad[:, 1, 3] = t * s, v * t * c
+    Bd[:, 0, 0], Bd[:, 0, 1] = -by * s, bx * c
+    Bd[:, 1, 0], Bd[:, 1, 1] = by * c, bx * s
+    b1[:, 0], b1[:, 1] = -b1y * s, b1y * c
+    aff = np.zeros((n, 4))
+    aff[:, 0], aff[:, 1] = v * t * psi_bar * s, -v * t * psi_bar * c
+    return Ad, Bd, b1, aff
+
+
+def single_track_matrices(v_mps: float, front_stiffness_npr: float, rear_stiffness_npr: float,
+                          vehicle: VehicleParams = VehicleParams(), yaw_tau_s: float = 0.0
+                          ) -> tuple[np.ndarray, np.ndarray]:
+    """Continuous A, B of the linear dynamic single-track model at speed v in axes along a heading psi_bar
+    (Rajamani 2012, "Vehicle Dynamics and Control", sec. 2.3, eq. 2.31 with axle stiffnesses C_f, C_r):
+    state [x, y, v, phi = psi - psi_bar, v_y (body lateral velocity), r (yaw rate)], input [delta, a_x],
+
+        x' = v,  y' = v phi + v_y,  v' = a_x,  phi' = r
+        v_y' = -(C_f + C_r) / (m v) v_y + ((C_r lr - C_f lf) / (m v) - v) r + C_f / m delta
+        r'   = (C_r lr - C_f lf) / (I_z v) v_y - (C_f lf^2 + C_r lr^2) / (I_z v) r + C_f lf / I_z delta
+               + (v delta / (L + K_v v^2) - r) / yaw_tau      (yaw_tau > 0)
+
+    The last term is the torque vectoring's yaw-rate loop (torque_vectoring: G_z* = I_z (r_ref - r) / tau,
+    r_ref the steady-state yaw rate; K_v as in `steady_state_gains`); yaw_tau 0: the passive car."""
+    m, lf, lr, iz, L = vehicle.mass_kg, vehicle.lf_m, vehicle.lr_m, vehicle.iz_kgm2, vehicle.wheelbase_m
+    cf, cr = front_stiffness_npr, rear_stiffness_npr
+    v = max(v_mps, 0.5)
+    A = np.zeros((6, 6))
+    B = np.zeros((6, 2))
+    A[0, 2] = 1.0
+    A[1, 3], A[1, 4] = v, 1.0
+    A[3, 5] = 1.0
+    A[4, 4] = -(cf + cr) / (m * v)
+    A[4, 5] = (cr * lr - cf * lf) / (m * v) - v
+    A[5, 4] = (cr * lr - cf * lf) / (iz * v)
+    A[5, 5] = -(cf * lf * lf + cr * lr * lr) / (iz * v)
+    B[2, 1] = 1.0
+    B[4, 0] = cf / m
+    B[5, 0] = cf * lf / iz
+    if yaw_tau_s > 0.0:
+        k_v = m * (lr / cf - lf / cr) / L
+        A[5, 5] -= 1.0 / yaw_tau_s
+        B[5, 0] += v / (L + k_v * v * v) / yaw_tau_s
+    return A, B
+
+
+def dynamic_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.ndarray, stiffness_npr: list,
+                         vehicle: VehicleParams = VehicleParams(), yaw_tau_s: float = 0.0, delay_s: float = 0.0
+                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """`single_track_matrices` per step k at v_bar_k, discretised by ZOH with the steering delay_s late (as
+    `lti_discrete_delayed`: B_0 from the hold over ts - delay, b_1 = A_d(ts - delay) B_d(delay)), in axes
+    turned by psi_bar_k, then turned back into the frame like `heading_ltv_matrices`: the position rows
+    through R(psi_bar_k), the heading column on psi with the affine term -R A_d[0:2, phi] psi_bar_k.
+    State [x, y, v, psi, v_y, r]; stiffness_npr: per step (C_f, C_r) [N/rad]. Returns
+    (A (n, 6, 6), B (n, 6, 2), b1 (n, 6), c (n, 6))."""
+    psi_bar = np.asarray(psi_bar_rad, dtype=float)
+    v = np.broadcast_to(np.asarray(v_bar_mps, dtype=float), psi_bar.shape)
+    n = psi_bar.size
+    Ad = np.empty((n, 6, 6))
+    Bd = np.empty((n, 6, 2))
+    b1 = np.zeros((n, 6))
+    aff = np.zeros((n, 6))
+    for k in range(n):
+        A, B = single_track_matrices(float(v[k]), *stiffness_npr[k], vehicle, yaw_tau_s)
+        a_k, b_k = zoh(A, B, ts_s)
+        if delay_s > 0.0:
+            a_rest, b_rest = zoh(A, B, ts_s - delay_s)
+            b1[k] = a_rest @ zoh(A, B, delay_s)[1][:, 0]
+            b_k[:, 0] = b_rest[:, 0]
+        c, s = math.cos(psi_bar[k]), math.sin(psi_bar[k])
+        R = np.array([[c, -s], [s, c]])
+        a_k[0:2, 2:] = R @ a_k[0:2, 2:]
+        b_k[0:2] = R @ b_k[0:2]
+        b1[k, 0:2] = R @ b1[k, 0:2]
+        aff[k, 0:2] = -a_k[0:2, 3] * psi_bar[k]  # phi = psi - psi_bar
+        Ad[k], Bd[k] = a_k, b_k
+    return Ad, Bd, b1, aff
 
 
 def path_error_matrices(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = VehicleParams()

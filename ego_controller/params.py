@@ -176,6 +176,9 @@ class PlantParams(Validated):
     min_speed_mps: float = p(0.5, 0.01, 5.0, "m/s", "below this the slip uses this speed (regularised)")
 
 
+SLIP_MODELS = ("kinematic", "steady_state", "dynamic")  # MPCParams.slip_model
+
+
 @dataclass(frozen=True)
 class MPCParams(Validated):
     """Planner settings shared by the three MPCs. ts and N from the paper; weights chosen here:
@@ -212,8 +215,30 @@ class MPCParams(Validated):
     behind_headway_s: float = p(0.5, 0.0, 5.0, "s", "passing-side rule 6: headway a car coming from behind in the "
                                 "target lane keeps when it reaches the ego (constraints.closing_from_behind)")
     pass_window_max_s: float = p(4.0, 0.1, 30.0, "s", "passing-side rule 6: longest pass considered")
+    # nominal planner only, both off by default (the paper's LTI kinematic model):
+    # ltv_heading: linearise the prediction about the guessed heading of each step (models.heading_ltv_matrices)
+    # instead of the frame's, for paths that turn by tenths of a radian within the horizon;
+    # slip_model "steady_state": the steering's side-slip and yaw gains of the linear single-track model in
+    # steady cornering (models.steady_state_gains) instead of the kinematic lr/L and 1; "dynamic": the linear
+    # dynamic single-track model with states v_y, r (models.dynamic_ltv_matrices); steer_delay_s below
+    ltv_heading: bool = False
+    slip_model: str = "kinematic"
+    steer_delay_s: float = p(0.0, 0.0, 1.0, "s", "nominal planner: the road wheels follow the steering command this "
+                             "late (<= ts; models.lti_discrete_delayed), 0: at once (the paper)")
+    yaw_control_tau_s: float = p(0.0, 0.0, 1.0, "s", "slip_model dynamic: time constant of the torque vectoring's "
+                                 "yaw-rate loop in the model (its YAW_RATE_TAU_S with torque vectoring on), 0: passive")
+    cornering_stiffness_per_load: float = p(12.15, 1.0, 50.0, "1/rad", "slip_model steady_state: axle cornering "
+                                            "stiffness = this * mu * static axle load (TyreParams by * cy, "
+                                            "the Magic Formula's B C, as D = mu F_z)")
 
     def _check(self) -> None:
+        if not isinstance(self.ltv_heading, bool):
+            raise ConfigError(f"MPCParams.ltv_heading: expected true or false, got {self.ltv_heading!r}")
+        if self.steer_delay_s > self.ts_s:
+            raise ConfigError(f"MPCParams.steer_delay_s: {self.steer_delay_s} s must not exceed ts_s {self.ts_s} s")
+        if self.slip_model not in SLIP_MODELS:
+            raise ConfigError(f"MPCParams.slip_model: {self.slip_model!r} is not one of "
+                              f"{', '.join(SLIP_MODELS)}{nearest(str(self.slip_model), SLIP_MODELS)}")
         if self.min_ax_mps2 >= self.max_ax_mps2:
             raise ConfigError(f"MPCParams.min_ax_mps2: {self.min_ax_mps2} must be below max_ax_mps2 "
                               f"{self.max_ax_mps2}")

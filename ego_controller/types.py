@@ -21,24 +21,28 @@ def _finite(owner: str, **values: float) -> None:
 
 @dataclass(frozen=True)
 class EgoState:
-    """Planner input: ego CG pose and longitudinal speed (vx [m/s])."""
+    """Planner input: ego CG pose and longitudinal speed (vx [m/s]); the body lateral velocity vy [m/s] and
+    yaw rate r [rad/s] (0 when not given) are read by the dynamic prediction model only
+    (MPCParams.slip_model "dynamic")."""
 
     x: float
     y: float
     psi: float
     vx: float
+    vy: float = 0.0
+    r: float = 0.0
 
     def __post_init__(self) -> None:
         # NaN is accepted here on purpose: the planner must detect a bad estimate and fall back
         # (a NaN in the state estimate is a fault the loop survives), so only types are checked.
-        for name in ("x", "y", "psi", "vx"):
+        for name in ("x", "y", "psi", "vx", "vy", "r"):
             v = getattr(self, name)
             if not isinstance(v, (int, float)) or isinstance(v, bool):
                 raise ConfigError(f"EgoState.{name}: expected a number, got {v!r}")
 
     @property
     def finite(self) -> bool:
-        return all(math.isfinite(v) for v in (self.x, self.y, self.psi, self.vx))
+        return all(math.isfinite(v) for v in (self.x, self.y, self.psi, self.vx, self.vy, self.r))
 
 
 @dataclass(frozen=True)

@@ -41,7 +41,7 @@ import numpy as np
 
 from ego_controller.params import G_MPS2, KMH, PlantParams, TVParams, TyreParams, VehicleParams
 from ego_controller.plant import Plant
-from ego_controller.torque_vectoring import TorqueVectoring
+from ego_controller.torque_vectoring import YAW_RATE_TAU_S, TorqueVectoring
 
 STEERING_RATIO = 16.0  # steering wheel / road wheel, a typical passenger-car rack (conversion only)
 SIS_RATE_RADPS = math.radians(13.5) / STEERING_RATIO  # S7.6: 13.5 deg/s at the steering wheel
@@ -277,19 +277,33 @@ def _corridor(course, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def best_line(course, front_m: float, rear_m: float, half_width_m: float, clearance_m: float = 0.0,
-              step_m: float = 0.25, smooth: float = 1e-2) -> tuple[np.ndarray, np.ndarray, float]:
+              step_m: float = 0.25, smooth: float = 1e-2, max_y3_per_m2=None, weight=None,
+              beta_per_kappa=None, end_margin_m: float = 0.0, corner_shift: bool = False,
+              monotone_entry: bool = False) -> tuple[np.ndarray, np.ndarray, float]:
     """The CG line y(x) through the course with the smallest peak curvature |y''| whose rigid footprint
     stays `clearance_m` inside every section's lines: a linear programme (HiGHS through
-    scipy.optimize.linprog). The footprint's sides are y + l y' +/- half_width, l from -rear to front
-    (small heading angles, heading = path tangent: no side slip), so every clearance row is linear in
-    y; the objective is max |y''| plus `smooth` times the total third derivative (a small tie-break
-    against wiggles). Straight in section 1's centre before the course, in section 5's after it.
-    Returns (x [m], y [m], peak |y''| [1/m]). kappa_peak v^2 estimates the least peak lateral acceleration
-    of a line through the course at the constant speed v; an estimate, not a bound: the small-angle sides
-    (sin ~ tan, cos ~ 1, corners not shifted along x by half_width sin psi), y'' for the curvature
-    (kappa = y'' / (1 + y'^2)^1.5 is up to ~11 % smaller at the line's slopes), a rectangular car kept
-    inside the limits over whole sections (not only at the cones), no side slip, straight exits. It
-    moves by ~0.5 m/s^2 at 80 km/h per 3 cm of clearance."""
+    scipy.optimize.linprog). The footprint's sides are y + l theta +/- half_width, l from -rear to front,
+    with the body heading theta = y' (small heading angles, no side slip) or, with beta_per_kappa,
+    theta = y' - b(x) y'' (the side slip beta = b kappa of steady cornering; b = g_beta L / g_yaw of
+    ego_controller.models.steady_state_gains), so every clearance row is linear in y; the objective is
+    max |y''| plus `smooth` times the total third derivative (a small tie-break against wiggles).
+    Straight in section 1's centre before the course, in section 5's after it. Returns (x [m], y [m],
+    peak |y''| [1/m]).
+
+    kappa_peak v^2 estimates the least peak lateral acceleration of a line through the course at the
+    constant speed v; an estimate, not a bound: the small-angle sides (sin ~ tan, cos ~ 1), y'' for the
+    curvature (kappa = y'' / (1 + y'^2)^1.5 is up to ~11 % smaller at the line's slopes), a rectangular
+    car kept inside the limits over whole sections (not only at the cones), straight exits. It moves by
+    ~0.5 m/s^2 at 80 km/h per 3 cm of clearance. The footprint's corners lie half_width sin(theta) along x
+    from where the small-angle model puts them: corner_shift re-solves twice with the part of each side
+    inside a section taken at the shifted corners (theta from the previous solution). end_margin_m widens
+    every section's x range at both ends (a cone's base radius: a corner cone reaches beyond its line).
+
+    max_y3_per_m2: a bound on |y'''|, the rate of curvature per metre (None: free, the curvature jumps
+    between its extremes): a car at speed v whose steering turns at most delta' follows curvature changes
+    of up to delta' / (L v) per metre; a number or a function of x. weight: a function of x, w(x) > 0:
+    the peak of w |y''| is minimised instead (e.g. v(x)^2 / available lateral acceleration: the peak share
+    of friction along a speed profile)."""
     import scipy.sparse as sp
     from scipy.optimize import linprog
 
@@ -299,37 +313,65 @@ def best_line(course, front_m: float, rear_m: float, half_width_m: float, cleara
     d1 = sp.diags([-1.0, 1.0], [0, 1], shape=(n - 1, n)).tocsr() / h
     d1 = sp.vstack([d1, d1[-1:]]).tocsr()
     d2 = sp.diags([1.0, -2.0, 1.0], [0, 1, 2], shape=(n - 2, n)).tocsr() / h ** 2
+    d2c = sp.vstack([d2[:1], d2, d2[-1:]]).tocsr()  # y'' at every grid point (the ends repeated)
     d3 = sp.diags([-1.0, 3.0, -3.0, 1.0], [0, 1, 2, 3], shape=(n - 3, n)).tocsr() / h ** 3
     nj = n - 3
+    b = np.zeros(n) if beta_per_kappa is None else np.asarray(beta_per_kappa(x), dtype=float) * np.ones(n)
+    heading = (d1 - sp.diags(b) @ d2c).tocsr()  # theta = y' - b y''
 
     def block(a, t_col=0.0, j_part=None):  # variables [y (n), t (1), j (nj)]
         return sp.hstack([a, sp.csr_matrix(np.full((a.shape[0], 1), t_col)),
                           j_part if j_part is not None else sp.csr_matrix((a.shape[0], nj))])
 
     # minimise t + smooth h sum(j) with |y''| <= t, |y'''| <= j
-    rows = [block(d2, -1.0), block(-d2, -1.0), block(d3, 0.0, -sp.eye(nj)), block(-d3, 0.0, -sp.eye(nj))]
-    rhs = [np.zeros(n - 2), np.zeros(n - 2), np.zeros(nj), np.zeros(nj)]
-    # In the small-angle model each side of the footprint is a straight segment y + l y' +/- half_width,
-    # l in [-rear, front], so its extremes over the part inside a section are at that part's ends.
-    for sec in course:
-        lo, hi = np.maximum(-rear_m, sec.x0_m - x), np.minimum(front_m, sec.x1_m - x)
-        idx = np.flatnonzero(lo <= hi)
-        for lon in (lo[idx], hi[idx]):
-            e = sp.csr_matrix((np.ones(idx.size), (np.arange(idx.size), idx)), shape=(idx.size, n)) \
-                + sp.diags(lon) @ d1[idx]
-            rows += [block(e), block(-e)]
-            rhs += [np.full(idx.size, sec.left_m - clearance_m - half_width_m),
-                    np.full(idx.size, -(sec.right_m + clearance_m + half_width_m))]
+    if callable(max_y3_per_m2):  # per point of the third difference (its centre)
+        j_bounds = [(0.0, float(v)) for v in max_y3_per_m2(x[:nj] + 1.5 * h)]
+    else:
+        j_bounds = [(0.0, max_y3_per_m2)] * nj
+    w_scale = 1.0
+    d2w = d2
+    if weight is not None:  # |w(x) y''| <= t: e.g. v(x)^2 / (available lateral acceleration) along a speed profile
+        w = np.asarray(weight(x[1:-1]), dtype=float)
+        w_scale = float(np.max(w))  # t in units of y'' at the heaviest point: the tie-break keeps its scale
+        d2w = sp.diags(w / w_scale) @ d2
+    base_rows = [block(d2w, -1.0), block(-d2w, -1.0), block(d3, 0.0, -sp.eye(nj)), block(-d3, 0.0, -sp.eye(nj))]
+    base_rhs = [np.zeros(n - 2), np.zeros(n - 2), np.zeros(nj), np.zeros(nj)]
+    if monotone_entry:  # y' >= 0 up to section 3: no swing to the right before the first lane change
+        m_idx = np.flatnonzero(x <= course[1].x0_m)
+        base_rows.append(block(-d1[m_idx]))
+        base_rhs.append(np.zeros(m_idx.size))
     c1, c5 = (0.5 * (course[i].left_m + course[i].right_m) for i in (0, -1))
     fix = np.flatnonzero((x <= course[0].x0_m - rear_m - 1.0) | (x >= course[-1].x1_m + rear_m + 5.0))
     a_eq = sp.csr_matrix((np.ones(fix.size), (np.arange(fix.size), fix)), shape=(fix.size, n + 1 + nj))
     b_eq = np.where(x[fix] < course[0].x0_m, c1, c5)
     cost = np.concatenate([np.zeros(n), [1.0], np.full(nj, smooth * h)])
-    res = linprog(cost, A_ub=sp.vstack(rows).tocsr(), b_ub=np.concatenate(rhs), A_eq=a_eq, b_eq=b_eq,
-                  bounds=[(None, None)] * n + [(0.0, None)] * (1 + nj), method="highs")
-    if res.status != 0:
-        raise ValueError(f"no line through the course with {clearance_m} m clearance: {res.message}")
-    return x, res.x[:n], float(res.x[n])
+    theta = np.zeros(n)
+    for _ in range(3 if corner_shift else 1):
+        rows, rhs = list(base_rows), list(base_rhs)
+        # Each side of the footprint is a straight segment y + l theta +/- half_width, l in [-rear, front], so
+        # its extremes over the part inside a section are at that part's ends. The left side's point l lies
+        # at x + l - half_width sin(theta) along the course, the right side's at x + l + half_width sin(theta).
+        for sec in course:
+            for sign in (1.0, -1.0):  # left side (<= the left line), right side (>= the right line)
+                shift = sign * half_width_m * np.sin(theta)
+                lo = np.maximum(-rear_m, sec.x0_m - end_margin_m - x + shift)
+                hi = np.minimum(front_m, sec.x1_m + end_margin_m - x + shift)
+                idx = np.flatnonzero(lo <= hi)
+                for lon in (lo[idx], hi[idx]):
+                    e = sp.csr_matrix((np.ones(idx.size), (np.arange(idx.size), idx)), shape=(idx.size, n)) \
+                        + sp.diags(lon) @ heading[idx]
+                    if sign > 0:
+                        rows.append(block(e))
+                        rhs.append(np.full(idx.size, sec.left_m - clearance_m - half_width_m))
+                    else:
+                        rows.append(block(-e))
+                        rhs.append(np.full(idx.size, -(sec.right_m + clearance_m + half_width_m)))
+        res = linprog(cost, A_ub=sp.vstack(rows).tocsr(), b_ub=np.concatenate(rhs), A_eq=a_eq, b_eq=b_eq,
+                      bounds=[(None, None)] * n + [(0.0, None)] + j_bounds, method="highs")
+        if res.status != 0:
+            raise ValueError(f"no line through the course with {clearance_m} m clearance: {res.message}")
+        theta = np.arctan(heading @ res.x[:n])
+    return x, res.x[:n], float(res.x[n]) * w_scale
 
 
 _BOUND_CACHE: dict = {}
@@ -344,13 +386,147 @@ def _best_line_cached(course, front_m: float, rear_m: float, half_width_m: float
 
 
 # The planner's tuning for the course, a path-following set (the evasive defaults keep the paper's
-# gentle lane change): heavy weight on e_y, light steering weights, the steering bound opened to the
-# friction limit (max_lat_accel_frac 1) and the planned steering rate to the actuator's slew (0.6 rad/s).
-ISO_MPC = dict(q_ey=300.0, q_epsi=100.0, r_delta=0.5, r_ddelta=100.0, max_lat_accel_frac=1.0, max_steer_rad=0.3,
-               max_steer_rate_radps=0.6, road_margin_m=0.0)
+# gentle lane change): heavy weight on e_y, light steering weights, the planned steering rate at the
+# actuator's slew (0.6 rad/s), and the nominal planner's model options: the dynamic single-track
+# prediction with the torque vectoring's yaw loop (the kinematic model's side slip has the wrong sign at
+# these speeds: models.steady_state_gains), linearised about each step's guessed heading and speed (the
+# line turns by ~0.3 rad within the horizon, the speed halves), the steering 50 ms late (the actuator's
+# lag and slew over a planner step). The steering bound at 1.5 mu g of kinematic lateral acceleration
+# (the tyres and the yaw-rate cap limit the car; at 1.0 the bound held the plan back while braking, where
+# the tyres need larger slip angles); a firm speed weight (q_v 20) so that the plan brakes along the profile.
+ISO_MPC = dict(q_ey=300.0, q_epsi=100.0, q_v=20.0, r_delta=0.5, r_ddelta=100.0, max_lat_accel_frac=1.5,
+               max_steer_rad=0.3, max_steer_rate_radps=0.6, road_margin_m=0.0, ltv_heading=True,
+               slip_model="dynamic", steer_delay_s=0.05)
 RUN_UP_M = 60.0  # m of straight before section 1 where the closed loop starts
 ENTRY_TOL_KMH = 2.0  # entry speed at section 1 within this of nominal (the P speed loop settles ~1.3 % low: drag)
-ISO_CLEARANCE_M = 0.12  # best_line's clearance to the track limits for the planner's reference (margin for tracking)
+ISO_CLEARANCE_M = 0.02  # best_line's clearance to the track limits for the planner's reference (margin for tracking)
+# best_line's curvature rate for the planner: what the steering follows at this rate [rad/s] (below the
+# actuator's 0.6 rad/s slew, which also has to carry the corrections), delta' / (L v) per metre at the course speed
+ISO_LINE_STEER_RATE_RADPS = 0.45
+# brake_in_course (course_plan): from the entry gate brake at ISO_HARD_BRAKE_G mu g over ISO_HARD_BRAKE_M (section
+# 1 is straight there), then at ISO_BRAKE_G mu g to the course speed: the highest (5 km/h steps, not below
+# ISO_MIN_COURSE_KMH) whose line uses at most ISO_FRICTION_USE of the friction
+ISO_HARD_BRAKE_G = 0.9
+ISO_HARD_BRAKE_M = 8.0
+ISO_BRAKE_G = 0.5
+ISO_FRICTION_USE = 0.7
+ISO_MIN_COURSE_KMH = 40.0
+ISO_MONOTONE_ENTRY = False
+
+
+@dataclass(frozen=True)
+class SpeedProfile:
+    """The driver's speed target along the course: v0 up to the gate, then braking at hard_mps2 for hard_m
+    metres (straight ahead in section 1: nearly all the friction can brake), then at brake_mps2 down to
+    v_course [m/s] (v^2 falls by 2 a per metre of each phase), held after. mu g is the friction acceleration."""
+
+    v0_mps: float
+    v_course_mps: float
+    gate_x_m: float
+    hard_mps2: float
+    hard_m: float
+    brake_mps2: float
+    mu_g_mps2: float
+
+    def _decel(self, x) -> np.ndarray:
+        d = np.asarray(x, dtype=float) - self.gate_x_m
+        return np.where(d < 0.0, 0.0, np.where(d <= self.hard_m, self.hard_mps2, self.brake_mps2))
+
+    def speed(self, x):
+        d = np.maximum(np.asarray(x, dtype=float) - self.gate_x_m, 0.0)
+        d1 = np.minimum(d, self.hard_m)
+        v2 = self.v0_mps ** 2 - 2.0 * self.hard_mps2 * d1 - 2.0 * self.brake_mps2 * (d - d1)
+        return np.sqrt(np.maximum(v2, self.v_course_mps ** 2))
+
+    def lateral_capacity(self, x):
+        """Lateral acceleration [m/s^2] the friction circle leaves at x (less while braking)."""
+        a = np.where(self.speed(x) > self.v_course_mps + 1e-9, self._decel(x), 0.0)
+        return np.sqrt(np.maximum(self.mu_g_mps2 ** 2 - a * a, 1e-6))
+
+
+def course_line(course, vehicle, prof: SpeedProfile, stiffness_per_load: float = 12.15
+                ) -> tuple[np.ndarray, np.ndarray, float]:
+    """The planner's line for a speed profile: `best_line` at ISO_CLEARANCE_M minimising the peak share of
+    the friction its lateral acceleration v(x)^2 y'' uses (weight v^2 / lateral capacity), its curvature
+    rate bounded by ISO_LINE_STEER_RATE_RADPS / (L v(x)), the footprint turned by the steady-state side slip
+    at v(x) (models.steady_state_gains, axle stiffness stiffness_per_load * mu * load: MPCParams'
+    cornering_stiffness_per_load), its corners shifted, the sections widened by the cones' base radius.
+    Returns (x, y, peak share of friction)."""
+    from ego_controller.models import steady_state_gains
+
+    front, rear, hw = vehicle.cg_to_front_bumper_m, vehicle.length_m - vehicle.cg_to_front_bumper_m, 0.5 * vehicle.width_m
+    L = vehicle.wheelbase_m
+    c = stiffness_per_load * prof.mu_g_mps2 * vehicle.mass_kg / L  # per unit of lr, lf: the axle loads
+
+    def beta_per_kappa(x):
+        g = [steady_state_gains(float(v), c * vehicle.lr_m, c * vehicle.lf_m, vehicle) for v in prof.speed(x)]
+        return np.array([gb * L / gy for gb, gy in g])
+
+    key = (course, vehicle, prof, stiffness_per_load)
+    if key not in _BOUND_CACHE:
+        _BOUND_CACHE[key] = best_line(
+            course, front, rear, hw, ISO_CLEARANCE_M,
+            max_y3_per_m2=lambda x: ISO_LINE_STEER_RATE_RADPS / (L * np.maximum(prof.speed(x), 1.0)),
+            weight=lambda x: prof.speed(x) ** 2 / prof.lateral_capacity(x), beta_per_kappa=beta_per_kappa,
+            end_margin_m=CONE_BASE_RADIUS_M, corner_shift=True, monotone_entry=ISO_MONOTONE_ENTRY)
+    return _BOUND_CACHE[key]
+
+
+def course_plan(course, vehicle, entry_mps: float, mu: float, brake: bool = True, stiffness_per_load: float = 12.15
+                ) -> tuple[SpeedProfile, np.ndarray, np.ndarray, float]:
+    """(speed profile, line x, y, the line's peak share of friction). Without `brake` the profile holds the
+    entry speed; with it, the course speed is the highest of the entry speed and 5 km/h steps below it
+    (down to ISO_MIN_COURSE_KMH) whose line uses at most ISO_FRICTION_USE of the friction, braking from the
+    gate at ISO_HARD_BRAKE_G mu g for ISO_HARD_BRAKE_M, then ISO_BRAKE_G mu g (the least-use one if none
+    does)."""
+    mu_g = mu * G_MPS2
+
+    def plan(v_course):
+        slower = v_course < entry_mps
+        prof = SpeedProfile(entry_mps, v_course, course[0].x0_m, ISO_HARD_BRAKE_G * mu_g if slower else 0.0,
+                            ISO_HARD_BRAKE_M, ISO_BRAKE_G * mu_g if slower else 0.0, mu_g)
+        try:
+            return (prof, *course_line(course, vehicle, prof, stiffness_per_load))
+        except ValueError:  # no line at this clearance and curvature rate
+            return None
+
+    cands = [entry_mps] + ([v * KMH for v in np.arange(math.ceil(entry_mps / KMH / 5.0) * 5.0 - 5.0,
+                                                          ISO_MIN_COURSE_KMH - 1e-9, -5.0)] if brake else [])
+    tried = []
+    for vc in cands:
+        res = plan(vc)
+        if res is not None and res[3] <= ISO_FRICTION_USE:
+            return res
+        if res is not None:
+            tried.append(res)
+    if not tried:
+        raise ValueError(f"no line through the course with {ISO_CLEARANCE_M} m clearance at "
+                         f"{entry_mps / KMH:.0f} km/h entry")
+    return min(tried, key=lambda r: r[3])
+
+
+class _CourseSpeed:
+    """The planner with the driver's speed targets along the course: once the ego's CG has passed the entry
+    gate, the profile's speeds at the positions the ego would reach following the profile, one per
+    predicted step (NominalMPC.v_ref_steps) (ISO 3888-2's driver releases the throttle at the entry gate;
+    this automated driver also brakes, as an evasive system would). Everything else is the planner's."""
+
+    def __init__(self, planner, prof: SpeedProfile):
+        self._planner, self._prof = planner, prof
+
+    def plan(self, ego, ref, obstacles):
+        pl, prof = self._planner, self._prof
+        if math.isfinite(ego.x) and math.isfinite(ego.vx) and ego.x >= prof.gate_x_m:  # not before the gate
+            ts, x, v = pl.p.ts_s, ego.x, min(max(ego.vx, 0.0), float(prof.speed(ego.x)))
+            steps = np.empty(pl.horizon)
+            for k in range(pl.horizon):
+                x += v * ts
+                v = steps[k] = float(prof.speed(x))
+            pl.v_ref, pl.v_ref_steps = float(steps[-1]), steps
+        return pl.plan(ego, ref, obstacles)
+
+    def __getattr__(self, name):
+        return getattr(self._planner, name)
 
 
 def _cone_gap(fp: np.ndarray, cx: float, cy: float, radius_m: float) -> float:
@@ -366,17 +542,20 @@ def _cone_gap(fp: np.ndarray, cx: float, cy: float, radius_m: float) -> float:
 
 
 def iso3888_2(speed_kmh: float = 80.0, tv_enabled: bool = True, planner: str = "nominal", solver: str = "osqp",
-              cone_radius_m: float = CONE_BASE_RADIUS_M, mpc=None, with_path: bool = False, mu: float = 1.0) -> dict:
+              cone_radius_m: float = CONE_BASE_RADIUS_M, mpc=None, with_path: bool = False, mu: float = 1.0,
+              brake_in_course: bool = True, tv=None) -> dict:
     """The double lane change as a closed loop: the planner's reference is `best_line` through the course
-    (ISO_CLEARANCE_M inside the limits), its road the free space around it (`_corridor`, 1 m wider on
-    each side: the line keeps the footprint inside, the road rows are only a safety net); the ego
-    starts RUN_UP_M before section 1 at speed_kmh, speed reference speed_kmh (the planner may brake),
-    friction mu. Pass: no cone touched (the footprint never reaches a cone's base circle), the ego's
-    rear past section 5's exit, and the entry speed at section 1 within ENTRY_TOL_KMH of speed_kmh.
-    Also reported: best_line's peak lateral acceleration at speed_kmh with zero clearance (an estimate
-    of the least any line needs at that constant speed, see best_line) beside mu g. with_path: also
-    "path" (the ego's x, y, psi over the course, every 10 ms), "line" (best_line's x, y), "cone_xy" and
-    "touched" (indices into cone_xy), for `plots.iso3888_2_plot`."""
+    (ISO_CLEARANCE_M inside the limits, curvature rate bounded: `course_speed`), its road the free space
+    around it (`_corridor`, 1 m wider on each side: the line keeps the footprint inside, the road rows are
+    only a safety net); the ego starts RUN_UP_M before section 1 at speed_kmh, friction mu. The speed
+    target is speed_kmh up to the entry gate, then (brake_in_course) the course speed of `course_speed`,
+    which the planner brakes to (`_CourseSpeed`), else speed_kmh throughout. Pass: no cone touched (the
+    footprint never reaches a cone's base circle), the ego's rear past section 5's exit, and the entry
+    speed at section 1 within ENTRY_TOL_KMH of speed_kmh. Also reported: best_line's peak lateral
+    acceleration at speed_kmh with zero clearance (an estimate of the least any line needs at that constant
+    speed, see best_line) beside mu g. with_path: also "path" (the ego's x, y, psi over the course, every
+    10 ms), "line" (best_line's x, y), "cone_xy" and "touched" (indices into cone_xy), for
+    `plots.iso3888_2_plot`."""
     from bridge.cosim import TRACE_COLUMNS, CoSim
     from bridge.stack import StackConfig, build_stack
     from bridge.world import AnalyticWorld
@@ -384,12 +563,16 @@ def iso3888_2(speed_kmh: float = 80.0, tv_enabled: bool = True, planner: str = "
     from ego_controller.params import MPCParams
     from ego_controller.reference import Reference
 
-    cfg = StackConfig(planner=planner, solver=solver, torque_vectoring=tv_enabled,
-                      mpc=mpc if mpc is not None else MPCParams(**ISO_MPC))
+    if mpc is None:  # the model's yaw loop is the torque vectoring's, when it is on
+        mpc = MPCParams(**ISO_MPC, yaw_control_tau_s=YAW_RATE_TAU_S if tv_enabled else 0.0)
+    cfg = StackConfig(planner=planner, solver=solver, torque_vectoring=tv_enabled, mpc=mpc,
+                      tv=tv if tv is not None else TVParams())
     v = cfg.vehicle
     course = iso3888_2_course(v.width_m)
     front, rear, hw = v.cg_to_front_bumper_m, v.length_m - v.cg_to_front_bumper_m, 0.5 * v.width_m
-    x, y, _ = _best_line_cached(course, front, rear, hw, ISO_CLEARANCE_M)
+    v_entry = speed_kmh * KMH
+    prof, x, y, use = course_plan(course, v, v_entry, mu, brake_in_course, cfg.mpc.cornering_stiffness_per_load)
+    v_course = prof.v_course_mps
     kappa0 = _best_line_cached(course, front, rear, hw, 0.0, smooth=0.0)[2]
     left, right = _corridor(course, x)
     ref = Reference.from_polyline(np.column_stack([x, y]), left - y + 1.0, y - right + 1.0, friction=mu, ds_m=0.5,
@@ -397,10 +580,12 @@ def iso3888_2(speed_kmh: float = 80.0, tv_enabled: bool = True, planner: str = "
     s0 = (course[0].x0_m - RUN_UP_M) - x[0]
     assert s0 >= 0.0, "best_line's grid must start before the run-up"
     d = ref.sample(s0)
-    pl, tvc, plant = build_stack(cfg, float(d["x"]), float(d["y"]), float(d["psi"]), speed_kmh * KMH)
+    pl, tvc, plant = build_stack(cfg, float(d["x"]), float(d["y"]), float(d["psi"]), v_entry)
+    if v_course < v_entry:
+        pl = _CourseSpeed(pl, prof)
     world = AnalyticWorld(ref, [], step_s=cfg.mpc.ts_s)
     sim = CoSim(world, ref, pl, tvc, plant, v, cfg.plant)
-    result = sim.run((course[-1].x1_m + RUN_UP_M + 20.0) / (speed_kmh * KMH))
+    result = sim.run(RUN_UP_M / v_entry + (course[-1].x1_m - course[0].x0_m + RUN_UP_M) / v_course)
     tr = result.trace
     cx, cy, cpsi, cvx = (tr[:, TRACE_COLUMNS.index(k)] for k in ("x", "y", "psi", "vx"))
     co = front - 0.5 * v.length_m
@@ -435,6 +620,8 @@ def iso3888_2(speed_kmh: float = 80.0, tv_enabled: bool = True, planner: str = "
             "min_cone_gap_m": None if not math.isfinite(min_gap) else float(min_gap),
             "pass": not hit and finished and entry_ok, "finished_course": finished,
             "speed_at_entry_kmh": entry, "road_departure": s["road_departure"],
+            "brake_in_course": bool(brake_in_course), "course_speed_target_kmh": v_course / KMH,
+            "line_friction_use": use,
             "speed_at_section3_kmh": float(np.interp(course[1].x0_m, cx, cvx)) / KMH,
             "best_line_lat_accel_mps2": kappa0 * (speed_kmh * KMH) ** 2,
             "friction_limit_mps2": float(np.min(ref.friction)) * G_MPS2,

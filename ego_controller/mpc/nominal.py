@@ -35,7 +35,14 @@ from ..constraints import (
     safety_radius,
 )
 from ..errors import ConfigError
-from ..models import lti_discrete, terminal_lqr_weights
+from ..models import (
+    dynamic_ltv_matrices,
+    heading_ltv_matrices,
+    lti_discrete,
+    lti_discrete_delayed,
+    steady_state_gains,
+    terminal_lqr_weights,
+)
 from ..params import G_MPS2, LeadVehicleParams, MPCParams, VehicleParams
 from ..reference import Reference, wrap_angle
 from ..types import EgoState, Obstacle
@@ -114,6 +121,7 @@ class NominalMPC:
 
     name = "nominal"
     STATE_ROWS = 0  # rows per step of TrackingQP's state block (offset-free and robust: e_y / e_psi bounds)
+    MODEL_OPTIONS = True  # MPCParams.ltv_heading and slip_model are available (the others build on the kinematic LTI model)
 
     def __init__(self, solver: str = "osqp", vehicle: VehicleParams | None = None, mpc: MPCParams | None = None,
                  lead: LeadVehicleParams | None = None, v_ref_mps: float | None = None,
@@ -126,6 +134,11 @@ class NominalMPC:
         self.solver = solver
         self.horizon = self.p.horizon
         self.rows_per_step = 2 + self.p.max_obstacles
+        if not self.MODEL_OPTIONS:
+            for key, plain in (("ltv_heading", False), ("slip_model", "kinematic"), ("steer_delay_s", 0.0)):
+                if getattr(self.p, key) != plain:
+                    raise ConfigError(f"mpc.{key}: {getattr(self.p, key)!r} needs the nominal planner (the "
+                                      f"{self.name} planner's sets and observer are built on the kinematic LTI model)")
         if backup_solver == "auto":
             backup_solver = "piqp" if solver == "osqp" else None
         if backup_solver is not None and backup_solver not in SOLVERS:
@@ -133,8 +146,10 @@ class NominalMPC:
         settings = dict(solver_settings or {})
         if backup_solver is not None and solver == "osqp":
             settings.setdefault("max_iter", OSQP_MAX_ITER_WITH_BACKUP)
+        self._dynamic = self.p.slip_model == "dynamic"
         self.qp = TrackingQP(self.horizon, self.rows_per_step, solver, state_rows=self.STATE_ROWS,
-                             backup=backup_solver, **settings)
+                             backup=backup_solver, ltv=self.p.ltv_heading or self._dynamic,
+                             steer_delay=self.p.steer_delay_s > 0.0, nx=6 if self._dynamic else 4, **settings)
         self.v_ref_fixed = v_ref_mps
         self.reset()
         v = self.vehicle
@@ -155,7 +170,11 @@ class NominalMPC:
         self._sides: dict[str, SideDecision] = {}
         self._follow_m: dict[str, float] = {}  # rule 7: the behind distance of each followed lead [m]
         self._s_hint: float | None = None
+        self._xi_extra: np.ndarray | None = None  # the dynamic model's v_y, r over the last plan (warm start)
         self.v_ref = self.v_ref_fixed
+        # a speed target per predicted step 1..N [m/s] in place of v_ref (set by a driver model each step, e.g.
+        # tools.manoeuvres' speed profile along the course); None: v_ref at every step
+        self.v_ref_steps: np.ndarray | None = None
         self.counters = {"steps": 0, "qp_failures": 0, "fallback_shifted": 0, "fallback_brake": 0,
                          "qp_backup_solves": 0, "qp_backup_rescues": 0}
 
@@ -222,7 +241,7 @@ class NominalMPC:
             out = np.empty((N + 1, 4))
             out[:, 0], out[:, 1], out[:, 2] = lx, ly, nxt[:, 2]
             out[:, 3] = wrap_angle(nxt[:, 3] - frame.th)
-            out[0] = xi0
+            out[0] = xi0[:4]
             return out
         k = np.arange(N + 1)
         v = max(xi0[2], 0.0)
@@ -393,7 +412,8 @@ class NominalMPC:
         rs = {"s": s_pred, **{name: tab[:, k] for k, name in enumerate(Reference._COLUMNS)}}
         frame = Frame(float(tab[0, 0]), float(tab[0, 1]), float(tab[0, 2]))
         lx, ly = frame.to_local(ego.x, ego.y)
-        xi0 = np.array([float(lx), float(ly), ego.vx, float(wrap_angle(ego.psi - frame.th))])
+        xi0 = np.array([float(lx), float(ly), ego.vx, float(wrap_angle(ego.psi - frame.th))]
+                       + ([ego.vy, ego.r] if self._dynamic else []))
         if self.v_ref is None:
             self.v_ref = max(ego.vx, 0.0)  # paper: v_xref is the initial speed
         pred = self._predicted(frame, xi0)
@@ -426,17 +446,67 @@ class NominalMPC:
         """The TrackingQP.update arguments of the nominal planner (the others add hooks to them)."""
         p, N, ts = self.p, self.horizon, self.p.ts_s
         v_nom = st.v_nom
-        Ad, Bd = lti_discrete(v_nom, ts, self.vehicle)
+        gains = self._gains(v_nom, st.mu)
+        if p.steer_delay_s > 0.0:
+            Ad, Bd, b1 = lti_discrete_delayed(v_nom, ts, p.steer_delay_s, self.vehicle, gains)
+        else:
+            Ad, Bd = lti_discrete(v_nom, ts, self.vehicle, gains)
+            b1 = None
         refm = np.empty((N, 4))
-        refm[:, 0], refm[:, 1], refm[:, 2], refm[:, 3] = st.rx[1:], st.ry[1:], self.v_ref, st.rpsi[1:]
+        v_steps = self.v_ref if self.v_ref_steps is None else self.v_ref_steps
+        refm[:, 0], refm[:, 1], refm[:, 2], refm[:, 3] = st.rx[1:], st.ry[1:], v_steps, st.rpsi[1:]
         u_lo = bound_rows(N, -st.d_max, st.a_min)
         u_hi = bound_rows(N, st.d_max, st.a_max)
+        if p.ltv_heading:  # the steering bound of each step at its guessed speed (braking: the bound opens)
+            d_k = np.array([self._input_bounds(float(vk), st.mu)[0] for vk in st.pred[:N, 2]])
+            d_k[0] = st.d_max
+            u_lo[:, 0], u_hi[:, 0] = -d_k, d_k
         u_prev = self._u_applied.copy()
         u_prev[0] = min(max(float(u_prev[0]), -st.d_max), st.d_max)  # np.clip on a scalar
-        v_max = max(self.v_ref, st.ego.vx) + 5.0
-        return dict(Ad=Ad, Bd=Bd, xi0=st.xi0, ref=refm, psi_ref=st.rpsi[1:], weights=self._weights, hp=st.hp,
-                    hp_active=st.active, u_lo=u_lo, u_hi=u_hi, rate_max=p.max_steer_rate_radps * ts, u_prev=u_prev,
-                    v_max=v_max, q_w=self._qw, terminal=self._terminal(v_nom))
+        v_max = max(float(np.max(v_steps)), st.ego.vx) + 5.0
+        qa = dict(Ad=Ad, Bd=Bd, xi0=st.xi0, ref=refm, psi_ref=st.rpsi[1:], weights=self._weights, hp=st.hp,
+                  hp_active=st.active, u_lo=u_lo, u_hi=u_hi, rate_max=p.max_steer_rate_radps * ts, u_prev=u_prev,
+                  v_max=v_max, q_w=self._qw, terminal=self._terminal(v_nom), b1=b1)
+        if self._dynamic:
+            v_bar, psi_bar = np.full(N, v_nom), np.zeros(N)
+            if p.ltv_heading:
+                v_bar = np.maximum(st.pred[:N, 2], p.v_min_model_mps)
+                v_bar[0], psi_bar = v_nom, st.pred[:N, 3]
+            ax_bar = np.zeros(N)  # the guessed deceleration of each step (the shifted previous plan)
+            if self._prev is not None and self._prev_age == 0:
+                ax_bar[:-1], ax_bar[-1] = self._prev.u[1:, 1], self._prev.u[-1, 1]
+            qa["Ad"], qa["Bd"], b1, qa["affine"] = dynamic_ltv_matrices(
+                v_bar, ts, psi_bar, [self._stiffness(st.mu, float(a)) for a in ax_bar], self.vehicle,
+                p.yaw_control_tau_s, p.steer_delay_s)
+            qa["b1"] = b1 if p.steer_delay_s > 0.0 else None
+        elif p.ltv_heading:  # about the guessed speed and heading of steps 0..N-1 (the shifted previous plan)
+            v_bar = np.maximum(st.pred[:N, 2], p.v_min_model_mps)
+            v_bar[0] = v_nom
+            qa["Ad"], qa["Bd"], b1, qa["affine"] = heading_ltv_matrices(
+                v_bar, ts, st.pred[:N, 3], self.vehicle, [self._gains(float(vk), st.mu) for vk in v_bar],
+                p.steer_delay_s)
+            qa["b1"] = b1 if p.steer_delay_s > 0.0 else None
+        return qa
+
+    def _gains(self, v_nom: float, mu: float) -> tuple[float, float] | None:
+        """The steering gains of the prediction model (models.lti_discrete): None for the kinematic model,
+        else the single-track steady state at v_nom with cornering stiffnesses for the friction mu."""
+        if self.p.slip_model == "kinematic":
+            return None
+        return steady_state_gains(v_nom, *self._stiffness(mu), self.vehicle)
+
+    def _stiffness(self, mu: float, ax_mps2: float = 0.0) -> tuple[float, float]:
+        """(C_f, C_r) [N/rad]: axle cornering stiffness = cornering_stiffness_per_load * mu * static axle load,
+        scaled by the share of the friction ellipse that a longitudinal acceleration a_x leaves,
+        sqrt(1 - (a_x / mu g)^2) (a braking tyre carries less side force per slip angle). The load transfer
+        of a_x is left out: with it the linear model turns unstable under hard braking (oversteer beyond the
+        critical speed), where the plant's yaw control holds the car (measured on ISO 3888-2 at 80 km/h:
+        the plans diverged)."""
+        v = self.vehicle
+        mu = max(mu, 0.05)
+        share = math.sqrt(max(1.0 - (ax_mps2 / (mu * G_MPS2)) ** 2, 0.05))
+        c = self.p.cornering_stiffness_per_load * mu * v.mass_kg * G_MPS2 / v.wheelbase_m * share
+        return c * v.lr_m, c * v.lf_m
 
     def _customise(self, st: Step, qa: dict) -> None:
         """Hook: change the QP arguments of this step (model, affine terms, targets, extra rows,
@@ -455,7 +525,13 @@ class NominalMPC:
             u_w = np.empty((N, 2))
             u_w[:-1] = self._prev.u[1:]
             u_w[-1] = self._prev.u[-1]
-            return self.qp.pack(u_w, st.pred[1:], 0.0)
+            xi_w = st.pred[1:]
+            if self._dynamic:
+                extra = np.zeros((N, 2))
+                if self._xi_extra is not None:
+                    extra[:-1], extra[-1] = self._xi_extra[1:], self._xi_extra[-1]
+                xi_w = np.hstack([xi_w, extra])
+            return self.qp.pack(u_w, xi_w, 0.0)
         return None
 
     def _plan_info(self, st: Step) -> dict:
@@ -479,6 +555,8 @@ class NominalMPC:
             self.counters["qp_failures"] += 1
             return self._fallback(ego, ref, "nonfinite_solution", proj=st.proj)
         u, xi = self._finish(st, qa, u, xi)
+        if self._dynamic:
+            self._xi_extra = xi[:, 4:6].copy()
         frame, hp, active = st.frame, qa["hp"], qa["hp_active"]
         gx, gy = frame.to_global(xi[:, 0], xi[:, 1])
         states = np.empty((self.horizon + 1, 4))

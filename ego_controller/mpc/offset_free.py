@@ -82,6 +82,7 @@ def observer_poles(v_nom_mps: float, ts_s: float, of: OffsetFreeParams) -> np.nd
 
 class OffsetFreeMPC(NominalMPC):
     name = "offset_free"
+    MODEL_OPTIONS = False
     STATE_ROWS = 4  # e_y <= max, -e_y <= max, e_psi <= max, -e_psi <= max (paper off:const)
 
     def __init__(self, solver: str = "osqp", offset_free: OffsetFreeParams | None = None, **kwargs):

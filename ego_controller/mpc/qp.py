@@ -102,7 +102,20 @@ class TrackingQP:
     NX, NU = 4, 2
 
     def __init__(self, horizon: int, rows_per_step: int, solver: str = "osqp", state_rows: int = 0,
-                 backup: str | None = None, **solver_settings):
+                 backup: str | None = None, ltv: bool = False, steer_delay: bool = False, nx: int = 4,
+                 **solver_settings):
+        """ltv: the dynamics rows also hold the entries that a model linearised about a heading other
+        than the frame's needs (models.heading_ltv_matrices: x_{k+1} on psi_k, y_{k+1} on v_k, x on delta,
+        y on a_x); `update` then takes per-step (N, 4, 4) / (N, 4, 2) matrices besides one shared pair.
+        steer_delay: the dynamics rows also hold the previous step's steering (models.lti_discrete_delayed:
+        xi_{k+1} = ... + b1 delta_{k-1}; for k = 0 the input being applied, on the right-hand side).
+        nx: 4 (the kinematic state) or 6 (models.dynamic_ltv_matrices: [x, y, v, psi, v_y, r], dense
+        per-step dynamics; needs ltv): the constraints and costs act on the first four either way."""
+        if nx not in (4, 6):
+            raise ValueError(f"TrackingQP: nx {nx} is not 4 or 6")
+        if nx == 6 and not ltv:
+            raise ValueError("TrackingQP: the 6-state model is time-varying (ltv=True)")
+        self.NX = nx
         N, H = horizon, rows_per_step
         self.N, self.H = N, H
         self.E = E = int(state_rows)
@@ -133,11 +146,23 @@ class TrackingQP:
         self.e_dyn_next = A.add(self.r_dyn, self.ix)
         self.ad_pat = [(0, 0), (1, 1), (2, 2), (3, 3), (0, 2), (1, 3)]
         self.bd_pat = [(0, 1), (1, 0), (2, 1), (3, 0)]
+        self.ltv = bool(ltv)
+        if nx == 6:  # the dynamic model: every entry may be nonzero
+            self.ad_pat = [(i, j) for i in range(nx) for j in range(nx)]
+            self.bd_pat = [(i, j) for i in range(nx) for j in range(self.NU)]
+        elif self.ltv:  # a heading psi_bar != 0: x on psi and y on v, x on delta and y on a_x
+            self.ad_pat += [(0, 3), (1, 2)]
+            self.bd_pat += [(0, 0), (1, 1)]
         ks = np.arange(1, N)
         self.e_dyn_A = np.stack([A.add(self.r_dyn[ks, i], self.ix[ks - 1, j]) for i, j in self.ad_pat], axis=1) \
             if N > 1 else np.zeros((0, len(self.ad_pat)), dtype=np.int64)
         ka = np.arange(N)
         self.e_dyn_B = np.stack([A.add(self.r_dyn[ka, i], self.iu[ka, j]) for i, j in self.bd_pat], axis=1)
+        self.steer_delay = bool(steer_delay)
+        # -b1 on delta_{k-1} (rows of y and psi; of x too with a turned heading)
+        self.b1_rows = np.arange(nx) if nx == 6 else np.array(([0] if self.ltv else []) + [1, 3], dtype=np.int64)
+        if self.steer_delay and N > 1:
+            self.e_dyn_P = np.stack([A.add(self.r_dyn[ks, i], self.iu[ks - 1, 0]) for i in self.b1_rows], axis=1)
         # half-planes: ax x_k + ay y_k - s_k
         self.e_hp_x = A.add(self.r_hp, self.ix[:, [0]])
         self.e_hp_y = A.add(self.r_hp, self.ix[:, [1]])
@@ -188,6 +213,8 @@ class TrackingQP:
         self._dyn_ids = np.concatenate([self.e_dyn_A.T.ravel(), self.e_dyn_B.T.ravel()])
         self._dyn_src = np.concatenate([np.repeat([nx * i + j for i, j in self.ad_pat], N - 1),
                                         np.repeat([nx * nx + nu * i + j for i, j in self.bd_pat], N)])
+        self._ad_i, self._ad_j = (np.array(c) for c in zip(*self.ad_pat, strict=True))
+        self._bd_i, self._bd_j = (np.array(c) for c in zip(*self.bd_pat, strict=True))
         self._s_hp_x, self._s_hp_y = _as_slice(self.e_hp_x), _as_slice(self.e_hp_y)
         (self._s_xx, self._s_xy, self._s_yy, self._s_vv, self._s_pp, self._s_uu, self._s_du,
          self._s_ss) = (_as_slice(e) for e in (self.p_xx, self.p_xy, self.p_yy, self.p_vv, self.p_pp, self.p_uu,
@@ -213,7 +240,7 @@ class TrackingQP:
     # ------------------------------------------------------------------
     def update(self, Ad, Bd, xi0, ref, psi_ref, weights, hp, hp_active, u_lo, u_hi, rate_max,
                u_prev, v_max, q_w: dict, terminal: tuple[float, float, float, float] | None = None,
-               affine=None, u_target=None, state_rows=None, state_active=None) -> None:
+               affine=None, u_target=None, state_rows=None, state_active=None, b1=None) -> None:
         """Write this step's values into the fixed pattern.
 
         ref: (N, 4) reference [x, y, v, psi] at steps 1..N; psi_ref: (N,) tangent heading for the
@@ -221,15 +248,31 @@ class TrackingQP:
         [ax, ay, b]; hp_active: (N, H) bool; u_lo, u_hi: (N, 2); rate_max: |delta step| bound [rad];
         u_prev: the input being applied now (for the rate terms); q_w: cost weights; terminal:
         (P_ey, P_ey_psi, P_psi, P_v) of the terminal cost (None: the stage weights times weights[-1]);
-        affine, u_target, state_rows, state_active: the hooks of the module docstring."""
+        affine, u_target, state_rows, state_active: the hooks of the module docstring; b1: (4,) or (N, 4), the
+        delayed steering's column (TrackingQP(steer_delay=True); None: zero)."""
         N = self.N
         A = self.A
-        A.vals[self._dyn_ids] = -np.concatenate([np.ravel(Ad), np.ravel(Bd)])[self._dyn_src]
+        if np.ndim(Ad) == 3:  # per-step model: Ad[k], Bd[k] map xi_k, u_k to xi_{k+1}
+            if not self.ltv:
+                raise ValueError("per-step matrices need TrackingQP(ltv=True) (their pattern)")
+            A.vals[self.e_dyn_A] = -Ad[1:, self._ad_i, self._ad_j]
+            A.vals[self.e_dyn_B] = -Bd[:, self._bd_i, self._bd_j]
+            Ad = Ad[0]  # for the first row's right-hand side
+        else:
+            A.vals[self._dyn_ids] = -np.concatenate([np.ravel(Ad), np.ravel(Bd)])[self._dyn_src]
         A.vals[self._s_hp_x] = np.where(hp_active, hp[..., 0], 0.0).ravel()
         A.vals[self._s_hp_y] = np.where(hp_active, hp[..., 1], 0.0).ravel()
 
         lv, uv = self._lv, self._uv
         rhs0 = Ad @ xi0
+        if self.steer_delay:
+            nx = self.NX
+            b1 = np.zeros((N, nx)) if b1 is None else np.broadcast_to(np.asarray(b1, dtype=float), (N, nx))
+            if N > 1:
+                A.vals[self.e_dyn_P] = -b1[1:][:, self.b1_rows]
+            rhs0 = rhs0 + b1[0] * float(u_prev[0])  # delta_{-1}: the input being applied
+        elif b1 is not None and np.any(b1):
+            raise ValueError("a delayed steering column needs TrackingQP(steer_delay=True) (its pattern)")
         if affine is not None:
             # paper label eq:Offset_MPC: the disturbance enters each step as an affine term
             lv["dyn"][:] = affine

@@ -41,6 +41,7 @@ PSI_ROW_SCALE_M_PER_RAD = 10.0  # m/rad: the psi rows' slack is the road slack, 
 
 class RobustMPC(NominalMPC):
     name = "robust"
+    MODEL_OPTIONS = False
     STATE_ROWS = 4  # e_y <= max, -e_y <= max, e_psi <= max, -e_psi <= max (X_bar of label const:Robsut)
 
     def __init__(self, solver: str = "osqp", robust: RobustParams | None = None, **kwargs):
