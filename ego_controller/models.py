@@ -68,15 +68,19 @@ def lti_discrete(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = Vehicle
     single-track model's steady state (`steady_state_gains`); None: the paper's kinematic model."""
     L = vehicle.wheelbase_m
     v, t = v_nom_mps, ts_s
-    g_beta, g_yaw = (vehicle.lr_m / L, 1.0) if gains is None else gains
     Ad = np.eye(4)
     Ad[0, 2] = t
     Ad[1, 3] = v * t
     Bd = np.zeros((4, 2))
     Bd[0, 1] = 0.5 * t * t
-    Bd[1, 0] = v * g_beta * t + v * v * g_yaw / L * 0.5 * t * t
+    if gains is None:
+        Bd[1, 0] = v * vehicle.lr_m / L * t + v * v / L * 0.5 * t * t
+        Bd[3, 0] = v / L * t
+    else:
+        g_beta, g_yaw = gains
+        Bd[1, 0] = v * g_beta * t + v * v * g_yaw / L * 0.5 * t * t
+        Bd[3, 0] = v * g_yaw / L * t
     Bd[2, 1] = t
-    Bd[3, 0] = v * g_yaw / L * t
     return Ad, Bd
 
 

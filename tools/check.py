@@ -23,8 +23,8 @@ what the system detected, and says whether the case holds. Exit code 0 only when
   determinism.*  the same inputs give the same outputs: two processes (with seeded CAN faults), the
                  local pool against Dask (when `distributed` is installed)
   manoeuvre.*    FMVSS 126 sine with dwell with torque vectoring (must pass) and without (reported);
-                 ISO 3888-2 double lane change at 80 km/h (must pass: it does not today, see
-                 reliability.md; the exit code counts it)
+                 ISO 3888-2 double lane change at 80 km/h with torque vectoring (must pass: no cone
+                 touched) and without (reported), each with its series 40..80 km/h
 
 Each case runs in its own forked process (libsumo allows one simulation per process), two at a
 time; DIR/cases/<case>/ holds its runs, DIR/check.json every result.
@@ -838,14 +838,13 @@ def case_iso(out: str, tv: bool) -> dict:
     (Path(out) / "iso3888_2.json").write_text(json.dumps({"at_80_kmh": r, "series": {
         f"{sp:.0f}": {k: x[k] for k in ("pass", "cones_touched", "min_cone_gap_m")} for sp, x in series.items()}},
         indent=2))
-    outcome = (f"{'PASS' if r['pass'] else 'FAIL'}: {r['cones_touched']} of {r['cones']} cones touched, max |beta| "
-               f"{r['max_abs_beta_rad']:.3f} rad, {r['qp_failures']} QP failures; series 40..80 km/h: highest passed "
-               f"{best}"
-               + ("" if r["pass"] else f"; known failing case: the best line itself needs "
-                  f"{r['best_line_lat_accel_mps2']:.2f} m/s^2 at 80 km/h without side slip, friction limit "
-                  f"{r['friction_limit_mps2']:.2f} m/s^2"))
+    gap = "n/a" if r["min_cone_gap_m"] is None else f"{r['min_cone_gap_m']:+.3f} m"
+    outcome = (f"{'PASS' if r['pass'] else 'FAIL'}: {r['cones_touched']} of {r['cones']} cones touched (closest "
+               f"{gap}), entry {r['speed_at_entry_kmh']:.1f} km/h, {r['speed_at_section3_kmh']:.1f} km/h at section 3 "
+               f"(braking from the gate), max |beta| {r['max_abs_beta_rad']:.3f} rad, {r['qp_failures']} QP failures; "
+               f"series 40..80 km/h: highest passed {best}" + ("" if tv else "; reported, not required"))
     return {"injected": "1 run at 80 km/h (+ the series)", "detected": f"{r['cones_touched']} cones",
-            "holds": r["pass"], "outcome": outcome,
+            "holds": r["pass"] if tv else True, "outcome": outcome,
             "details": {**r, "series_highest_passed_kmh": highest}}
 
 
@@ -997,33 +996,15 @@ def write_report(out: Path, results: list[Result], wall_s: float, args: argparse
               f"`ecas check --soak-minutes 30 --only soak` (or ECAS_SOAK_MINUTES=30).",
               "- **Determinism**: the stable part of summary.json (timings aside) and trace.csv's SHA-256.",
               "- **Manoeuvres**: FMVSS 126 with torque vectoring must pass (S5.2.1-S5.2.3 at k = 1.5..6.5); without "
-              "it is reported. ISO 3888-2 must pass (no cone touched) for the exit code to be 0."]
+              "it is reported. ISO 3888-2 at 80 km/h with torque vectoring must pass (no cone touched, entry speed "
+              "within 2 km/h, the course finished); without it is reported. The automated driver brakes from the "
+              "entry gate (the standard's driver releases the throttle there) along a speed profile whose line "
+              "uses at most ~70 % of the friction (`tools.manoeuvres.course_plan`); the planner is the nominal MPC "
+              "with the dynamic single-track prediction (`ISO_MPC`)."]
     if failed:
         lines += ["", "## Cases that do not hold", ""]
         for r in failed:
             lines.append(f"- `{r.name}`: {r.outcome}")
-        if any(r.name.startswith("manoeuvre.iso3888_2") for r in failed):
-            iso = [r for r in failed if r.name.startswith("manoeuvre.iso3888_2")]
-            def highest(r):
-                kmh = (r.details or {}).get("series_highest_passed_kmh")
-                return "none" if kmh is None else f"{kmh:.0f} km/h"
-
-            series = "; ".join(f"TV {r.name.rsplit('_', 1)[-1]}: highest passed {highest(r)}" for r in iso)
-            lines += ["", "ISO 3888-2 is a known failing case. The cones stand outside the track limits (ISO "
-                      "3888-2:2011, 4.2); the planner follows the smallest-peak-curvature line whose footprint stays "
-                      "inside them (`tools.manoeuvres.best_line`, a linear programme) with a path-following tuning "
-                      "(`ISO_MPC`). Two findings: (1) at 80 km/h that line at zero clearance needs ~10.3 m/s^2 of "
-                      "lateral acceleration without side slip, ~5 % above mu g = 9.81 m/s^2; an estimate, not a "
-                      "bound (small-angle footprint, curvature taken as y''; ~0.5 m/s^2 per 3 cm of clearance), "
-                      "which puts a constant 80 km/h at or beyond this 4.5 m x 1.8 m car's limit; (2) the series "
-                      f"40..80 km/h (`ecas manoeuvre iso3888-2 --series`): {series}. From 50 km/h the ego lags the "
-                      "line into the first lane change (the planner's kinematic model answers faster than the "
-                      "plant's yaw dynamics and steering actuator) and overshoots section 3 by ~1 m; grids over "
-                      "q_ey, q_epsi, r_ddelta, the line's clearance and smoothing, the torque vectoring's yaw weight, "
-                      "an ideal actuator, delay compensation and a shifted line did not move it past 50 km/h. "
-                      "Making it pass is planner work (a dynamic single-track model or actuator-lag states in the "
-                      "prediction, and braking within the manoeuvre); until then `ecas check` exits 1 on it, on "
-                      "purpose."]
     p = out / "reliability.md"
     p.write_text("\n".join(lines) + "\n")
     return p

@@ -5,11 +5,20 @@ traceback is shown only with --debug."""
 
 from __future__ import annotations
 
-import importlib
-import sys
-import traceback
+import os
 
-from ego_controller.errors import ConfigError, EcasError
+# One BLAS thread per process, set before numpy loads OpenBLAS (the user's setting wins): ECAS's matrices
+# are tiny (<= 8 x 8 expm, 14-step QPs), and OpenBLAS's spinning worker threads oversubscribe the cores
+# when cases or sweep runs go in parallel (measured: the two ISO 3888-2 check cases side by side on 2
+# cores, 142 s with the default threads, 11 s with one).
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+import importlib  # noqa: E402
+import sys  # noqa: E402
+import traceback  # noqa: E402
+
+from ego_controller.errors import ConfigError, EcasError  # noqa: E402
 
 SUBCOMMANDS = {
     "run": ("tools.run", "run a scenario in SUMO (default: the paper's case)"),

@@ -278,8 +278,8 @@ def _corridor(course, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def best_line(course, front_m: float, rear_m: float, half_width_m: float, clearance_m: float = 0.0,
               step_m: float = 0.25, smooth: float = 1e-2, max_y3_per_m2=None, weight=None,
-              beta_per_kappa=None, end_margin_m: float = 0.0, corner_shift: bool = False,
-              monotone_entry: bool = False) -> tuple[np.ndarray, np.ndarray, float]:
+              beta_per_kappa=None, end_margin_m: float = 0.0, corner_shift: bool = False
+              ) -> tuple[np.ndarray, np.ndarray, float]:
     """The CG line y(x) through the course with the smallest peak curvature |y''| whose rigid footprint
     stays `clearance_m` inside every section's lines: a linear programme (HiGHS through
     scipy.optimize.linprog). The footprint's sides are y + l theta +/- half_width, l from -rear to front,
@@ -336,10 +336,6 @@ def best_line(course, front_m: float, rear_m: float, half_width_m: float, cleara
         d2w = sp.diags(w / w_scale) @ d2
     base_rows = [block(d2w, -1.0), block(-d2w, -1.0), block(d3, 0.0, -sp.eye(nj)), block(-d3, 0.0, -sp.eye(nj))]
     base_rhs = [np.zeros(n - 2), np.zeros(n - 2), np.zeros(nj), np.zeros(nj)]
-    if monotone_entry:  # y' >= 0 up to section 3: no swing to the right before the first lane change
-        m_idx = np.flatnonzero(x <= course[1].x0_m)
-        base_rows.append(block(-d1[m_idx]))
-        base_rhs.append(np.zeros(m_idx.size))
     c1, c5 = (0.5 * (course[i].left_m + course[i].right_m) for i in (0, -1))
     fix = np.flatnonzero((x <= course[0].x0_m - rear_m - 1.0) | (x >= course[-1].x1_m + rear_m + 5.0))
     a_eq = sp.csr_matrix((np.ones(fix.size), (np.arange(fix.size), fix)), shape=(fix.size, n + 1 + nj))
@@ -411,7 +407,6 @@ ISO_HARD_BRAKE_M = 8.0
 ISO_BRAKE_G = 0.5
 ISO_FRICTION_USE = 0.7
 ISO_MIN_COURSE_KMH = 40.0
-ISO_MONOTONE_ENTRY = False
 
 
 @dataclass(frozen=True)
@@ -454,8 +449,8 @@ def course_line(course, vehicle, prof: SpeedProfile, stiffness_per_load: float =
     Returns (x, y, peak share of friction)."""
     from ego_controller.models import steady_state_gains
 
-    front, rear, hw = vehicle.cg_to_front_bumper_m, vehicle.length_m - vehicle.cg_to_front_bumper_m, 0.5 * vehicle.width_m
-    L = vehicle.wheelbase_m
+    front = vehicle.cg_to_front_bumper_m
+    rear, hw, L = vehicle.length_m - front, 0.5 * vehicle.width_m, vehicle.wheelbase_m
     c = stiffness_per_load * prof.mu_g_mps2 * vehicle.mass_kg / L  # per unit of lr, lf: the axle loads
 
     def beta_per_kappa(x):
@@ -468,7 +463,7 @@ def course_line(course, vehicle, prof: SpeedProfile, stiffness_per_load: float =
             course, front, rear, hw, ISO_CLEARANCE_M,
             max_y3_per_m2=lambda x: ISO_LINE_STEER_RATE_RADPS / (L * np.maximum(prof.speed(x), 1.0)),
             weight=lambda x: prof.speed(x) ** 2 / prof.lateral_capacity(x), beta_per_kappa=beta_per_kappa,
-            end_margin_m=CONE_BASE_RADIUS_M, corner_shift=True, monotone_entry=ISO_MONOTONE_ENTRY)
+            end_margin_m=CONE_BASE_RADIUS_M, corner_shift=True)
     return _BOUND_CACHE[key]
 
 

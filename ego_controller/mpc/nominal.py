@@ -121,7 +121,8 @@ class NominalMPC:
 
     name = "nominal"
     STATE_ROWS = 0  # rows per step of TrackingQP's state block (offset-free and robust: e_y / e_psi bounds)
-    MODEL_OPTIONS = True  # MPCParams.ltv_heading and slip_model are available (the others build on the kinematic LTI model)
+    # MPCParams.ltv_heading, slip_model and steer_delay_s are available (the others build on the kinematic LTI model)
+    MODEL_OPTIONS = True
 
     def __init__(self, solver: str = "osqp", vehicle: VehicleParams | None = None, mpc: MPCParams | None = None,
                  lead: LeadVehicleParams | None = None, v_ref_mps: float | None = None,
@@ -466,7 +467,9 @@ class NominalMPC:
         v_max = max(float(np.max(v_steps)), st.ego.vx) + 5.0
         qa = dict(Ad=Ad, Bd=Bd, xi0=st.xi0, ref=refm, psi_ref=st.rpsi[1:], weights=self._weights, hp=st.hp,
                   hp_active=st.active, u_lo=u_lo, u_hi=u_hi, rate_max=p.max_steer_rate_radps * ts, u_prev=u_prev,
-                  v_max=v_max, q_w=self._qw, terminal=self._terminal(v_nom), b1=b1)
+                  v_max=v_max, q_w=self._qw, terminal=self._terminal(v_nom))
+        if b1 is not None:  # the delayed steering's column (steer_delay_s > 0)
+            qa["b1"] = b1
         if self._dynamic:
             v_bar, psi_bar = np.full(N, v_nom), np.zeros(N)
             if p.ltv_heading:
@@ -478,14 +481,16 @@ class NominalMPC:
             qa["Ad"], qa["Bd"], b1, qa["affine"] = dynamic_ltv_matrices(
                 v_bar, ts, psi_bar, [self._stiffness(st.mu, float(a)) for a in ax_bar], self.vehicle,
                 p.yaw_control_tau_s, p.steer_delay_s)
-            qa["b1"] = b1 if p.steer_delay_s > 0.0 else None
+            if p.steer_delay_s > 0.0:
+                qa["b1"] = b1
         elif p.ltv_heading:  # about the guessed speed and heading of steps 0..N-1 (the shifted previous plan)
             v_bar = np.maximum(st.pred[:N, 2], p.v_min_model_mps)
             v_bar[0] = v_nom
             qa["Ad"], qa["Bd"], b1, qa["affine"] = heading_ltv_matrices(
                 v_bar, ts, st.pred[:N, 3], self.vehicle, [self._gains(float(vk), st.mu) for vk in v_bar],
                 p.steer_delay_s)
-            qa["b1"] = b1 if p.steer_delay_s > 0.0 else None
+            if p.steer_delay_s > 0.0:
+                qa["b1"] = b1
         return qa
 
     def _gains(self, v_nom: float, mu: float) -> tuple[float, float] | None:

@@ -1,6 +1,6 @@
 """`ecas check`: the campaign in its quick (CI) form, without the soak (tests/integration/test_soak.py)
 and the 10^4-example property (tests/unit/test_limits.py), which have their own tests. Every case
-holds except ISO 3888-2, the known failing case, which the exit code counts (reliability.md says why)."""
+holds, so the exit code is 0."""
 
 from __future__ import annotations
 
@@ -19,14 +19,15 @@ def quick(tmp_path_factory):
     return rc, out, {r["name"]: r for r in json.loads((out / "check.json").read_text())}
 
 
-def test_every_case_holds_but_the_known_failing_one(quick):
+def test_every_case_holds(quick):
     rc, out, res = quick
     names = {c.name for c in campaign(quick=True)} - {"soak"}
     assert set(res) == names and len(names) >= 25
-    failing = {n for n, r in res.items() if r["holds"] is False}
-    assert failing == {"manoeuvre.iso3888_2_tv_on", "manoeuvre.iso3888_2_tv_off"}, \
-        {n: res[n]["outcome"] for n in failing}
-    assert rc == 1  # exit 0 only when every case holds
+    failing = {n for n, r in res.items() if r["holds"] is not True}
+    assert not failing, {n: res[n]["outcome"] for n in failing}
+    assert rc == 0  # exit 0 only when every case holds
+    iso = res["manoeuvre.iso3888_2_tv_on"]["details"]
+    assert iso["pass"] and iso["series_highest_passed_kmh"] == 80.0
 
 
 def test_counts_match_and_the_report_lists_every_case(quick):
@@ -37,7 +38,7 @@ def test_counts_match_and_the_report_lists_every_case(quick):
     md = (out / "reliability.md").read_text()
     for name in res:
         assert f"| `{name}` |" in md
-    assert "exit code 1" in md and "ISO 3888-2 is a known failing case" in md
+    assert "exit code 0" in md and "ISO 3888-2 at 80 km/h with torque vectoring must pass" in md
     assert "K = 7" in md
     assert res["can.silence"]["details"]["can"]["safe_state_latency_cycles"]
     assert all(x <= 3 for x in res["can.silence"]["details"]["can"]["safe_state_latency_cycles"])

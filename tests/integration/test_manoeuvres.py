@@ -1,5 +1,5 @@
 """FMVSS 126 sine with dwell on the plant with the torque-vectoring stability controller; the ISO 3888-2
-course geometry, its best-line bound and the closed loop's verdict."""
+course geometry, its lines, the speed profile and the closed loop's verdict."""
 
 from __future__ import annotations
 
@@ -108,6 +108,22 @@ def test_iso_best_line_keeps_the_footprint_inside_and_bounds_the_lateral_acceler
         m.best_line(course, front, rear, hw, 0.5)  # section 1 is 0.43 m wider than the car
 
 
+def test_iso_best_line_with_shifted_corners_keeps_its_clearance_beyond_the_section_ends():
+    """With corner_shift (the corners half_width sin(theta) along x) and end_margin (a cone's base radius
+    beyond each section end) the exact-rotation clearance over the sections widened by that margin is the
+    LP's (0.05 m) to 0.002 m (the 0.25 m grid; measured 0.058); without them it is not (measured 0.0002):
+    the geometry the planner's line needs at the corner cones."""
+    v = VehicleParams()
+    course = m.iso3888_2_course(v.width_m)
+    front, rear, hw = v.cg_to_front_bumper_m, v.length_m - v.cg_to_front_bumper_m, 0.5 * v.width_m
+    wide = tuple(m.Section(s.x0_m - 0.15, s.x1_m + 0.15, s.right_m, s.left_m) for s in course)
+    x, y, k = m.best_line(course, front, rear, hw, 0.05, corner_shift=True, end_margin_m=0.15)
+    assert _exact_clearance(wide, x, y, front, rear, hw) >= 0.05 - 0.002
+    x0, y0, k0 = m.best_line(course, front, rear, hw, 0.05)
+    assert _exact_clearance(wide, x0, y0, front, rear, hw) < 0.05 - 0.02
+    assert k > k0  # the exact geometry costs curvature
+
+
 def test_iso_cone_gap_is_the_rectangle_to_circle_distance():
     """_cone_gap against hand-computed distances: beside a long side, off a corner (diagonal), inside."""
     from ego_controller.kpi import footprint
@@ -120,21 +136,70 @@ def test_iso_cone_gap_is_the_rectangle_to_circle_distance():
     assert m._cone_gap(rot, 2.0, 0.0, 0.15) == pytest.approx(1.0 - 0.15, abs=1e-12)
 
 
-def test_iso3888_2_reports_a_verdict_consistent_with_its_cone_gap():
-    """At 80 km/h the closed loop finishes its run and reports: pass only with no cone touched (no cone gap
-    <= 0), the course finished (the ego's rear past section 5) and the entry speed within ENTRY_TOL_KMH
-    of 80 km/h; the reported estimate is best_line's without tie-break (10.29 m/s^2 within 2 %). Today
-    it fails there (cones touched, the course not finished): the assertions say so, to be updated when
-    the planner passes."""
-    r = m.iso3888_2(80.0, True)
-    assert r["cones"] == 30 and 0 <= r["cones_touched"] <= 30
-    assert (r["min_cone_gap_m"] > 0.0) == (r["cones_touched"] == 0)
+@pytest.fixture(scope="module")
+def iso80():
+    return m.iso3888_2(80.0, True, with_path=True)
+
+
+def test_iso3888_2_passes_at_80_kmh_with_torque_vectoring(iso80):
+    """The issue's case: entry at 80 km/h (within ENTRY_TOL_KMH), no cone touched, the course finished. The
+    verdict is consistent with the cone gaps (pass only with every gap > 0). Measured closest cone +0.019 m
+    (the line's clearance is 0.02 m); guard >= 0.005 m, a quarter of it: tracking moves by millimetres
+    with the solver's tolerance. The ego brakes from the gate (section 3 below 60 km/h; the profile's
+    course speed 40 km/h, the plan lags it) and stays stable (|beta| < 0.15 rad)."""
+    r = iso80
+    assert r["cones"] == 30 and (r["min_cone_gap_m"] > 0.0) == (r["cones_touched"] == 0)
     assert r["pass"] == (r["cones_touched"] == 0 and r["finished_course"]
                          and abs(r["speed_at_entry_kmh"] - 80.0) <= m.ENTRY_TOL_KMH)
+    assert r["pass"] and r["min_cone_gap_m"] >= 0.005, {k: r[k] for k in ("cones_touched", "min_cone_gap_m")}
     assert abs(r["speed_at_entry_kmh"] - 80.0) <= m.ENTRY_TOL_KMH
-    assert not r["pass"] and r["cones_touched"] > 0
-    assert r["best_line_lat_accel_mps2"] == pytest.approx(10.29, rel=0.02)
+    assert r["brake_in_course"] and r["course_speed_target_kmh"] < 80.0 and r["speed_at_section3_kmh"] < 60.0
+    assert r["max_abs_beta_rad"] < 0.15 and r["qp_failures"] == 0
+    assert r["best_line_lat_accel_mps2"] == pytest.approx(10.29, rel=0.02)  # constant 80 km/h: beyond 1 g
     assert r["friction_limit_mps2"] == pytest.approx(G_MPS2)
+
+
+def test_iso3888_2_without_torque_vectoring_spins_at_80_kmh():
+    """Reported, not required (as FMVSS 126 without it): the same planner without torque vectoring loses the
+    neutral-steer car at 80 km/h (|beta| > 0.5 rad, cones touched); what the stability controller is for.
+    If a change lets the car pass unaided, this test says so."""
+    r = m.iso3888_2(80.0, False)
+    assert not r["pass"] and r["cones_touched"] > 0 and r["max_abs_beta_rad"] > 0.5
+
+
+def test_iso3888_2_holds_the_entry_speed_without_braking():
+    """brake_in_course=False: the speed target stays at the entry speed (no profile), the report says so,
+    and at 50 km/h (line within ISO_FRICTION_USE) the ego passes at constant speed (within 2 km/h)."""
+    r = m.iso3888_2(50.0, True, brake_in_course=False)
+    assert not r["brake_in_course"] and r["course_speed_target_kmh"] == pytest.approx(50.0)
+    assert r["pass"] and abs(r["speed_at_section3_kmh"] - 50.0) <= 2.0
+
+
+def test_iso_speed_profile_brakes_in_two_phases():
+    """SpeedProfile: v0 before the gate; v^2 falls by 2 a_hard per metre over hard_m, then by 2 a per metre
+    down to the course speed (hand values, 1e-12); the lateral capacity is the friction circle's rest
+    while braking, mu g after."""
+    p = m.SpeedProfile(20.0, 10.0, 0.0, 8.0, 5.0, 4.0, 9.81)
+    assert p.speed(-1.0) == 20.0
+    assert p.speed(5.0) == pytest.approx(math.sqrt(400.0 - 80.0), abs=1e-12)
+    assert p.speed(10.0) == pytest.approx(math.sqrt(400.0 - 80.0 - 40.0), abs=1e-12)
+    assert p.speed(100.0) == pytest.approx(10.0, abs=1e-12)
+    assert p.lateral_capacity(2.0) == pytest.approx(math.sqrt(9.81 ** 2 - 64.0), abs=1e-12)
+    assert p.lateral_capacity(10.0) == pytest.approx(math.sqrt(9.81 ** 2 - 16.0), abs=1e-12)
+    assert p.lateral_capacity(100.0) == pytest.approx(9.81, abs=1e-12)
+
+
+def test_iso_course_plan_brakes_only_when_the_line_needs_it():
+    """course_plan: at 50 km/h the line uses less than ISO_FRICTION_USE at constant speed (no braking); at 80
+    km/h no course speed gets there (constant 80 km/h has no line at all at the clearance and curvature rate),
+    so the least-use profile brakes to a course speed below 60 km/h, its use under 0.75 (measured 0.717)."""
+    v = VehicleParams()
+    course = m.iso3888_2_course(v.width_m)
+    p50, *_, use50 = m.course_plan(course, v, 50.0 * KMH, 1.0)
+    assert p50.v_course_mps == pytest.approx(50.0 * KMH) and use50 <= m.ISO_FRICTION_USE
+    p80, x, y, use80 = m.course_plan(course, v, 80.0 * KMH, 1.0)
+    assert p80.v_course_mps < 60.0 * KMH and p80.hard_mps2 > 0.0 and use80 < 0.75
+    assert np.all(np.isfinite(y)) and x.shape == y.shape
 
 
 def test_iso3888_2_a_run_cut_short_does_not_pass(monkeypatch):
@@ -146,13 +211,6 @@ def test_iso3888_2_a_run_cut_short_does_not_pass(monkeypatch):
     monkeypatch.setattr(bc.CoSim, "run", lambda self, d, progress=None: real(self, 0.25 * d, progress))
     r = m.iso3888_2(45.0, True)
     assert r["cones_touched"] == 0 and not r["finished_course"] and not r["pass"]
-
-
-def test_iso3888_2_passes_at_45_kmh_with_torque_vectoring():
-    """The highest speed of the series the closed loop passes today (measured closest cone +0.114 m at
-    45 km/h): a regression guard, >= 0.05 m (half the measured margin: the loop is sensitive to tuning)."""
-    r = m.iso3888_2(45.0, True)
-    assert r["pass"] and r["min_cone_gap_m"] >= 0.05 and r["finished_course"], r
 
 
 def test_iso3888_2_cli_writes_the_report_and_the_figure(tmp_path, capsys):
