@@ -222,11 +222,15 @@ def dynamic_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.nda
     aff = np.zeros((n, 6))
     for k in range(n):
         A, B = single_track_matrices(float(v[k]), *stiffness_npr[k], vehicle, yaw_tau_s)
-        a_k, b_k = zoh(A, B, ts_s)
-        if delay_s > 0.0:
+        if delay_s > 0.0:  # two holds composed: [0, delay] then [delay, ts] (two 8 x 8 expm instead of three)
+            a_d, b_d = zoh(A, B, delay_s)
             a_rest, b_rest = zoh(A, B, ts_s - delay_s)
-            b1[k] = a_rest @ zoh(A, B, delay_s)[1][:, 0]
+            a_k = a_rest @ a_d
+            b_k = a_rest @ b_d + b_rest  # a_x: held over the whole step
+            b1[k] = a_rest @ b_d[:, 0]
             b_k[:, 0] = b_rest[:, 0]
+        else:
+            a_k, b_k = zoh(A, B, ts_s)
         c, s = math.cos(psi_bar[k]), math.sin(psi_bar[k])
         R = np.array([[c, -s], [s, c]])
         a_k[0:2, 2:] = R @ a_k[0:2, 2:]

@@ -148,7 +148,7 @@ def iso3888_2_plot(path: Path, runs: list[dict]) -> Path:
         touched = set(r["touched"])
         for j, (cx, cy) in enumerate(r["cone_xy"]):
             ax.add_patch(Circle((cx, cy), r["cone_radius_m"], color="tab:red" if j in touched else "tab:orange"))
-        ax.plot(r["line"]["x"], r["line"]["y"], "--", color="tab:green", lw=1.0, label="best line (reference)")
+        ax.plot(r["line"]["x"], r["line"]["y"], "--", color="tab:green", lw=1.0, label="the line (reference)")
         px, py, ppsi = (np.asarray(r["path"][k]) for k in ("x", "y", "psi"))
         ax.plot(px, py, color="tab:blue", lw=1.2, label="ego CG")
         veh = r["vehicle"]
