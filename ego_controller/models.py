@@ -117,7 +117,7 @@ def steady_state_gains(v_mps: float, front_stiffness_npr: float, rear_stiffness_
         beta / delta = (lr - m lf v^2 / (C_r L)) / (L + K_v v^2),   L psi' / (v delta) = L / (L + K_v v^2)
 
     At v -> 0 both are the kinematic model's (lr / L, 1). With speed the rear axle needs a slip angle to
-    carry the lateral force, so the CG's side slip turns negative: at 60 km/h ~ -0.41 delta for the paper's
+    carry the lateral force, so the CG's side slip turns negative: at 60 km/h ~ -0.43 delta for the paper's
     car on dry road, where the kinematic model says +0.46 delta (the car moves sideways the wrong way in
     the prediction, measured on the ISO 3888-2 course: the plan lagged the line by ~0.5 m)."""
     m, lf, lr, L = vehicle.mass_kg, vehicle.lf_m, vehicle.lr_m, vehicle.wheelbase_m
@@ -169,8 +169,8 @@ def heading_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.nda
 
 
 def single_track_matrices(v_mps: float, front_stiffness_npr: float, rear_stiffness_npr: float,
-                          vehicle: VehicleParams = VehicleParams(), yaw_tau_s: float = 0.0
-                          ) -> tuple[np.ndarray, np.ndarray]:
+                          vehicle: VehicleParams = VehicleParams(), yaw_tau_s: float = 0.0,
+                          yaw_loop_column: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Continuous A, B of the linear dynamic single-track model at speed v in axes along a heading psi_bar
     (Rajamani 2012, "Vehicle Dynamics and Control", sec. 2.3, eq. 2.31 with axle stiffnesses C_f, C_r):
     state [x, y, v, phi = psi - psi_bar, v_y (body lateral velocity), r (yaw rate)], input [delta, a_x],
@@ -181,7 +181,10 @@ def single_track_matrices(v_mps: float, front_stiffness_npr: float, rear_stiffne
                + (v delta / (L + K_v v^2) - r) / yaw_tau      (yaw_tau > 0)
 
     The last term is the torque vectoring's yaw-rate loop (torque_vectoring: G_z* = I_z (r_ref - r) / tau,
-    r_ref the steady-state yaw rate; K_v as in `steady_state_gains`); yaw_tau 0: the passive car."""
+    r_ref the steady-state yaw rate; K_v as in `steady_state_gains`); yaw_tau 0: the passive car.
+    yaw_loop_column: B gets a third column with the loop's term in the steering command (the torque
+    vectoring reads the command, the tyres the road-wheel angle: a steering delay holds only the latter),
+    column 0 then the tyres' part alone."""
     m, lf, lr, iz, L = vehicle.mass_kg, vehicle.lf_m, vehicle.lr_m, vehicle.iz_kgm2, vehicle.wheelbase_m
     cf, cr = front_stiffness_npr, rear_stiffness_npr
     v = max(v_mps, 0.5)
@@ -197,18 +200,21 @@ def single_track_matrices(v_mps: float, front_stiffness_npr: float, rear_stiffne
     B[2, 1] = 1.0
     B[4, 0] = cf / m
     B[5, 0] = cf * lf / iz
+    if yaw_loop_column:
+        B = np.hstack([B, np.zeros((6, 1))])
     if yaw_tau_s > 0.0:
         k_v = m * (lr / cf - lf / cr) / L
         A[5, 5] -= 1.0 / yaw_tau_s
-        B[5, 0] += v / (L + k_v * v * v) / yaw_tau_s
+        B[5, 2 if yaw_loop_column else 0] += v / (L + k_v * v * v) / yaw_tau_s
     return A, B
 
 
 def dynamic_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.ndarray, stiffness_npr: list,
                          vehicle: VehicleParams = VehicleParams(), yaw_tau_s: float = 0.0, delay_s: float = 0.0
                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """`single_track_matrices` per step k at v_bar_k, discretised by ZOH with the steering delay_s late (as
-    `lti_discrete_delayed`: B_0 from the hold over ts - delay, b_1 = A_d(ts - delay) B_d(delay)), in axes
+    """`single_track_matrices` per step k at v_bar_k, discretised by ZOH with the road wheels delay_s late (as
+    `lti_discrete_delayed`: B_0 from the hold over ts - delay, b_1 = A_d(ts - delay) B_d(delay); the torque
+    vectoring's yaw loop reads the command itself, so its term is held over the whole step), in axes
     turned by psi_bar_k, then turned back into the frame like `heading_ltv_matrices`: the position rows
     through R(psi_bar_k), the heading column on psi with the affine term -R A_d[0:2, phi] psi_bar_k.
     State [x, y, v, psi, v_y, r]; stiffness_npr: per step (C_f, C_r) [N/rad]. Returns
@@ -221,16 +227,18 @@ def dynamic_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.nda
     b1 = np.zeros((n, 6))
     aff = np.zeros((n, 6))
     for k in range(n):
-        A, B = single_track_matrices(float(v[k]), *stiffness_npr[k], vehicle, yaw_tau_s)
-        if delay_s > 0.0:  # two holds composed: [0, delay] then [delay, ts] (two 8 x 8 expm instead of three)
+        if delay_s > 0.0:
+            # two holds composed, [0, delay] then [delay, ts] (two 9 x 9 expm): the tyres see delta_{k-1} then
+            # delta_k; a_x and the yaw loop's command term (column 2) act over the whole step
+            A, B = single_track_matrices(float(v[k]), *stiffness_npr[k], vehicle, yaw_tau_s, yaw_loop_column=True)
             a_d, b_d = zoh(A, B, delay_s)
             a_rest, b_rest = zoh(A, B, ts_s - delay_s)
             a_k = a_rest @ a_d
-            b_k = a_rest @ b_d + b_rest  # a_x: held over the whole step
+            whole = a_rest @ b_d + b_rest
             b1[k] = a_rest @ b_d[:, 0]
-            b_k[:, 0] = b_rest[:, 0]
+            b_k = np.column_stack([b_rest[:, 0] + whole[:, 2], whole[:, 1]])
         else:
-            a_k, b_k = zoh(A, B, ts_s)
+            a_k, b_k = zoh(*single_track_matrices(float(v[k]), *stiffness_npr[k], vehicle, yaw_tau_s), ts_s)
         c, s = math.cos(psi_bar[k]), math.sin(psi_bar[k])
         R = np.array([[c, -s], [s, c]])
         a_k[0:2, 2:] = R @ a_k[0:2, 2:]

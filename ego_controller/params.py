@@ -215,7 +215,7 @@ class MPCParams(Validated):
     behind_headway_s: float = p(0.5, 0.0, 5.0, "s", "passing-side rule 6: headway a car coming from behind in the "
                                 "target lane keeps when it reaches the ego (constraints.closing_from_behind)")
     pass_window_max_s: float = p(4.0, 0.1, 30.0, "s", "passing-side rule 6: longest pass considered")
-    # nominal planner only, both off by default (the paper's LTI kinematic model):
+    # nominal planner only, all off by default (the paper's LTI kinematic model):
     # ltv_heading: linearise the prediction about the guessed heading of each step (models.heading_ltv_matrices)
     # instead of the frame's, for paths that turn by tenths of a radian within the horizon;
     # slip_model "steady_state": the steering's side-slip and yaw gains of the linear single-track model in
@@ -227,13 +227,19 @@ class MPCParams(Validated):
                              "late (<= ts; models.lti_discrete_delayed), 0: at once (the paper)")
     yaw_control_tau_s: float = p(0.0, 0.0, 1.0, "s", "slip_model dynamic: time constant of the torque vectoring's "
                                  "yaw-rate loop in the model (its YAW_RATE_TAU_S with torque vectoring on), 0: passive")
-    cornering_stiffness_per_load: float = p(12.15, 1.0, 50.0, "1/rad", "slip_model steady_state: axle cornering "
-                                            "stiffness = this * mu * static axle load (TyreParams by * cy, "
-                                            "the Magic Formula's B C, as D = mu F_z)")
+    cornering_stiffness_per_load: float = p(12.15, 1.0, 50.0, "1/rad", "slip_model steady_state / dynamic: axle "
+                                            "cornering stiffness = this * mu * static axle load (TyreParams by * "
+                                            "cy, the Magic Formula's B C, as D = mu F_z)")
 
     def _check(self) -> None:
         if not isinstance(self.ltv_heading, bool):
             raise ConfigError(f"MPCParams.ltv_heading: expected true or false, got {self.ltv_heading!r}")
+        if self.yaw_control_tau_s > 0.0 and self.slip_model != "dynamic":
+            raise ConfigError(f"MPCParams.yaw_control_tau_s: {self.yaw_control_tau_s} s needs slip_model \"dynamic\" "
+                              f"(the yaw loop is a state of the dynamic model), not {self.slip_model!r}")
+        if self.cornering_stiffness_per_load != 12.15 and self.slip_model == "kinematic":
+            raise ConfigError(f"MPCParams.cornering_stiffness_per_load: {self.cornering_stiffness_per_load} is not "
+                              f"read by slip_model \"kinematic\"; set slip_model \"steady_state\" or \"dynamic\"")
         if self.steer_delay_s > self.ts_s:
             raise ConfigError(f"MPCParams.steer_delay_s: {self.steer_delay_s} s must not exceed ts_s {self.ts_s} s")
         if self.slip_model not in SLIP_MODELS:

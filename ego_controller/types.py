@@ -42,7 +42,8 @@ class EgoState:
 
     @property
     def finite(self) -> bool:
-        return all(math.isfinite(v) for v in (self.x, self.y, self.psi, self.vx, self.vy, self.r))
+        """Pose and speed finite (what every planner reads; the dynamic model checks vy and r itself)."""
+        return all(math.isfinite(v) for v in (self.x, self.y, self.psi, self.vx))
 
 
 @dataclass(frozen=True)

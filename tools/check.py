@@ -999,7 +999,8 @@ def write_report(out: Path, results: list[Result], wall_s: float, args: argparse
               "it is reported. ISO 3888-2 at 80 km/h with torque vectoring must pass (no cone touched, entry speed "
               "within 2 km/h, the course finished); without it is reported. The automated driver brakes from the "
               "entry gate (the standard's driver releases the throttle there) along a speed profile whose line "
-              "uses at most ~70 % of the friction (`tools.manoeuvres.course_plan`); the planner is the nominal MPC "
+              "uses at most 70 % of the friction, or where no course speed gets there (80 km/h: 72 %) the least "
+              "(`tools.manoeuvres.course_plan`); the planner is the nominal MPC "
               "with the dynamic single-track prediction (`ISO_MPC`)."]
     if failed:
         lines += ["", "## Cases that do not hold", ""]

@@ -392,13 +392,14 @@ def _best_line_cached(course, front_m: float, rear_m: float, half_width_m: float
 # actuator's slew (0.6 rad/s), and the nominal planner's model options: the dynamic single-track
 # prediction with the torque vectoring's yaw loop (the kinematic model's side slip has the wrong sign at
 # these speeds: models.steady_state_gains), linearised about each step's guessed heading and speed (the
-# line turns by ~0.3 rad within the horizon, the speed halves), the steering 50 ms late (the actuator's
-# lag and slew over a planner step). The steering bound at 1.5 mu g of kinematic lateral acceleration
-# (the tyres and the yaw-rate cap limit the car; at 1.0 the bound held the plan back while braking, where
-# the tyres need larger slip angles); a firm speed weight (q_v 20) so that the plan brakes along the profile.
+# line turns by ~0.3 rad within the horizon, the speed halves), the road wheels 80 ms late (the
+# actuator's 50 ms lag and its slew over a planner step; measured at 75 and 80 km/h: 0.05 .. 0.1 s pass,
+# 0.03 s fails). The steering bound at 1.5 mu g of kinematic lateral acceleration (the tyres and the
+# yaw-rate cap limit the car; at 1.0 the bound held the plan back while braking, where the tyres need
+# larger slip angles); a firm speed weight (q_v 20) so that the plan brakes along the profile.
 ISO_MPC = dict(q_ey=300.0, q_epsi=100.0, q_v=20.0, r_delta=0.5, r_ddelta=100.0, max_lat_accel_frac=1.5,
                max_steer_rad=0.3, max_steer_rate_radps=0.6, road_margin_m=0.0, ltv_heading=True,
-               slip_model="dynamic", steer_delay_s=0.05)
+               slip_model="dynamic", steer_delay_s=0.08)
 RUN_UP_M = 60.0  # m of straight before section 1 where the closed loop starts
 ENTRY_TOL_KMH = 2.0  # entry speed at section 1 within this of nominal (the P speed loop settles ~1.3 % low: drag)
 ISO_CLEARANCE_M = 0.02  # best_line's clearance to the track limits for the planner's reference (margin for tracking)
@@ -545,17 +546,17 @@ def _cone_gap(fp: np.ndarray, cx: float, cy: float, radius_m: float) -> float:
 def iso3888_2(speed_kmh: float = 80.0, tv_enabled: bool = True, planner: str = "nominal", solver: str = "osqp",
               cone_radius_m: float = CONE_BASE_RADIUS_M, mpc=None, with_path: bool = False, mu: float = 1.0,
               brake_in_course: bool = True, tv=None) -> dict:
-    """The double lane change as a closed loop: the planner's reference is `best_line` through the course
-    (ISO_CLEARANCE_M inside the limits, curvature rate bounded: `course_speed`), its road the free space
+    """The double lane change as a closed loop: the planner's reference is `course_line` through the course
+    (ISO_CLEARANCE_M inside the limits, for the speed profile of `course_plan`), its road the free space
     around it (`_corridor`, 1 m wider on each side: the line keeps the footprint inside, the road rows are
     only a safety net); the ego starts RUN_UP_M before section 1 at speed_kmh, friction mu. The speed
-    target is speed_kmh up to the entry gate, then (brake_in_course) the course speed of `course_speed`,
-    which the planner brakes to (`_CourseSpeed`), else speed_kmh throughout. Pass: no cone touched (the
+    target is speed_kmh up to the entry gate, then (brake_in_course) the profile of `course_plan`, which
+    the planner brakes along (`_CourseSpeed`), else speed_kmh throughout. Pass: no cone touched (the
     footprint never reaches a cone's base circle), the ego's rear past section 5's exit, and the entry
     speed at section 1 within ENTRY_TOL_KMH of speed_kmh. Also reported: best_line's peak lateral
     acceleration at speed_kmh with zero clearance (an estimate of the least any line needs at that constant
     speed, see best_line) beside mu g. with_path: also "path" (the ego's x, y, psi over the course, every
-    10 ms), "line" (best_line's x, y), "cone_xy" and "touched" (indices into cone_xy), for
+    10 ms), "line" (the planner's line x, y), "cone_xy" and "touched" (indices into cone_xy), for
     `plots.iso3888_2_plot`."""
     from bridge.cosim import TRACE_COLUMNS, CoSim
     from bridge.stack import StackConfig, build_stack

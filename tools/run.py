@@ -23,7 +23,7 @@ from bridge.stack import StackConfig, build_stack
 from bridge.sumo import SumoWorld
 from bridge.world import SumoAdapter
 from ego_controller.errors import ConfigError
-from ego_controller.params import KMH, MPCParams
+from ego_controller.params import KMH
 from ego_controller.reference import Reference
 from tools.output import format_summary, write_run
 from tools.progress import Progress
@@ -42,7 +42,7 @@ def run_scenario(sc: Scenario, out: Path, plots: bool = True, progress: bool | N
     """One scenario. `can`: None or "none" -> the plant is called directly (bit-identical to the loop
     without CAN); else a bus spec (bridge/can/bus.py) and the command goes through the ECU emulator."""
     cfg = StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring,
-                      mpc=MPCParams(horizon=sc.horizon, **({"t_gap_s": sc.t_gap_s} if sc.t_gap_s is not None else {})))
+                      mpc=sc.mpc_params())
     if screenshot is not None and not gui:
         raise ConfigError("--screenshot: needs --gui")
     if gui or sc.config is not None or len(sc.egos) > 1 or sc.egos[0].take_over:

@@ -12,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from ego_controller.errors import ConfigError
-from ego_controller.params import nearest
+from ego_controller.params import MPCParams, nearest
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_SCENARIO = ROOT / "sumo_nets" / "scenarios" / "paper_r750_stopped.toml"
@@ -73,6 +73,13 @@ class Scenario:
     t_gap_s: float | None = None
     duration_s: float = 20.0
     extra: dict = field(default_factory=dict)
+    # [mpc]: planner settings (ego_controller.params.MPCParams fields), validated at load; None: the defaults
+    mpc: MPCParams | None = None
+
+    def mpc_params(self) -> MPCParams:
+        """The planner settings: [mpc] with [controller] horizon / t_gap_s over them."""
+        base = self.mpc if self.mpc is not None else MPCParams()
+        return base.with_(horizon=self.horizon, **({"t_gap_s": self.t_gap_s} if self.t_gap_s is not None else {}))
 
 
 # key -> (types, default, check) ; check(value) -> error text or None
@@ -135,6 +142,7 @@ SCHEMA: dict[str, dict[str, Any]] = {
     "controller": {"planner": _str(("nominal", "offset_free", "robust")), "solver": _str(("osqp", "piqp")),
                    "torque_vectoring": _bool, "horizon": _int(2, 100), "t_gap_s": _num(0, 5, unit=" s")},
     "run": {"duration": _num(0, 86400, lo_open=True, unit=" s")},
+    "mpc": {},  # any MPCParams field, checked by MPCParams.from_dict
 }
 
 
@@ -222,6 +230,14 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
     road = _check_table(src, "road", data.get("road", {}), SCHEMA["road"])
     ctrl = _check_table(src, "controller", data.get("controller", {}), SCHEMA["controller"])
     run = _check_table(src, "run", data.get("run", {}), SCHEMA["run"])
+    mpc = None
+    if "mpc" in data:
+        if not isinstance(data["mpc"], dict):
+            raise ConfigError(f"{src}: mpc: expected a table, got {data['mpc']!r}")
+        for key in ("horizon", "t_gap_s"):
+            if key in data["mpc"] and key in ctrl:
+                raise ConfigError(f"{src}: mpc.{key}: also given as controller.{key}; give it once")
+        mpc = MPCParams.from_dict(data["mpc"], where=f"{src}: mpc")
     base = path.resolve().parent
     if "config" in sumo and ("net" in sumo or "routes" in sumo):
         raise ConfigError(f"{src}: sumo.config: give either a .sumocfg (config) or net/routes, not both")
@@ -247,6 +263,8 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
         ego_speed_kmh=e0.speed_kmh,
         obstacles=tuple(obstacles), friction=road.get("friction"),
         planner=ctrl.get("planner", "nominal"), solver=ctrl.get("solver", "osqp"),
-        torque_vectoring=ctrl.get("torque_vectoring", True), horizon=ctrl.get("horizon", 14),
-        t_gap_s=ctrl.get("t_gap_s"), duration_s=float(run.get("duration", 20.0)),
+        torque_vectoring=ctrl.get("torque_vectoring", True),
+        horizon=ctrl.get("horizon", mpc.horizon if mpc is not None else 14),
+        t_gap_s=ctrl.get("t_gap_s", mpc.t_gap_s if mpc is not None and "t_gap_s" in data["mpc"] else None),
+        duration_s=float(run.get("duration", 20.0)), mpc=mpc,
     )

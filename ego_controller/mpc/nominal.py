@@ -185,7 +185,7 @@ class NominalMPC:
         t0 = time.perf_counter()
         self.counters["steps"] += 1
         try:
-            if not ego.finite:
+            if not ego.finite or (self._dynamic and not (math.isfinite(ego.vy) and math.isfinite(ego.r))):
                 plan = self._fallback(ego, ref, "bad_state")
             else:
                 plan = self._plan(ego, ref, list(obstacles))
@@ -447,12 +447,7 @@ class NominalMPC:
         """The TrackingQP.update arguments of the nominal planner (the others add hooks to them)."""
         p, N, ts = self.p, self.horizon, self.p.ts_s
         v_nom = st.v_nom
-        gains = self._gains(v_nom, st.mu)
-        if p.steer_delay_s > 0.0:
-            Ad, Bd, b1 = lti_discrete_delayed(v_nom, ts, p.steer_delay_s, self.vehicle, gains)
-        else:
-            Ad, Bd = lti_discrete(v_nom, ts, self.vehicle, gains)
-            b1 = None
+        Ad, Bd, b1, affine = self._model(st)
         refm = np.empty((N, 4))
         v_steps = self.v_ref if self.v_ref_steps is None else self.v_ref_steps
         refm[:, 0], refm[:, 1], refm[:, 2], refm[:, 3] = st.rx[1:], st.ry[1:], v_steps, st.rpsi[1:]
@@ -470,28 +465,36 @@ class NominalMPC:
                   v_max=v_max, q_w=self._qw, terminal=self._terminal(v_nom))
         if b1 is not None:  # the delayed steering's column (steer_delay_s > 0)
             qa["b1"] = b1
+        if affine is not None:  # the turned heading's offsets
+            qa["affine"] = affine
+        return qa
+
+    def _model(self, st: Step):
+        """(A_d, B_d, b1, affine) of this step's prediction: the paper's LTI kinematic model at v_nom (one pair;
+        b1, affine None) unless MPCParams' model options say otherwise (module models: steady-state gains, a
+        steering delay, per-step matrices about the guessed speed and heading, the dynamic single-track)."""
+        p, N, ts = self.p, self.horizon, self.p.ts_s
+        v_nom, delay = st.v_nom, p.steer_delay_s
+        if not (self._dynamic or p.ltv_heading):
+            gains = self._gains(v_nom, st.mu)
+            if delay > 0.0:
+                return (*lti_discrete_delayed(v_nom, ts, delay, self.vehicle, gains), None)
+            return (*lti_discrete(v_nom, ts, self.vehicle, gains), None, None)
+        v_bar, psi_bar = np.full(N, v_nom), np.zeros(N)
+        if p.ltv_heading:  # about the guessed speed and heading of steps 0..N-1 (the shifted previous plan)
+            v_bar = np.maximum(st.pred[:N, 2], p.v_min_model_mps)
+            v_bar[0], psi_bar = v_nom, st.pred[:N, 3]
         if self._dynamic:
-            v_bar, psi_bar = np.full(N, v_nom), np.zeros(N)
-            if p.ltv_heading:
-                v_bar = np.maximum(st.pred[:N, 2], p.v_min_model_mps)
-                v_bar[0], psi_bar = v_nom, st.pred[:N, 3]
-            ax_bar = np.zeros(N)  # the guessed deceleration of each step (the shifted previous plan)
+            ax_bar = np.zeros(N)  # the guessed acceleration of each step (the shifted previous plan)
             if self._prev is not None and self._prev_age == 0:
                 ax_bar[:-1], ax_bar[-1] = self._prev.u[1:, 1], self._prev.u[-1, 1]
-            qa["Ad"], qa["Bd"], b1, qa["affine"] = dynamic_ltv_matrices(
-                v_bar, ts, psi_bar, [self._stiffness(st.mu, float(a)) for a in ax_bar], self.vehicle,
-                p.yaw_control_tau_s, p.steer_delay_s)
-            if p.steer_delay_s > 0.0:
-                qa["b1"] = b1
-        elif p.ltv_heading:  # about the guessed speed and heading of steps 0..N-1 (the shifted previous plan)
-            v_bar = np.maximum(st.pred[:N, 2], p.v_min_model_mps)
-            v_bar[0] = v_nom
-            qa["Ad"], qa["Bd"], b1, qa["affine"] = heading_ltv_matrices(
-                v_bar, ts, st.pred[:N, 3], self.vehicle, [self._gains(float(vk), st.mu) for vk in v_bar],
-                p.steer_delay_s)
-            if p.steer_delay_s > 0.0:
-                qa["b1"] = b1
-        return qa
+            stiff = [self._stiffness(st.mu, float(a)) for a in ax_bar]
+            Ad, Bd, b1, affine = dynamic_ltv_matrices(v_bar, ts, psi_bar, stiff, self.vehicle, p.yaw_control_tau_s,
+                                                      delay)
+        else:
+            Ad, Bd, b1, affine = heading_ltv_matrices(v_bar, ts, psi_bar, self.vehicle,
+                                                      [self._gains(float(vk), st.mu) for vk in v_bar], delay)
+        return Ad, Bd, (b1 if delay > 0.0 else None), affine
 
     def _gains(self, v_nom: float, mu: float) -> tuple[float, float] | None:
         """The steering gains of the prediction model (models.lti_discrete): None for the kinematic model,

@@ -1,14 +1,16 @@
 """Fixed-pattern QP of the kinematic-model MPC (sparse, "simultaneous" form).
 
 Decision vector z = [u_0 .. u_{N-1} | xi_1 .. xi_N | s_1 .. s_N]:
-inputs u_k = [delta, a_x] (2N), predicted states xi_k = [x, y, v_x, psi] (4N), and two slacks
+inputs u_k = [delta, a_x] (2N), predicted states xi_k = [x, y, v_x, psi] (nx N, nx = 4; with the
+dynamic model nx = 6, [.., v_y, r]: the rows and costs below read the first four), and two slacks
 s_k = [s_road, s_obstacle] >= 0 per step (2N), one shared by that step's two road rows and one
 by its obstacle rows (an exact L1 penalty: the QP is always feasible, and the slacks are zero
 whenever the constrained region is reachable; separate slacks so that an unavoidable obstacle
 violation does not license leaving the road by as much).
 
 Rows of A (l <= A z <= u), in this order:
-  dynamics   4N  xi_{k+1} - A_d xi_k - B_d u_k = 0 (k = 0: = A_d xi_0)      paper label Dis:model
+  dynamics   nx N  xi_{k+1} - A_d xi_k - B_d u_k = 0 (k = 0: = A_d xi_0)    paper label Dis:model
+                 (A_d, B_d one pair or per step; with steer_delay also - b1 delta_{k-1})
   halfplanes H N  a . (x_k, y_k) - s_k <= b (2 road + M obstacle rows per step; inactive: 0 <= BIG)
   rate       N   |delta_k - delta_{k-1}| <= rate ts (delta_{-1}: the input being applied)
   inputs     2N  u_min <= u_k <= u_max                                       paper label sys:constr
@@ -27,11 +29,13 @@ reference tangent at each step (e_y = -sin(psi_r)(x - x_r) + cos(psi_r)(y - y_r)
 with w_k = 1 for k < N; the terminal cost at N is the infinite-horizon LQR cost-to-go of the
 lateral (e_y, psi | delta) and speed (v | a_x) subsystems (the DARE solutions, `terminal_weights`),
 which makes the short horizon (N = 14, 1.4 s) behave like an infinite one near the reference
-(Mayne et al. 2000, "Constrained model predictive control: stability and optimality").
+(Mayne et al. 2000, "Constrained model predictive control: stability and optimality"). With the
+nominal planner's model options (a turned heading, the steady-state or dynamic slip, a steering delay)
+the terminal weights stay those of the kinematic model: an approximation of the cost-to-go there.
 
 Hooks of the other planners (all optional; without them `update` does exactly what it always did):
-  affine    (N, 4) c_k:  xi_{k+1} = A_d xi_k + B_d u_k + c_k   (offset-free: the disturbance term
-            B_d,d d of label eq:Offset_MPC; only the bounds of the dynamics rows change)
+  affine    (N, nx) c_k: xi_{k+1} = A_d xi_k + B_d u_k + c_k   (offset-free: the disturbance term
+            B_d,d d of label eq:Offset_MPC; the turned heading's offsets; only the dynamics bounds change)
   u_target  (N, 2):      r (u_k - u_target,k)^2 instead of r u_k^2 (offset-free: the steady-state
             input of the target calculation, so that holding a curve costs nothing)
   state_rows (N, E, 4) [cx, cy, cpsi, b] with state_active (N, E): the state block above
@@ -248,8 +252,8 @@ class TrackingQP:
         [ax, ay, b]; hp_active: (N, H) bool; u_lo, u_hi: (N, 2); rate_max: |delta step| bound [rad];
         u_prev: the input being applied now (for the rate terms); q_w: cost weights; terminal:
         (P_ey, P_ey_psi, P_psi, P_v) of the terminal cost (None: the stage weights times weights[-1]);
-        affine, u_target, state_rows, state_active: the hooks of the module docstring; b1: (4,) or (N, 4), the
-        delayed steering's column (TrackingQP(steer_delay=True); None: zero)."""
+        affine, u_target, state_rows, state_active: the hooks of the module docstring; b1: (nx,) or (N, nx),
+        the delayed steering's column (TrackingQP(steer_delay=True); None: zero)."""
         N = self.N
         A = self.A
         if np.ndim(Ad) == 3:  # per-step model: Ad[k], Bd[k] map xi_k, u_k to xi_{k+1}
@@ -397,7 +401,7 @@ class TrackingQP:
 
     # ------------------------------------------------------------------
     def unpack(self, z) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(u (N, 2), xi (N, 4) for steps 1..N, slacks (N, 2): road, obstacles); copies, not views of z."""
+        """(u (N, 2), xi (N, nx) for steps 1..N, slacks (N, 2): road, obstacles); copies, not views of z."""
         N, nu, nx = self.N, self.NU, self.NX
         z = np.asarray(z)
         return (z[:nu * N].reshape(N, nu).copy(), z[nu * N:(nu + nx) * N].reshape(N, nx).copy(),

@@ -90,6 +90,10 @@ BAD = {
     "obstacle_beyond_lane": (BASE + '[[obstacle]]\nedge = "e1"\npos = 500.0\n', "obstacle[0].pos"),
     "missing_net": (BASE.replace("curve_r750.net.xml", "absent.net.xml"), "sumo.net: file 'absent.net.xml' not found"),
     "toml_syntax": ("[sumo\nnet = 1\n", "TOML syntax error"),
+    "mpc_unknown_key": (BASE + "[mpc]\nq_eyy = 1.0\n", "mpc.q_eyy: unknown key (did you mean \"q_ey\"?)"),
+    "mpc_wrong_type": (BASE + '[mpc]\nq_ey = "x"\n', "mpc.q_ey: expected a number, got 'x'"),
+    "mpc_bad_model": (BASE + '[mpc]\nslip_model = "dynamc"\n', "mpc.slip_model: 'dynamc' is not one of"),
+    "mpc_twice": (BASE + "[controller]\nhorizon = 10\n[mpc]\nhorizon = 12\n", "mpc.horizon: also given as"),
 }
 
 

@@ -14,7 +14,6 @@ from ego_controller.errors import ConfigError
 from ego_controller.models import (
     dynamic_ltv_matrices,
     heading_ltv_matrices,
-    kinematic_bicycle,
     lti_discrete,
     lti_discrete_delayed,
     single_track_matrices,
@@ -80,40 +79,36 @@ def test_heading_linearisation_is_the_frame_model_turned(psi_bar):
 
 def test_heading_linearisation_follows_a_turn_the_frame_model_misreads():
     """On a circle that turns by 0.45 rad within 1.4 s (the ISO 3888-2 lane change's order), rolling the
-    per-step linearisation about the true headings stays within 2 cm of the exact kinematic model; the
-    frame's small-angle model runs ahead along x by > 0.6 m (why ltv_heading exists)."""
+    per-step linearisation about the true headings stays within 3 cm of the exact kinematic model (RK45 at
+    rtol 1e-10; measured 2.0 cm: the heading held over each step's linearisation); the frame's
+    small-angle model runs ahead along x by > 0.6 m (why ltv_heading exists)."""
     v, ts, N, delta = 15.0, 0.1, 14, 0.057  # ~0.32 rad/s of yaw rate
-    x = np.array([0.0, 0.0, v, 0.0])
-    exact = [x.copy()]
-    for _ in range(N):  # the exact model (with the kinematic side slip) by small Euler steps
-        for _ in range(100):
-            x = x + ts / 100 * np.array([v * math.cos(x[3] + math.atan(VEH.lr_m / VEH.wheelbase_m * math.tan(delta))),
-                                          v * math.sin(x[3] + math.atan(VEH.lr_m / VEH.wheelbase_m * math.tan(delta))),
-                                          0.0, v * math.cos(math.atan(VEH.lr_m / VEH.wheelbase_m * math.tan(delta)))
-                                          * math.tan(delta) / VEH.wheelbase_m])
-        exact.append(x.copy())
-    exact = np.array(exact)
-    Ad, Bd, _, c = heading_ltv_matrices(np.full(N, v), ts, exact[:N, 3], VEH)
+    L, beta = VEH.wheelbase_m, math.atan(VEH.lr_m / VEH.wheelbase_m * math.tan(delta))
+    sol = solve_ivp(lambda t, x: [v * math.cos(x[2] + beta), v * math.sin(x[2] + beta),
+                                  v * math.cos(beta) * math.tan(delta) / L],
+                    (0.0, N * ts), [0.0, 0.0, 0.0], t_eval=ts * np.arange(N + 1), rtol=1e-10, atol=1e-12)
+    exact = sol.y.T  # (N + 1, 3): x, y, psi
+    Ad, Bd, _, c = heading_ltv_matrices(np.full(N, v), ts, exact[:N, 2], VEH)
     Af, Bf = lti_discrete(v, ts, VEH)
     ltv, frame = np.array([0.0, 0.0, v, 0.0]), np.array([0.0, 0.0, v, 0.0])
     u = np.array([delta, 0.0])
     for k in range(N):
         ltv = Ad[k] @ ltv + Bd[k] @ u + c[k]
         frame = Af @ frame + Bf @ u
-    assert exact[-1, 3] > 0.4
-    assert np.hypot(*(ltv[:2] - exact[-1, :2])) < 0.02
+    assert exact[-1, 2] > 0.4
+    assert np.hypot(*(ltv[:2] - exact[-1, :2])) < 0.03
     assert frame[0] - exact[-1, 0] > 0.6
 
 
 def test_steady_state_gains_limits_and_sign():
     """steady_state_gains: at walking pace the kinematic (lr / L, 1); the side slip turns negative with speed
-    (at 60 km/h ~ -0.43 delta for the default car, by the formula's own numbers within 1e-3: a hand value);
+    (at 60 km/h the hand formula's -0.425 delta for the default car, exact to 1e-12);
     a neutral-steer car (stiffness proportional to the axle load) keeps the kinematic yaw gain exactly."""
     gb, gy = steady_state_gains(0.01, CF, CR, VEH)
     assert gb == pytest.approx(VEH.lr_m / VEH.wheelbase_m, abs=1e-6) and gy == pytest.approx(1.0, abs=1e-12)
     gb60, gy60 = steady_state_gains(60 / 3.6, CF, CR, VEH)
     hand = (VEH.lr_m - VEH.mass_kg * VEH.lf_m * (60 / 3.6) ** 2 / (CR * VEH.wheelbase_m)) / VEH.wheelbase_m
-    assert gb60 == pytest.approx(hand, abs=1e-12) and gb60 == pytest.approx(-0.43, abs=1e-2)
+    assert gb60 == pytest.approx(hand, abs=1e-12) and gb60 == pytest.approx(-0.425, abs=1e-3)
     assert gy60 == pytest.approx(1.0, abs=1e-12)
     # an understeering car (softer front) yaws less
     assert steady_state_gains(25.0, 0.7 * CF, CR, VEH)[1] < 1.0
@@ -133,17 +128,41 @@ def test_single_track_steady_state_is_steady_state_gains(tau):
 
 
 def test_dynamic_matrices_are_the_zoh_turned():
-    """dynamic_ltv_matrices at psi_bar = 0 without delay is the ZOH of single_track_matrices (exact), and a
-    turned heading rotates the position rows only (the lateral dynamics do not depend on the heading)."""
+    """dynamic_ltv_matrices at psi_bar = 0 without delay is the ZOH of single_track_matrices (exact); with
+    the yaw loop in its own column the two steering columns add up to the combined one."""
     v, ts = 20.0, 0.1
-    Ad, Bd, b1, c = dynamic_ltv_matrices(np.array([v, v]), ts, np.array([0.0, 0.4]), [(CF, CR)] * 2, VEH, 0.1)
+    Ad, Bd, b1, c = dynamic_ltv_matrices(np.array([v]), ts, np.array([0.0]), [(CF, CR)], VEH, 0.1)
     a, b = zoh(*single_track_matrices(v, CF, CR, VEH, 0.1), ts)
     np.testing.assert_allclose(Ad[0], a, atol=1e-14)
     np.testing.assert_allclose(Bd[0], b, atol=1e-14)
     assert not b1.any() and not c[0].any()
-    np.testing.assert_allclose(Ad[1][2:], a[2:], atol=1e-14)
-    R = np.array([[math.cos(0.4), -math.sin(0.4)], [math.sin(0.4), math.cos(0.4)]])
-    np.testing.assert_allclose(Bd[1][:2], R @ b[:2], atol=1e-14)
+    _, b3 = single_track_matrices(v, CF, CR, VEH, 0.1, yaw_loop_column=True)
+    np.testing.assert_allclose(b3[:, 0] + b3[:, 2], single_track_matrices(v, CF, CR, VEH, 0.1)[1][:, 0], atol=1e-12)
+
+
+@pytest.mark.parametrize("delay", [0.0, 0.08])
+def test_dynamic_step_equals_an_integration_of_the_turned_model(delay):
+    """One step of dynamic_ltv_matrices at psi_bar = 0.4 rad from a state off that heading equals an accurate
+    integration (RK45, rtol 1e-10) of the continuous single-track model in the axes turned by psi_bar, turned
+    back: the tyres see delta_{k-1} for the delay, then delta_k; the torque vectoring's yaw loop reads the
+    command delta_k over the whole step. 1e-8 absolute (the integration)."""
+    v, ts, psi_bar, tau = 18.0, 0.1, 0.4, 0.1
+    d_prev, d_now, a = 0.06, -0.02, -3.0
+    Ad, Bd, b1, c = dynamic_ltv_matrices(np.array([v]), ts, np.array([psi_bar]), [(CF, CR)], VEH, tau, delay)
+    A, B = single_track_matrices(v, CF, CR, VEH, tau, yaw_loop_column=True)
+    xi = np.array([1.0, 2.0, v, psi_bar + 0.03, -0.3, 0.2])  # global x, y, v, psi, v_y, r
+    R = np.array([[math.cos(psi_bar), -math.sin(psi_bar)], [math.sin(psi_bar), math.cos(psi_bar)]])
+    turned = np.concatenate([R.T @ xi[:2], [xi[2], xi[3] - psi_bar], xi[4:]])
+
+    def f(t, x):
+        tyre = d_prev if t < delay else d_now
+        return A @ x + B @ np.array([tyre, a, d_now])
+
+    sol = solve_ivp(f, (0.0, ts), turned, rtol=1e-10, atol=1e-12, max_step=0.01)
+    end = sol.y[:, -1]
+    want = np.concatenate([R @ end[:2], [end[2], end[3] + psi_bar], end[4:]])
+    got = Ad[0] @ xi + Bd[0] @ np.array([d_now, a]) + b1[0] * d_prev + c[0]
+    np.testing.assert_allclose(got, want, atol=1e-8)
 
 
 def _step_residual(pl, qa, u, xi, delay):
@@ -197,7 +216,8 @@ def test_the_qp_solution_obeys_each_model_option(opts, solver):
     assert r.status == "solved"
     u, xi, _ = pl.qp.unpack(r.x)
     assert _step_residual(pl, captured, u, xi, opts.get("steer_delay_s", 0.0) > 0.0) < 2e-3
-    assert np.all(np.isfinite(plan.u)) and np.all(np.abs(plan.u[:, 0]) <= 0.08 + 1e-9)
+    # the QP's own steering (not the clipped plan) within each step's bound, to the solvers' tolerance
+    assert np.all(np.isfinite(u)) and np.all(np.abs(u[:, 0]) <= captured["u_hi"][:, 0] + 1e-3)
 
 
 @pytest.mark.parametrize("cls", [OffsetFreeMPC, RobustMPC])
@@ -210,6 +230,10 @@ def test_model_options_are_refused_by_the_other_planners(cls, opt):
 
 
 def test_model_option_values_are_validated():
+    with pytest.raises(ConfigError, match="yaw_control_tau_s: 0.1 s needs slip_model"):
+        MPCParams(yaw_control_tau_s=0.1)
+    with pytest.raises(ConfigError, match="cornering_stiffness_per_load: 20.0 is not read"):
+        MPCParams(cornering_stiffness_per_load=20.0)
     with pytest.raises(ConfigError, match=r"slip_model: 'dynamc' is not one of .*did you mean \"dynamic\""):
         MPCParams(slip_model="dynamc")
     with pytest.raises(ConfigError, match="steer_delay_s: 0.2 s must not exceed ts_s 0.1"):
@@ -218,13 +242,26 @@ def test_model_option_values_are_validated():
         MPCParams(ltv_heading=1)
 
 
-def test_kinematic_default_is_unchanged():
-    """The options default to the paper's model: lti_discrete without gains is the kinematic model's Jacobian
-    (B[1, 0] = v lr / L t + v^2 / L t^2 / 2), and the default planner builds a 4-state QP without the
-    delayed-steering or turned-heading entries."""
-    v, ts = 20.0, 0.1
-    _, Bd = lti_discrete(v, ts, VEH)
-    assert Bd[1, 0] == v * VEH.lr_m / VEH.wheelbase_m * ts + v * v / VEH.wheelbase_m * 0.5 * ts * ts
+def test_the_default_planner_builds_the_papers_qp():
+    """The options default to the paper's model: the default planner builds a 4-state QP without the
+    delayed-steering or turned-heading entries, and one (A_d, B_d) pair for the horizon; the steady-state
+    gains at walking pace give the kinematic matrices (1e-6: the gains' own limit)."""
     pl = NominalMPC("osqp")
     assert pl.qp.NX == 4 and not pl.qp.ltv and not pl.qp.steer_delay
-    assert kinematic_bicycle([0, 0, v, 0], [0.01, 0], VEH)[1] == pytest.approx(v * VEH.lr_m / VEH.wheelbase_m * 0.01)
+    assert MPCParams().slip_model == "kinematic" and MPCParams().steer_delay_s == 0.0 and not MPCParams().ltv_heading
+    _, b_kin = lti_discrete(0.01, 0.1, VEH)
+    _, b_ss = lti_discrete(0.01, 0.1, VEH, steady_state_gains(0.01, CF, CR, VEH))
+    np.testing.assert_allclose(b_ss, b_kin, atol=1e-6)
+
+
+def test_a_non_finite_yaw_rate_is_a_bad_state_only_for_the_dynamic_model():
+    """EgoState.finite covers what every planner reads (pose, speed); the dynamic model also reads v_y and
+    r, so a NaN there is its bad state (fallback), while the kinematic planner plans as usual."""
+    from ego_controller.reference import Reference
+
+    ref = Reference.from_polyline(np.column_stack([np.linspace(0, 300, 301), np.zeros(301)]), 3.5, 3.5)
+    ego = EgoState(0.0, 0.0, 0.0, 20.0, vy=0.0, r=math.nan)
+    assert ego.finite
+    assert NominalMPC("osqp").plan(ego, ref, []).status == "solved"
+    plan = NominalMPC("osqp", mpc=MPCParams(slip_model="dynamic")).plan(ego, ref, [])
+    assert plan.status == "bad_state" and np.all(np.isfinite(plan.u))
