@@ -26,7 +26,8 @@ share of friction along that profile whose footprint (turned by the steady-state
 corners where they are) keeps ISO_CLEARANCE_M from the limits, with the nominal MPC's dynamic
 single-track prediction (ISO_MPC), the free space around the line as its road.
 Measured (`--series`): torque vectoring on, every speed 40 .. 80 km/h passes (80 km/h: closest cone
-+0.019 m, braking to 48 km/h at section 3); off, up to 75 km/h (at 80 km/h the car spins). At a
++0.020 m, braking to 48 km/h at section 3; 75 km/h: +0.007 m); off, up to 75 km/h (at 80 km/h the car
+spins). At a
 constant 80 km/h the course has no line for this car: `best_line` at zero clearance needs ~10.3 m/s^2,
 above mu g = 9.81 m/s^2 (an estimate within the small-angle model's errors).
 """
