@@ -155,16 +155,22 @@ def heading_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.nda
     for k in range(n):
         Ad[k], Bd[k], b1[k] = lti_discrete_delayed(float(v[k]), ts_s, delay_s, vehicle,
                                                    None if gains is None else gains[k])
+    return _turned_back(Ad, Bd, b1, psi_bar)
+
+
+def _turned_back(Ad: np.ndarray, Bd: np.ndarray, b1: np.ndarray, psi_bar: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Per-step models (n, nx, nx) / (n, nx, 2) / (n, nx) in axes turned by psi_bar_k, with state
+    [x, y, v, phi = psi - psi_bar, ...], written in the frame's axes with psi (in place): the position rows
+    through R(psi_bar_k) (positions feed nothing back, so A[0:2, 0:2] stays I), and the affine term
+    c_k = -R A_d[0:2, phi] psi_bar_k. Returns (A, B, b1, c)."""
     c, s = np.cos(psi_bar), np.sin(psi_bar)
-    t = ts_s
-    by, bx, b1y = Bd[:, 1, 0].copy(), Bd[:, 0, 1].copy(), b1[:, 1].copy()  # lateral gains of delta; t^2/2 of a_x
-    Ad[:, 0, 2], Ad[:, 0, 3] = t * c, -v * t * s
-    Ad[:, 1, 2], Ad[:, 1, 3] = t * s, v * t * c
-    Bd[:, 0, 0], Bd[:, 0, 1] = -by * s, bx * c
-    Bd[:, 1, 0], Bd[:, 1, 1] = by * c, bx * s
-    b1[:, 0], b1[:, 1] = -b1y * s, b1y * c
-    aff = np.zeros((n, 4))
-    aff[:, 0], aff[:, 1] = v * t * psi_bar * s, -v * t * psi_bar * c
+    R = np.stack([np.stack([c, -s], axis=-1), np.stack([s, c], axis=-1)], axis=-2)  # (n, 2, 2)
+    Ad[:, 0:2, 2:] = R @ Ad[:, 0:2, 2:]
+    Bd[:, 0:2] = R @ Bd[:, 0:2]
+    b1[:, 0:2] = (R @ b1[:, 0:2, None])[..., 0]
+    aff = np.zeros(b1.shape)
+    aff[:, 0:2] = -Ad[:, 0:2, 3] * psi_bar[:, None]
     return Ad, Bd, b1, aff
 
 
@@ -225,7 +231,6 @@ def dynamic_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.nda
     Ad = np.empty((n, 6, 6))
     Bd = np.empty((n, 6, 2))
     b1 = np.zeros((n, 6))
-    aff = np.zeros((n, 6))
     for k in range(n):
         if delay_s > 0.0:
             # two holds composed, [0, delay] then [delay, ts] (two 9 x 9 expm): the tyres see delta_{k-1} then
@@ -239,14 +244,8 @@ def dynamic_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.nda
             b_k = np.column_stack([b_rest[:, 0] + whole[:, 2], whole[:, 1]])
         else:
             a_k, b_k = zoh(*single_track_matrices(float(v[k]), *stiffness_npr[k], vehicle, yaw_tau_s), ts_s)
-        c, s = math.cos(psi_bar[k]), math.sin(psi_bar[k])
-        R = np.array([[c, -s], [s, c]])
-        a_k[0:2, 2:] = R @ a_k[0:2, 2:]
-        b_k[0:2] = R @ b_k[0:2]
-        b1[k, 0:2] = R @ b1[k, 0:2]
-        aff[k, 0:2] = -a_k[0:2, 3] * psi_bar[k]  # phi = psi - psi_bar
         Ad[k], Bd[k] = a_k, b_k
-    return Ad, Bd, b1, aff
+    return _turned_back(Ad, Bd, b1, psi_bar)
 
 
 def path_error_matrices(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = VehicleParams()

@@ -670,7 +670,7 @@ def run_soak(minutes: float, out: Path, scenario: Path = SOAK) -> dict:
     from bridge.stack import StackConfig, build_stack
     from bridge.sumo import SumoWorld
     from bridge.world import SumoAdapter
-    from ego_controller.params import KMH, MPCParams
+    from ego_controller.params import KMH
     from ego_controller.reference import Reference
     from tools.output import write_run
     from tools.scenario import load_scenario
@@ -678,7 +678,7 @@ def run_soak(minutes: float, out: Path, scenario: Path = SOAK) -> dict:
     duration = 60.0 * minutes
     sc = load_scenario(scenario, {"run.duration": duration})
     cfg = StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring,
-                      mpc=MPCParams(horizon=sc.horizon))
+                      mpc=sc.mpc_params())
     v = cfg.vehicle
     t_ref = duration / 6.0
     samples: list[tuple[float, float]] = []

@@ -77,7 +77,7 @@ class Scenario:
     mpc: MPCParams | None = None
 
     def mpc_params(self) -> MPCParams:
-        """The planner settings: [mpc] with [controller] horizon / t_gap_s over them."""
+        """The planner settings: [mpc] (or the defaults) with [controller] horizon / t_gap_s over them."""
         base = self.mpc if self.mpc is not None else MPCParams()
         return base.with_(horizon=self.horizon, **({"t_gap_s": self.t_gap_s} if self.t_gap_s is not None else {}))
 
@@ -265,6 +265,6 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
         planner=ctrl.get("planner", "nominal"), solver=ctrl.get("solver", "osqp"),
         torque_vectoring=ctrl.get("torque_vectoring", True),
         horizon=ctrl.get("horizon", mpc.horizon if mpc is not None else 14),
-        t_gap_s=ctrl.get("t_gap_s", mpc.t_gap_s if mpc is not None and "t_gap_s" in data["mpc"] else None),
+        t_gap_s=ctrl.get("t_gap_s"),
         duration_s=float(run.get("duration", 20.0)), mpc=mpc,
     )
