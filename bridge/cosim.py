@@ -51,15 +51,14 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
-
-from ego_controller.errors import ConfigError
-from ego_controller.kpi import KPIAccumulator, footprint, rect_gap
-from ego_controller.mpc.base import Plan
-from ego_controller.params import G_MPS2, PlantParams, VehicleParams
-from ego_controller.plant import Plant
-from ego_controller.reference import Reference
-from ego_controller.torque_vectoring import TorqueVectoring
-from ego_controller.types import EgoState, Obstacle
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.kpi import KPIAccumulator, footprint, rect_gap
+from ecas.ego_controller.mpc.base import Plan
+from ecas.ego_controller.params import G_MPS2, PlantParams, VehicleParams
+from ecas.ego_controller.plant import Plant
+from ecas.ego_controller.reference import Reference
+from ecas.ego_controller.torque_vectoring import TorqueVectoring
+from ecas.ego_controller.types import EgoState, Obstacle
 
 TV_PERIOD_S = 0.01  # s, torque vectoring / CAN cycle (100 Hz)
 RETURNED_EY_M = 0.5  # m, the manoeuvre ends once the ego is this close to its lane centre again
@@ -114,7 +113,7 @@ class LoopResult:
 class EgoEngine:
     """One ego's stack (planner, torque vectoring, command guard, optional CAN channel, plant) advanced
     in 10 ms ticks, planning every ts, with its KPIs, trace and timings. `CoSim` drives it against a
-    world period by period; `bridge.plugin.EgoPlugin` drives it from a user's own SUMO loop, whatever
+    world period by period; `ecas.bridge.plugin.EgoPlugin` drives it from a user's own SUMO loop, whatever
     the SUMO step length.
 
     Time: the engine's clock starts at t0_s (the world time at which the ego starts) and advances in
@@ -133,7 +132,7 @@ class EgoEngine:
         self.ts = planner.p.ts_s
         self.ticks_per_plan = int(round(self.ts / TV_PERIOD_S))
         self.keep_plans_every = keep_plans_every
-        self.channel = channel  # None: direct call; else bridge.can.channel.CanChannel (or compatible)
+        self.channel = channel  # None: direct call; else ecas.bridge.can.channel.CanChannel (or compatible)
         self.trace_every = max(int(trace_every), 1)
         self.path_every = max(int(path_every), 1)  # obstacle paths (plots): every n-th perception
         if isinstance(mrm_after_failures, bool) or not isinstance(mrm_after_failures, int) or mrm_after_failures < 1:

@@ -1,7 +1,7 @@
 """Plugin mode: ECAS inside a SUMO simulation the user owns (their .sumocfg, their own loop).
 
     import libsumo                    # or: import traci; traci.start([...])
-    from bridge import EgoPlugin
+    from ecas.bridge import EgoPlugin
     plugin = EgoPlugin(libsumo, ego_id="veh12", planner="robust", can="virtual")
     while libsumo.simulation.getMinExpectedNumber() > 0:
         libsumo.simulationStep()
@@ -28,9 +28,9 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from ego_controller.errors import ConfigError, EcasError
-from ego_controller.params import KMH, MPCParams, VehicleParams
-from ego_controller.reference import Reference
+from ecas.ego_controller.errors import ConfigError, EcasError
+from ecas.ego_controller.params import KMH, MPCParams, VehicleParams
+from ecas.ego_controller.reference import Reference
 
 from .cosim import EgoEngine
 from .stack import StackConfig, build_stack
@@ -179,7 +179,7 @@ class EgoPlugin:
         if s["end_reason"] == "simulation_end":
             s["completed"] = True
         if self.out is not None:
-            from tools.output import write_run  # matplotlib only when figures are wanted
+            from ecas.tools.output import write_run  # matplotlib only when figures are wanted
 
             write_run(self.out, result, self.ref, f"{self.ego_id}: {self.cfg.planner}/{self.cfg.solver}",
                       plots=self.plots)

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ego_controller.mpc.base import make_planner
-from ego_controller.params import MPCParams, PlantParams, TVParams, TyreParams, VehicleParams
-from ego_controller.plant import Plant
-from ego_controller.torque_vectoring import TorqueVectoring
+from ecas.ego_controller.mpc.base import make_planner
+from ecas.ego_controller.params import MPCParams, PlantParams, TVParams, TyreParams, VehicleParams
+from ecas.ego_controller.plant import Plant
+from ecas.ego_controller.torque_vectoring import TorqueVectoring
 
 
 @dataclass(frozen=True)

@@ -30,9 +30,8 @@ from typing import NamedTuple
 
 import libsumo
 import numpy as np
-
-from ego_controller.errors import ConfigError, EcasError
-from ego_controller.types import Obstacle
+from ecas.ego_controller.errors import ConfigError, EcasError
+from ecas.ego_controller.types import Obstacle
 
 __all__ = ["EgoTakeover", "RouteGeometry", "SumoVehicleState", "SumoWorld", "psi_from_sumo_angle",
            "sumo_angle_from_psi"]

@@ -2,7 +2,7 @@
 
 `World` is the protocol; `AnalyticWorld` is the SUMO-free one (the demo and unit-level closed
 loops): obstacles that move along the reference at constant speed (or brake at a given time).
-`bridge.sumo.SumoWorld` is the SUMO one, wrapped for the loop by `bridge.cosim.SumoAdapter`.
+`ecas.bridge.sumo.SumoWorld` is the SUMO one, wrapped for the loop by `ecas.bridge.cosim.SumoAdapter`.
 """
 
 from __future__ import annotations
@@ -11,9 +11,9 @@ import math
 from dataclasses import dataclass
 from typing import Protocol
 
-from ego_controller.errors import ConfigError
-from ego_controller.reference import Reference
-from ego_controller.types import Obstacle
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.reference import Reference
+from ecas.ego_controller.types import Obstacle
 
 
 class World(Protocol):

@@ -1,6 +1,6 @@
 """ECAS ego stack: reference, constraints, MPC planners, torque vectoring, plant (numpy/scipy only).
 
-    from ego_controller import EgoState, Obstacle, Reference, make_planner
+    from ecas.ego_controller import EgoState, Obstacle, Reference, make_planner
 """
 
 from .errors import ConfigError, EcasError, InfeasibleError, SolverError

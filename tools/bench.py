@@ -28,12 +28,11 @@ import warnings
 from pathlib import Path
 
 import numpy as np
-
-from ego_controller.errors import ConfigError
-from ego_controller.mpc.solvers import OSQP_EPS_ABS, OSQP_EPS_REL
-from ego_controller.params import KMH, MPCParams, VehicleParams
-from ego_controller.types import EgoState, Obstacle
-from tools.output import clean_json
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.mpc.solvers import OSQP_EPS_ABS, OSQP_EPS_REL
+from ecas.ego_controller.params import KMH, MPCParams, VehicleParams
+from ecas.ego_controller.types import EgoState, Obstacle
+from ecas.tools.output import clean_json
 
 TARGET_OSQP_MEDIAN_MS = 0.5
 TARGET_CVXPY_RATIO = 10.0
@@ -72,7 +71,7 @@ SCENE = ("demo road (60 m straight, 60 m clothoid, R = 750 m right), two 5 m lan
 
 
 def _scene_obstacles():
-    from bridge.world import AnalyticObstacle
+    from ecas.bridge.world import AnalyticObstacle
 
     return [AnalyticObstacle("stopped", 130.0, 0.0, 0.0),
             AnalyticObstacle("slow_left", 90.0, 5.0, 50.0 * KMH),
@@ -97,10 +96,10 @@ class _Recorder:
 def record_scene(steps: int, mpc: MPCParams, vehicle: VehicleParams):
     """Closed loop with the plant (nominal/osqp + torque vectoring) for `steps` planner periods.
     Returns (reference, [(EgoState, [Obstacle])], loop summary)."""
-    from bridge.cosim import CoSim
-    from bridge.stack import StackConfig, build_stack
-    from bridge.world import AnalyticWorld
-    from tools.demo import demo_reference
+    from ecas.bridge.cosim import CoSim
+    from ecas.bridge.stack import StackConfig, build_stack
+    from ecas.bridge.world import AnalyticWorld
+    from ecas.tools.demo import demo_reference
 
     ref = demo_reference()
     d = ref.sample(10.0)
@@ -301,7 +300,7 @@ class CvxpyMPC:
     def set_params(self, Ad, Bd, xi0, ref, psi_ref, weights, hp, hp_active, u_lo, u_hi, rate_max, u_prev, v_max,
                    q_w: dict, terminal=None) -> None:
         """The same arguments as TrackingQP.update, written into the parameters."""
-        from ego_controller.mpc.qp import BIG
+        from ecas.ego_controller.mpc.qp import BIG
 
         if any(q_w[k] != self.q_w[k] for k in self.q_w):
             raise ValueError("cvxpy baseline: the cost weights changed; they are compiled in")
@@ -366,7 +365,7 @@ class CvxpyMPC:
 
 # ------------------------------------------------------------------------ bench planner
 def _make(name: str, solver: str, vehicle: VehicleParams, mpc: MPCParams):
-    from ego_controller.mpc.base import make_planner
+    from ecas.ego_controller.mpc.base import make_planner
 
     return make_planner(name, solver=solver, vehicle=vehicle, mpc=mpc)
 
@@ -425,7 +424,7 @@ def _bench_planner(steps, rounds, solvers, use_cvxpy, max_obstacles, others) -> 
     # solver tolerance (the project's OSQP tolerances in both runs) apart from a difference in the formulation
     exact: dict[int, np.ndarray] = {}
     if cap:
-        from ego_controller.mpc.qp import TrackingQP
+        from ecas.ego_controller.mpc.qp import TrackingQP
 
         pl0 = planners["osqp"]
         tq = TrackingQP(pl0.horizon, pl0.rows_per_step, "piqp", eps=1e-9, max_iter=500)
@@ -640,8 +639,8 @@ RUN_PARTS = (("world_s", "SUMO/world"), ("planner_s", "planner"), ("tv_s", "torq
 def bench_run(repeat: int = 3, scenario: Path | None = None) -> dict:
     """run_scenario on the default scenario `repeat` times; the loop's own timing figures plus
     the output writing time (measured around write_run) and the rest of the wall time."""
-    import tools.run as run_mod
-    from tools.scenario import DEFAULT_SCENARIO, load_scenario
+    import ecas.tools.run as run_mod
+    from ecas.tools.scenario import DEFAULT_SCENARIO, load_scenario
 
     sc = load_scenario(scenario or DEFAULT_SCENARIO)
     runs = []
@@ -715,7 +714,7 @@ def format_run(res: dict) -> str:
 def bench_can(cycles: int = 3000, rounds: int = 3, repeat: int = 1, with_runs: bool = True) -> dict:
     """`ecas bench can`: the CAN layer's cost per 10 ms cycle and the default scenario's real-time factor
     with --can virtual against --can none (the implementation lives in tools/can_bench.py)."""
-    from tools import can_bench
+    from ecas.tools import can_bench
 
     res = can_bench.bench_can(cycles, rounds, repeat, with_runs)
     res["text"] = can_bench.format_can(res)
@@ -724,7 +723,7 @@ def bench_can(cycles: int = 3000, rounds: int = 3, repeat: int = 1, with_runs: b
 
 # --------------------------------------------------------------------------------- main
 def _solvers(text: str) -> tuple[str, ...]:
-    from ego_controller.mpc.solvers import SOLVERS
+    from ecas.ego_controller.mpc.solvers import SOLVERS
 
     out = tuple(s.strip() for s in text.split(",") if s.strip())
     bad = [s for s in out if s not in SOLVERS]

@@ -33,11 +33,11 @@ def _stats(samples_s) -> dict:
 
 def _stages(n: int) -> dict:
     """Median cost of each stage of one cycle, timed separately (ms)."""
-    from bridge.can.bus import BusSpec, Frame
-    from bridge.can.channel import CommandSender, FeedbackSender
-    from bridge.can.codec import default_codec
-    from bridge.can.ecu import EcuParams, TargetEcu
-    from ego_controller.plant import Plant
+    from ecas.bridge.can.bus import BusSpec, Frame
+    from ecas.bridge.can.channel import CommandSender, FeedbackSender
+    from ecas.bridge.can.codec import default_codec
+    from ecas.bridge.can.ecu import EcuParams, TargetEcu
+    from ecas.ego_controller.plant import Plant
 
     codec = default_codec()
     meas = Plant(vx=22.2).measure()
@@ -89,9 +89,9 @@ def bench_cycle(cycles: int = 3000, rounds: int = 3) -> dict:
     """Per-cycle cost of CanChannel (tick + feedback) on the virtual bus, `rounds` x `cycles` cycles."""
     import gc
 
-    from bridge.can.bus import BusSpec
-    from bridge.can.channel import CanChannel
-    from ego_controller.plant import Plant
+    from ecas.bridge.can.bus import BusSpec
+    from ecas.bridge.can.channel import CanChannel
+    from ecas.ego_controller.plant import Plant
 
     meas = Plant(vx=22.2).measure()
     plan = SimpleNamespace(status="solved", fallback=None, info={"engaged": True}, iterations=30)
@@ -118,8 +118,8 @@ def bench_cycle(cycles: int = 3000, rounds: int = 3) -> dict:
 
 def bench_rtf(repeat: int = 1, scenario: Path | None = None) -> dict:
     """run_scenario on the default scenario with --can virtual and --can none, alternating."""
-    from tools.run import run_scenario
-    from tools.scenario import DEFAULT_SCENARIO, load_scenario
+    from ecas.tools.run import run_scenario
+    from ecas.tools.scenario import DEFAULT_SCENARIO, load_scenario
 
     sc = load_scenario(scenario or DEFAULT_SCENARIO)
     res: dict[str, list[dict]] = {"virtual": [], "none": []}

@@ -14,12 +14,11 @@ import time
 from pathlib import Path
 
 import can
-
-from bridge.can import messages as M
-from bridge.can.bus import BusSpec, Frame
-from bridge.can.codec import Codec
-from bridge.can.e2e import E2EChecker, E2EStatus
-from ego_controller.errors import ConfigError
+from ecas.bridge.can import messages as M
+from ecas.bridge.can.bus import BusSpec, Frame
+from ecas.bridge.can.codec import Codec
+from ecas.bridge.can.e2e import E2EChecker, E2EStatus
+from ecas.ego_controller.errors import ConfigError
 
 LOG_SUFFIXES = (".asc", ".blf", ".log")
 

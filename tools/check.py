@@ -49,11 +49,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from ecas.ego_controller.errors import ConfigError
+from ecas.sumo_nets import data_path
 
-from ego_controller.errors import ConfigError
-
-ROOT = Path(__file__).resolve().parent.parent
-SCENARIOS = ROOT / "sumo_nets" / "scenarios"
+SCENARIOS = data_path("scenarios")
 FAULTS = SCENARIOS / "faults"
 DEFAULT = SCENARIOS / "paper_r750_stopped.toml"
 SOAK = SCENARIOS / "soak_long_loop.toml"
@@ -99,7 +98,7 @@ def _cli(args: list[str]) -> tuple[int, str, str]:
     """`ecas ARGS` in this process: (exit code, stdout, stderr)."""
     import io
 
-    from tools import cli
+    from ecas.tools import cli
 
     out, err = io.StringIO(), io.StringIO()
     with redirect_stdout(out), redirect_stderr(err):
@@ -124,7 +123,7 @@ def _trace(out: Path) -> tuple[list[str], np.ndarray]:
 def trace_problems(out: Path, gap_may_be_nan: bool = True) -> list[str]:
     """What is wrong with a run's trace: non-finite values (min_gap_m is NaN when no obstacle is in
     range, unless gap_may_be_nan is False), steering or wheel torques outside the actuator limits."""
-    from ego_controller.params import PlantParams
+    from ecas.ego_controller.params import PlantParams
 
     pp = PlantParams()
     cols, tr = _trace(out)
@@ -164,7 +163,7 @@ duration = 1.0
 
 def _bad_inputs(tmp: Path) -> list[tuple[str, Path, list[str], str]]:
     """(case, file named in the error, ecas arguments, text the error line must contain)."""
-    net_src = (ROOT / "sumo_nets" / "curve_r750.net.xml").read_text()
+    net_src = data_path("curve_r750.net.xml").read_text()
     cases = []
 
     def scen(name: str, text: str, net: str | None = net_src, routes: dict | None = None) -> Path:
@@ -249,7 +248,7 @@ class InjectedPlanner:
         return getattr(self._inner, name)
 
     def plan(self, ego, ref, obstacles):
-        from ego_controller.types import EgoState
+        from ecas.ego_controller.types import EgoState
 
         k = self.calls
         self.calls += 1
@@ -273,10 +272,10 @@ class InjectedPlanner:
 
 
 def install_planner_fault(kind: str | None, first: int = 0, count: int = 10**9, max_iter: int | None = None) -> dict:
-    """Make `ecas run` (tools.run.build_stack) build an InjectedPlanner; returns a dict that holds it
+    """Make `ecas run` (ecas.tools.run.build_stack) build an InjectedPlanner; returns a dict that holds it
     after the run ("planner"). For the child process of one case only."""
-    import tools.run as run_mod
-    from ego_controller.mpc.base import make_planner
+    import ecas.tools.run as run_mod
+    from ecas.ego_controller.mpc.base import make_planner
 
     orig = run_mod.build_stack
     holder: dict = {}
@@ -449,9 +448,9 @@ def case_sumo(out: str, scenario: str) -> dict:
 # ------------------------------------------------------------------------------ CAN faults
 def install_can_probes() -> dict:
     """Record, in this (child) process, what the ECU accepted or rejected and what the plant got."""
-    from bridge.can.ecu import TargetEcu
-    from bridge.can.faults import FaultInjector
-    from ego_controller.plant import Plant
+    from ecas.bridge.can.ecu import TargetEcu
+    from ecas.bridge.can.faults import FaultInjector
+    from ecas.ego_controller.plant import Plant
 
     rec = {"produced": set(), "leaked": 0, "accepted_foreign": 0, "ecu_out": [], "plant_in": [], "rejected": 0}
     orig_process, orig_receive, orig_cycle = FaultInjector.process, TargetEcu.receive, TargetEcu.cycle
@@ -530,11 +529,11 @@ def command_path(outputs):
     planner outputs ((delta, a_x, v*), raw torques or None) -> torque vectoring -> CommandGuard ->
     CommandSender -> the bytes on the bus, decoded by cantools from the shipped DBC -> TargetEcu.
     Returns (decoded frames per cycle, ECU outputs per cycle)."""
-    from bridge.can.channel import CommandSender
-    from bridge.can.codec import default_codec
-    from bridge.can.e2e import e2e_crc
-    from bridge.can.ecu import TargetEcu
-    from bridge.cosim import CommandGuard
+    from ecas.bridge.can.channel import CommandSender
+    from ecas.bridge.can.codec import default_codec
+    from ecas.bridge.can.e2e import e2e_crc
+    from ecas.bridge.can.ecu import TargetEcu
+    from ecas.bridge.cosim import CommandGuard
 
     L = _limits_setup()
     guard, sender, ecu = CommandGuard(L["plant"]), CommandSender(default_codec(), limits=L["ecu"]), TargetEcu(L["ecu"])
@@ -559,12 +558,11 @@ _LIMITS: dict = {}
 def _limits_setup() -> dict:
     if not _LIMITS:
         import cantools
-
-        from bridge.can.codec import DBC_PATH
-        from bridge.can.ecu import EcuParams
-        from ego_controller.params import PlantParams, TVParams, TyreParams, VehicleParams
-        from ego_controller.plant import Plant
-        from ego_controller.torque_vectoring import TorqueVectoring
+        from ecas.bridge.can.codec import DBC_PATH
+        from ecas.bridge.can.ecu import EcuParams
+        from ecas.ego_controller.params import PlantParams, TVParams, TyreParams, VehicleParams
+        from ecas.ego_controller.plant import Plant
+        from ecas.ego_controller.torque_vectoring import TorqueVectoring
 
         plant = PlantParams()
         db = cantools.database.load_file(str(DBC_PATH))
@@ -577,8 +575,8 @@ def _limits_setup() -> dict:
 
 def limit_violations(frames, applied) -> list[str]:
     """Every way the frames and ECU outputs of command_path break the limits (empty: none)."""
-    from bridge.can import messages as M
-    from bridge.can.channel import CYCLE_S
+    from ecas.bridge.can import messages as M
+    from ecas.bridge.can.channel import CYCLE_S
 
     L = _limits_setup()
     pp, ranges = L["plant"], L["ranges"]
@@ -666,14 +664,14 @@ def rss_mb() -> float:
 def run_soak(minutes: float, out: Path, scenario: Path = SOAK) -> dict:
     """The soak scenario for `minutes` simulated minutes, with the trace and the obstacle paths decimated
     to 10 Hz and the RSS sampled every simulated minute (and at 1/6 of the run: minute 5 of 30)."""
-    from bridge.cosim import CoSim
-    from bridge.stack import StackConfig, build_stack
-    from bridge.sumo import SumoWorld
-    from bridge.world import SumoAdapter
-    from ego_controller.params import KMH
-    from ego_controller.reference import Reference
-    from tools.output import write_run
-    from tools.scenario import load_scenario
+    from ecas.bridge.cosim import CoSim
+    from ecas.bridge.stack import StackConfig, build_stack
+    from ecas.bridge.sumo import SumoWorld
+    from ecas.bridge.world import SumoAdapter
+    from ecas.ego_controller.params import KMH
+    from ecas.ego_controller.reference import Reference
+    from ecas.tools.output import write_run
+    from ecas.tools.scenario import load_scenario
 
     duration = 60.0 * minutes
     sc = load_scenario(scenario, {"run.duration": duration})
@@ -787,7 +785,7 @@ def case_pool_vs_dask(out: str) -> dict:
     except ImportError:
         return {"injected": None, "detected": None, "holds": None,
                 "outcome": "skipped: Dask is an optional extra (pip install '.[cluster]')", "details": {}}
-    from tools.sweep import load_sweep, run_sweep
+    from ecas.tools.sweep import load_sweep, run_sweep
 
     o = Path(out)
     o.mkdir(parents=True, exist_ok=True)
@@ -814,7 +812,7 @@ def case_pool_vs_dask(out: str) -> dict:
 
 # ------------------------------------------------------------------------------ manoeuvres
 def case_fmvss(out: str, tv: bool) -> dict:
-    from tools.manoeuvres import fmvss126
+    from ecas.tools.manoeuvres import fmvss126
 
     r = fmvss126(tv)
     failed = [x["amplitude_factor"] for x in r["runs"] if not x["passed"]]
@@ -829,7 +827,7 @@ def case_fmvss(out: str, tv: bool) -> dict:
 
 
 def case_iso(out: str, tv: bool) -> dict:
-    from tools.manoeuvres import iso3888_2_series
+    from ecas.tools.manoeuvres import iso3888_2_series
 
     series, highest = iso3888_2_series(tv)
     r = series[80.0]
@@ -902,7 +900,7 @@ def _case_in_child(fn: str, out: str, kwargs: dict) -> dict:
         tb = traceback.format_exc(limit=4).strip().splitlines()
         res = {"holds": False, "injected": None, "detected": None, "details": {"traceback": tb},
                "outcome": f"internal error: {type(exc).__name__}: {exc}"}
-    from tools.output import clean_json
+    from ecas.tools.output import clean_json
 
     return clean_json(res)
 
@@ -910,7 +908,7 @@ def _case_in_child(fn: str, out: str, kwargs: dict) -> dict:
 def in_child(fn: str, out: Path, kwargs: dict, timeout_s: float, daemon: bool = True) -> dict:
     """globals()[fn](out, **kwargs) in a forked child process (one libsumo simulation each), killed after
     timeout_s."""
-    from tools.sweep import call_forked
+    from ecas.tools.sweep import call_forked
 
     res, why = call_forked(_case_in_child, (fn, str(out), kwargs), timeout_s, daemon, join_s=10.0)
     if res is None:
@@ -948,7 +946,7 @@ def _fmt(v) -> str:
 
 
 def write_report(out: Path, results: list[Result], wall_s: float, args: argparse.Namespace, code: int) -> Path:
-    from bridge.cosim import MRM_AFTER_FAILURES
+    from ecas.bridge.cosim import MRM_AFTER_FAILURES
 
     held = sum(r.holds is True for r in results)
     failed = [r for r in results if r.holds is False]
@@ -1000,7 +998,7 @@ def write_report(out: Path, results: list[Result], wall_s: float, args: argparse
               "within 2 km/h, the course finished); without it is reported. The automated driver brakes from the "
               "entry gate (the standard's driver releases the throttle there) along a speed profile whose line "
               "uses at most 70 % of the friction, or where no course speed gets there (80 km/h: 72 %) the least "
-              "(`tools.manoeuvres.course_plan`); the planner is the nominal MPC "
+              "(`ecas.tools.manoeuvres.course_plan`); the planner is the nominal MPC "
               "with the dynamic single-track prediction (`ISO_MPC`)."]
     if failed:
         lines += ["", "## Cases that do not hold", ""]

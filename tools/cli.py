@@ -18,20 +18,20 @@ import importlib  # noqa: E402
 import sys  # noqa: E402
 import traceback  # noqa: E402
 
-from ego_controller.errors import ConfigError, EcasError  # noqa: E402
+from ecas.ego_controller.errors import ConfigError, EcasError  # noqa: E402
 
 SUBCOMMANDS = {
-    "run": ("tools.run", "run a scenario in SUMO (default: the paper's case)"),
-    "demo": ("tools.demo", "closed loop without SUMO on an analytic R = 750 m road"),
-    "sweep": ("tools.sweep", "parameter sweeps on a local process pool or a Dask cluster"),
-    "paper": ("tools.paper", "the paper's two experiments: tables, claims, figures"),
-    "manoeuvre": ("tools.manoeuvres", "standard manoeuvres: `ecas manoeuvre fmvss126`"),
-    "net": ("tools.net", "road networks: `ecas net build SPEC -o DIR`"),
-    "bench": ("tools.bench", "benchmarks: `ecas bench planner | run`"),
-    "sets": ("tools.sets", "tube MPC sets (X, U, W, Z, tightened): `ecas sets --out DIR`"),
-    "can": ("tools.can_cmd", "CAN logs: `ecas can decode LOG`, `ecas can replay LOG --can BUS`"),
-    "check": ("tools.check", "the hardening campaign: `ecas check --out DIR` -> DIR/reliability.md"),
-    "ecu": ("tools.ecu", "the target-ECU emulator + plant as its own process: `ecas ecu --can BUS`"),
+    "run": ("ecas.tools.run", "run a scenario in SUMO (default: the paper's case)"),
+    "demo": ("ecas.tools.demo", "closed loop without SUMO on an analytic R = 750 m road"),
+    "sweep": ("ecas.tools.sweep", "parameter sweeps on a local process pool or a Dask cluster"),
+    "paper": ("ecas.tools.paper", "the paper's two experiments: tables, claims, figures"),
+    "manoeuvre": ("ecas.tools.manoeuvres", "standard manoeuvres: `ecas manoeuvre fmvss126`"),
+    "net": ("ecas.tools.net", "road networks: `ecas net build SPEC -o DIR`"),
+    "bench": ("ecas.tools.bench", "benchmarks: `ecas bench planner | run`"),
+    "sets": ("ecas.tools.sets", "tube MPC sets (X, U, W, Z, tightened): `ecas sets --out DIR`"),
+    "can": ("ecas.tools.can_cmd", "CAN logs: `ecas can decode LOG`, `ecas can replay LOG --can BUS`"),
+    "check": ("ecas.tools.check", "the hardening campaign: `ecas check --out DIR` -> DIR/reliability.md"),
+    "ecu": ("ecas.tools.ecu", "the target-ECU emulator + plant as its own process: `ecas ecu --can BUS`"),
 }
 
 USAGE = "usage: ecas [--debug] <command> [args]\n\ncommands:\n" + "\n".join(
@@ -48,7 +48,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0 if argv else 2
     name, rest = argv[0], argv[1:]
     if name not in SUBCOMMANDS:
-        from ego_controller.params import nearest
+        from ecas.ego_controller.params import nearest
 
         print(f"error: unknown command {name!r}{nearest(name, SUBCOMMANDS)}\n\n{USAGE}", file=sys.stderr)
         return 2

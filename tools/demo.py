@@ -10,13 +10,13 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from bridge.cosim import CoSim
-from bridge.stack import StackConfig, build_stack
-from bridge.world import AnalyticObstacle, AnalyticWorld
-from ego_controller.params import KMH
-from ego_controller.reference import Reference
-from tools.output import format_summary, write_run
-from tools.progress import Progress
+from ecas.bridge.cosim import CoSim
+from ecas.bridge.stack import StackConfig, build_stack
+from ecas.bridge.world import AnalyticObstacle, AnalyticWorld
+from ecas.ego_controller.params import KMH
+from ecas.ego_controller.reference import Reference
+from ecas.tools.output import format_summary, write_run
+from ecas.tools.progress import Progress
 
 
 def demo_reference(radius_m: float = 750.0, lane_width_m: float = 5.0) -> Reference:

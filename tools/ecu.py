@@ -17,11 +17,11 @@ import json
 import sys
 from pathlib import Path
 
-from bridge.can.bus import BusSpec
-from bridge.can.channel import open_log
-from bridge.can.vehicle import VehicleNode
-from ego_controller.errors import ConfigError
-from ego_controller.params import KMH
+from ecas.bridge.can.bus import BusSpec
+from ecas.bridge.can.channel import open_log
+from ecas.bridge.can.vehicle import VehicleNode
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.params import KMH
 
 
 def main(argv=None) -> int:

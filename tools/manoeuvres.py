@@ -42,10 +42,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-
-from ego_controller.params import G_MPS2, KMH, PlantParams, TVParams, TyreParams, VehicleParams
-from ego_controller.plant import Plant
-from ego_controller.torque_vectoring import YAW_RATE_TAU_S, TorqueVectoring
+from ecas.ego_controller.params import G_MPS2, KMH, PlantParams, TVParams, TyreParams, VehicleParams
+from ecas.ego_controller.plant import Plant
+from ecas.ego_controller.torque_vectoring import YAW_RATE_TAU_S, TorqueVectoring
 
 STEERING_RATIO = 16.0  # steering wheel / road wheel, a typical passenger-car rack (conversion only)
 SIS_RATE_RADPS = math.radians(13.5) / STEERING_RATIO  # S7.6: 13.5 deg/s at the steering wheel
@@ -223,7 +222,7 @@ def _iso_cli(args) -> int:
           f"~{r0['best_line_lat_accel_mps2']:.2f} m/s^2 at {r0['speed_kmh']:.0f} km/h (an estimate); friction limit "
           f"mu g = {r0['friction_limit_mps2']:.2f} m/s^2")
     if args.out:
-        from tools.plots import iso3888_2_plot
+        from ecas.tools.plots import iso3888_2_plot
 
         png = iso3888_2_plot(args.out / "iso3888_2.png", results)
         slim = [{k: v for k, v in r.items() if k not in ("path", "line", "cone_xy", "vehicle")} for r in results]
@@ -292,7 +291,7 @@ def best_line(course, front_m: float, rear_m: float, half_width_m: float, cleara
     scipy.optimize.linprog). The footprint's sides are y + l theta +/- half_width, l from -rear to front,
     with the body heading theta = y' (small heading angles, no side slip) or, with beta_per_kappa,
     theta = y' - b(x) y'' (the side slip beta = b kappa of steady cornering; b = g_beta L / g_yaw of
-    ego_controller.models.steady_state_gains), so every clearance row is linear in y; the objective is
+    ecas.ego_controller.models.steady_state_gains), so every clearance row is linear in y; the objective is
     max |y''| plus `smooth` times the total third derivative (a small tie-break against wiggles).
     Straight in section 1's centre before the course, in section 5's after it. Returns (x [m], y [m],
     peak |y''| [1/m]).
@@ -455,7 +454,7 @@ def course_line(course, vehicle, prof: SpeedProfile, stiffness_per_load: float =
     at v(x) (models.steady_state_gains, axle stiffness stiffness_per_load * mu * load: MPCParams'
     cornering_stiffness_per_load), its corners shifted, the sections widened by the cones' base radius.
     Returns (x, y, peak share of friction)."""
-    from ego_controller.models import steady_state_gains
+    from ecas.ego_controller.models import steady_state_gains
 
     front = vehicle.cg_to_front_bumper_m
     rear, hw, L = vehicle.length_m - front, 0.5 * vehicle.width_m, vehicle.wheelbase_m
@@ -559,12 +558,12 @@ def iso3888_2(speed_kmh: float = 80.0, tv_enabled: bool = True, planner: str = "
     speed, see best_line) beside mu g. with_path: also "path" (the ego's x, y, psi over the course, every
     10 ms), "line" (the planner's line x, y), "cone_xy" and "touched" (indices into cone_xy), for
     `plots.iso3888_2_plot`."""
-    from bridge.cosim import TRACE_COLUMNS, CoSim
-    from bridge.stack import StackConfig, build_stack
-    from bridge.world import AnalyticWorld
-    from ego_controller.kpi import footprint
-    from ego_controller.params import MPCParams
-    from ego_controller.reference import Reference
+    from ecas.bridge.cosim import TRACE_COLUMNS, CoSim
+    from ecas.bridge.stack import StackConfig, build_stack
+    from ecas.bridge.world import AnalyticWorld
+    from ecas.ego_controller.kpi import footprint
+    from ecas.ego_controller.params import MPCParams
+    from ecas.ego_controller.reference import Reference
 
     if mpc is None:  # the model's yaw loop is the torque vectoring's, when it is on
         mpc = MPCParams(**ISO_MPC, yaw_control_tau_s=YAW_RATE_TAU_S if tv_enabled else 0.0)

@@ -14,6 +14,6 @@ def main(argv=None) -> int:
     if argv[0] != "build":
         print(f"error: unknown net command {argv[0]!r}; allowed: build", file=sys.stderr)
         return 2
-    from tools.netbuild import main_net_build
+    from ecas.tools.netbuild import main_net_build
 
     return int(main_net_build(argv[1:]) or 0)

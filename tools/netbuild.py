@@ -77,9 +77,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-
-from ego_controller.errors import ConfigError, EcasError
-from ego_controller.params import nearest
+from ecas.ego_controller.errors import ConfigError, EcasError
+from ecas.ego_controller.params import nearest
 
 SHAPE_STEP_M = 2.0  # m, max spacing of shape points along curves (3-point curvature within 2 %)
 JOINT_GAP_M = 0.05  # m, half length of the junction at a joint between two main-road edges:

@@ -7,8 +7,7 @@ import math
 from pathlib import Path
 
 import numpy as np
-
-from bridge.cosim import TRACE_COLUMNS, LoopResult
+from ecas.bridge.cosim import TRACE_COLUMNS, LoopResult
 
 
 def clean_json(obj):
@@ -41,7 +40,7 @@ def write_run(out: Path, result: LoopResult, ref, title: str = "", plots: bool =
     write_trace(out / "trace.csv", result.trace)
     files = {"summary": out / "summary.json", "trace": out / "trace.csv"}
     if plots and result.trace.shape[0] > 1:
-        from tools import plots as P  # matplotlib only in tools/
+        from ecas.tools import plots as P  # matplotlib only in tools/
 
         files.update(P.run_plots(out / "plots", result, ref, title))
     return files

@@ -1,6 +1,6 @@
 """`ecas paper --out DIR [--quick] [--workers N]`: the paper's two experiments in one command.
 
-One documented parameter set for every run (the defaults of ego_controller.params; no per-case
+One documented parameter set for every run (the defaults of ecas.ego_controller.params; no per-case
 tuning to force agreement):
 1. R = 750 m, high friction (mu = 1), a stopped lead vehicle, 60/65/70/75/80 km/h x the planners,
    torque vectoring on;
@@ -23,14 +23,13 @@ import time
 from pathlib import Path
 
 import numpy as np
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.mpc.base import PLANNERS, make_planner
+from ecas.sumo_nets import data_path
+from ecas.tools.sweep import Case, Sweep, run_sweep
 
-from ego_controller.errors import ConfigError
-from ego_controller.mpc.base import PLANNERS, make_planner
-from tools.sweep import Case, Sweep, run_sweep
-
-ROOT = Path(__file__).resolve().parent.parent
-SCENARIOS = ROOT / "sumo_nets" / "scenarios"
-PAPER = ROOT / "sumo_nets" / "paper"
+SCENARIOS = data_path("scenarios")
+PAPER = data_path("paper")
 SPEEDS = (60.0, 65.0, 70.0, 75.0, 80.0)
 RADII = (500, 550, 600, 650, 700, 750)
 

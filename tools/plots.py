@@ -9,10 +9,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from ecas.bridge.cosim import TRACE_COLUMNS  # noqa: E402
+from ecas.ego_controller.kpi import footprint  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
-
-from bridge.cosim import TRACE_COLUMNS  # noqa: E402
-from ego_controller.kpi import footprint  # noqa: E402
 
 
 def _col(trace, name):
@@ -34,7 +33,7 @@ def trajectory_plot(path: Path, result, ref, title: str = "", vehicle=None) -> P
     """The road straightened along the reference (s horizontal, e_y vertical, exaggerated): road edges,
     lane lines, the ego's path with footprints every second, the obstacles' paths and footprints;
     a second panel shows the same in the fixed x-y frame."""
-    from ego_controller.params import VehicleParams
+    from ecas.ego_controller.params import VehicleParams
 
     v = vehicle or VehicleParams()
     tr = result.trace

@@ -18,16 +18,16 @@ import argparse
 import sys
 from pathlib import Path
 
-from bridge.cosim import CoSim
-from bridge.stack import StackConfig, build_stack
-from bridge.sumo import SumoWorld
-from bridge.world import SumoAdapter
-from ego_controller.errors import ConfigError
-from ego_controller.params import KMH
-from ego_controller.reference import Reference
-from tools.output import format_summary, write_run
-from tools.progress import Progress
-from tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
+from ecas.bridge.cosim import CoSim
+from ecas.bridge.stack import StackConfig, build_stack
+from ecas.bridge.sumo import SumoWorld
+from ecas.bridge.world import SumoAdapter
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.params import KMH
+from ecas.ego_controller.reference import Reference
+from ecas.tools.output import format_summary, write_run
+from ecas.tools.progress import Progress
+from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
 
 
 def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
@@ -57,7 +57,7 @@ def run_scenario(sc: Scenario, out: Path, plots: bool = True, progress: bool | N
     v = cfg.vehicle
     channel = None
     if can is not None or realtime or can_log or can_fault or ecu != "local":
-        from bridge.can.channel import RemotePlant, make_channel  # python-can only when a bus is used
+        from ecas.bridge.can.channel import RemotePlant, make_channel  # python-can only when a bus is used
 
         # before SUMO starts, so that a bad --can/--can-fault/--can-log is refused at once;
         # None for `none` without --realtime: the direct call
@@ -125,7 +125,7 @@ def _run_plugins(sc: Scenario, cfg: StackConfig, out: Path, plots: bool, progres
     """A user's study (sumo.config), egos taken over by id, or several egos: ECAS steps SUMO itself and
     each ego runs as an EgoPlugin (the same path as a user's own loop). One ego: DIR/summary.json etc.;
     several: DIR/<ego id>/... and DIR/summary.json with every ego's summary under "egos"."""
-    from bridge.plugin import EgoPlugin
+    from ecas.bridge.plugin import EgoPlugin
 
     v = cfg.vehicle
     try:
@@ -192,7 +192,7 @@ def _run_plugins(sc: Scenario, cfg: StackConfig, out: Path, plots: bool, progres
         "egos": {s["ego_id"]: s for s in summaries},
     }
     out.mkdir(parents=True, exist_ok=True)
-    from tools.output import write_summary
+    from ecas.tools.output import write_summary
 
     write_summary(out / "summary.json", combined)
     return combined

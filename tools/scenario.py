@@ -11,11 +11,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ego_controller.errors import ConfigError
-from ego_controller.params import MPCParams, nearest
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.params import MPCParams, nearest
+from ecas.sumo_nets import data_path
 
-ROOT = Path(__file__).resolve().parent.parent
-DEFAULT_SCENARIO = ROOT / "sumo_nets" / "scenarios" / "paper_r750_stopped.toml"
+DEFAULT_SCENARIO = data_path("scenarios", "paper_r750_stopped.toml")
 
 
 @dataclass(frozen=True)
@@ -73,7 +73,7 @@ class Scenario:
     t_gap_s: float | None = None
     duration_s: float = 20.0
     extra: dict = field(default_factory=dict)
-    # [mpc]: planner settings (ego_controller.params.MPCParams fields), validated at load; None: the defaults
+    # [mpc]: planner settings (ecas.ego_controller.params.MPCParams fields), validated at load; None: the defaults
     mpc: MPCParams | None = None
 
     def mpc_params(self) -> MPCParams:

@@ -20,9 +20,8 @@ import math
 from pathlib import Path
 
 import numpy as np
-
-from ego_controller.params import KMH, MPCParams, RobustParams, VehicleParams
-from ego_controller.robust_sets import STATE_NAMES, STATE_UNITS, TubeKey, band_centres, tube_sets
+from ecas.ego_controller.params import KMH, MPCParams, RobustParams, VehicleParams
+from ecas.ego_controller.robust_sets import STATE_NAMES, STATE_UNITS, TubeKey, band_centres, tube_sets
 
 
 def compute(robust: RobustParams, mpc: MPCParams, vehicle: VehicleParams, v_mps: float | None = None) -> dict:

@@ -40,9 +40,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ego_controller.errors import ConfigError, EcasError
-from ego_controller.params import nearest
-from tools.progress import Progress
+from ecas.ego_controller.errors import ConfigError, EcasError
+from ecas.ego_controller.params import nearest
+from ecas.tools.progress import Progress
 
 SWEEP_KEYS = ("base", "axes", "case", "timeout_s", "plots", "can")
 RESULT_FILE = "results.csv"
@@ -72,7 +72,7 @@ def _case_id(index: int, overrides: dict) -> str:
 def load_sweep(path: str | Path) -> Sweep:
     """Read a sweep file; every axis key and value is checked against the base scenario here, so a
     typo fails before the first case runs (exit code 2)."""
-    from tools.scenario import load_scenario
+    from ecas.tools.scenario import load_scenario
 
     path = Path(path)
     src = str(path)
@@ -138,8 +138,8 @@ def load_sweep(path: str | Path) -> Sweep:
 def run_case(base: str, overrides: dict, out_dir: str, plots: bool = False) -> dict:
     """Run one case in this process; returns {"status": "ok"|"error", "error": str, "summary": {...}}.
     Every exception becomes a string here (libsumo's TraCIException does not pickle)."""
-    from tools.run import run_scenario
-    from tools.scenario import load_scenario
+    from ecas.tools.run import run_scenario
+    from ecas.tools.scenario import load_scenario
 
     try:
         sc = load_scenario(base, overrides)
@@ -193,7 +193,7 @@ def run_case_subprocess(base: str, overrides: dict, out_dir: str, plots: bool, t
     """run_case in a fresh Python subprocess (for Dask workers, which may not fork children)."""
     payload = json.dumps({"base": base, "overrides": overrides, "out_dir": out_dir, "plots": plots})
     try:
-        r = subprocess.run([sys.executable, "-m", "tools.sweep", "--worker"], input=payload, capture_output=True,
+        r = subprocess.run([sys.executable, "-m", "ecas.tools.sweep", "--worker"], input=payload, capture_output=True,
                            text=True, timeout=timeout_s)
     except subprocess.TimeoutExpired:
         return {"status": "error", "error": f"timeout after {timeout_s:g} s", "summary": {}}

@@ -25,9 +25,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import can
-
-from ego_controller.errors import ConfigError
-from ego_controller.params import nearest
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.params import nearest
 
 KINDS = ("none", "virtual", "socketcan", "udp_multicast")
 VIRTUAL_RX_QUEUE = 4096  # frames; ~400 cycles of traffic, far more than one cycle ever leaves

@@ -36,10 +36,9 @@ from pathlib import Path
 
 import can
 import numpy as np
-
-from ego_controller.errors import ConfigError, EcasError
-from ego_controller.params import PlantParams
-from ego_controller.types import VehicleMeasurement
+from ecas.ego_controller.errors import ConfigError, EcasError
+from ecas.ego_controller.params import PlantParams
+from ecas.ego_controller.types import VehicleMeasurement
 
 from . import messages as M
 from .bus import BusSpec, Frame

@@ -43,7 +43,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ego_controller.params import PlantParams, Validated, p
+from ecas.ego_controller.params import PlantParams, Validated, p
 
 from . import messages as M
 from .codec import Codec, default_codec

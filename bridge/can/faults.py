@@ -33,8 +33,8 @@ import math
 import random
 from dataclasses import dataclass
 
-from ego_controller.errors import ConfigError
-from ego_controller.params import Validated, nearest, p
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.params import Validated, nearest, p
 
 KEYS = ("drop", "corrupt", "delay_ms", "delay", "repeat", "reorder", "masquerade", "silence", "silence_ms",
         "start_s", "stop_s", "seed")

@@ -7,7 +7,7 @@ single source of truth.
 
 from __future__ import annotations
 
-from ego_controller.types import VehicleMeasurement
+from ecas.ego_controller.types import VehicleMeasurement
 
 from .codec import default_codec
 

@@ -18,9 +18,9 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from ego_controller.errors import EcasError
-from ego_controller.params import PlantParams
-from ego_controller.plant import Plant
+from ecas.ego_controller.errors import EcasError
+from ecas.ego_controller.params import PlantParams
+from ecas.ego_controller.plant import Plant
 
 from . import messages as M
 from .bus import BusSpec, Frame

@@ -174,7 +174,7 @@ class NominalMPC:
         self._xi_extra: np.ndarray | None = None  # the dynamic model's v_y, r over the last plan (warm start)
         self.v_ref = self.v_ref_fixed
         # a speed target per predicted step 1..N [m/s] in place of v_ref (set by a driver model each step, e.g.
-        # tools.manoeuvres' speed profile along the course); None: v_ref at every step
+        # ecas.tools.manoeuvres' speed profile along the course); None: v_ref at every step
         self.v_ref_steps: np.ndarray | None = None
         self.counters = {"steps": 0, "qp_failures": 0, "fallback_shifted": 0, "fallback_brake": 0,
                          "qp_backup_solves": 0, "qp_backup_rescues": 0}

@@ -172,7 +172,7 @@ class OffsetFreeMPC(NominalMPC):
 
 
 def _check() -> None:  # pragma: no cover - documentation helper
-    """The default observer poles (printed by `python -m ego_controller.mpc.offset_free`)."""
+    """The default observer poles (printed by `python -m ecas.ego_controller.mpc.offset_free`)."""
     of = OffsetFreeParams()
     for v in (10.0, 22.2, 30.0):
         print(f"v = {v:5.1f} m/s: L = {observer_gain(v, 0.1, of).round(4).tolist()}, poles = "

@@ -2,7 +2,7 @@
 opt:Robust; Mayne, Seron & Rakovic 2005; Mayne et al. 2010 as cited by the paper).
 
 The front end (local frame, reference, road and collision half-planes, fallbacks) is the nominal
-planner's; the sets come from `ego_controller.robust_sets` (computed offline per speed band, cached).
+planner's; the sets come from `ecas.ego_controller.robust_sets` (computed offline per speed band, cached).
 Per step:
 
 1. Band: the speed band whose LPV range v_c (1 +/- spread) contains the ego's speed (kept while it

@@ -15,22 +15,21 @@ from pathlib import Path
 
 import can
 import cantools
+import ecas.bridge.can.channel as channel_mod
 import numpy as np
 import pytest
 from crccheck.crc import Crc8SaeJ1850
-
-import bridge.can.channel as channel_mod
-from bridge.can import messages as M
-from bridge.can.bus import msgpack_available, vcan_available
-from bridge.can.codec import DBC_PATH
-from bridge.can.ecu import TargetEcu
-from bridge.can.faults import FaultInjector
-from bridge.cosim import TRACE_COLUMNS
-from ego_controller.plant import Plant
-from tools import cli
-from tools.can_cmd import decode_log
-from tools.run import run_scenario
-from tools.scenario import DEFAULT_SCENARIO, load_scenario
+from ecas.bridge.can import messages as M
+from ecas.bridge.can.bus import msgpack_available, vcan_available
+from ecas.bridge.can.codec import DBC_PATH
+from ecas.bridge.can.ecu import TargetEcu
+from ecas.bridge.can.faults import FaultInjector
+from ecas.bridge.cosim import TRACE_COLUMNS
+from ecas.ego_controller.plant import Plant
+from ecas.tools import cli
+from ecas.tools.can_cmd import decode_log
+from ecas.tools.run import run_scenario
+from ecas.tools.scenario import DEFAULT_SCENARIO, load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -210,7 +209,7 @@ def _free_udp_port() -> int:
 
 
 def _start_ecu(*args) -> subprocess.Popen:
-    p = subprocess.Popen([sys.executable, "-m", "tools.cli", "ecu", *args], cwd=ROOT, stdout=subprocess.PIPE,
+    p = subprocess.Popen([sys.executable, "-m", "ecas.tools.cli", "ecu", *args], cwd=ROOT, stdout=subprocess.PIPE,
                          stderr=subprocess.PIPE, text=True, env={**os.environ, "PYTHONUNBUFFERED": "1"})
     line = p.stdout.readline()  # "ecas ecu: listening on ..." once its bus is open
     if "listening" not in line:

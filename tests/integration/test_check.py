@@ -7,9 +7,8 @@ from __future__ import annotations
 import json
 
 import pytest
-
-from tools import cli
-from tools.check import campaign
+from ecas.tools import cli
+from ecas.tools.check import campaign
 
 
 @pytest.fixture(scope="module")

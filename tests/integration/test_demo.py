@@ -10,9 +10,8 @@ import json
 
 import numpy as np
 import pytest
-
-from bridge.cosim import TRACE_COLUMNS
-from tools.demo import run_demo
+from ecas.bridge.cosim import TRACE_COLUMNS
+from ecas.tools.demo import run_demo
 
 KPI_KEYS = ("collision", "min_gap_m", "max_abs_ey_m", "max_abs_epsi_rad", "max_abs_beta_rad",
             "iaca_delta_rad", "iaca_ax_mps2", "iaca_mz_nm")

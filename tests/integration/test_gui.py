@@ -35,7 +35,7 @@ def test_gui_screenshot_shows_the_ego_and_its_planned_path(display, tmp_path):
     hundred)."""
     shot = tmp_path / "gui.png"
     env = dict(os.environ, DISPLAY=display)
-    r = subprocess.run([sys.executable, "-m", "tools.cli", "run", "--gui", "--screenshot", str(shot), "--out",
+    r = subprocess.run([sys.executable, "-m", "ecas.tools.cli", "run", "--gui", "--screenshot", str(shot), "--out",
                         str(tmp_path / "out"), "--no-plots", "--can", "none", "--duration", "12"],
                        capture_output=True, text=True, env=env, timeout=180)
     assert r.returncode == 0, r.stderr[-2000:]

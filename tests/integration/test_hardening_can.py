@@ -10,14 +10,13 @@ from __future__ import annotations
 import math
 
 import pytest
-
-from bridge.can import messages as M
-from bridge.can.channel import CommandSender
-from bridge.can.codec import default_codec
-from bridge.can.e2e import e2e_crc
-from bridge.can.ecu import EcuParams, TargetEcu
-from bridge.can.faults import FaultInjector, FaultSpec
-from ego_controller.params import PlantParams
+from ecas.bridge.can import messages as M
+from ecas.bridge.can.channel import CommandSender
+from ecas.bridge.can.codec import default_codec
+from ecas.bridge.can.e2e import e2e_crc
+from ecas.bridge.can.ecu import EcuParams, TargetEcu
+from ecas.bridge.can.faults import FaultInjector, FaultSpec
+from ecas.ego_controller.params import PlantParams
 
 CYCLES = 3000
 WINDOW = "start_s=1.0,stop_s=28.0"  # faults end 2 s before the stream does: every one can be detected
@@ -166,7 +165,7 @@ def test_new_fault_kinds_leave_the_old_ones_unchanged():
 @pytest.mark.parametrize("text,msg", [("reordr=0.1", 'did you mean "reorder"?'), ("silence_ms=5", "silence_ms"),
                                       ("masquerade=1.5", "masquerade")])
 def test_new_fault_keys_are_validated(text, msg):
-    from ego_controller.errors import ConfigError
+    from ecas.ego_controller.errors import ConfigError
 
     with pytest.raises(ConfigError, match=msg):
         FaultSpec.parse(text)

@@ -10,14 +10,13 @@ import math
 
 import numpy as np
 import pytest
-
-from bridge.cosim import MRM_AFTER_FAILURES, TRACE_COLUMNS, CoSim
-from bridge.stack import StackConfig, build_stack
-from bridge.world import AnalyticObstacle, AnalyticWorld
-from ego_controller.mpc.base import Plan
-from ego_controller.params import KMH, PlantParams
-from tools.check import InjectedPlanner
-from tools.demo import demo_reference
+from ecas.bridge.cosim import MRM_AFTER_FAILURES, TRACE_COLUMNS, CoSim
+from ecas.bridge.stack import StackConfig, build_stack
+from ecas.bridge.world import AnalyticObstacle, AnalyticWorld
+from ecas.ego_controller.mpc.base import Plan
+from ecas.ego_controller.params import KMH, PlantParams
+from ecas.tools.check import InjectedPlanner
+from ecas.tools.demo import demo_reference
 
 K = MRM_AFTER_FAILURES
 COL = {c: i for i, c in enumerate(TRACE_COLUMNS)}
@@ -56,7 +55,7 @@ def test_mrm_starts_after_exactly_k_consecutive_failures(count):
 def test_mrm_stops_in_lane_on_the_curve_and_holds_the_ego():
     """OSQP max_iter = 1 from the start, no backup solver: every period fails, the MRM brakes from 80 km/h to
     a stop in the ego's lane of the R = 750 m arc at the road's limit, and holds it there."""
-    from ego_controller.mpc.base import make_planner
+    from ecas.ego_controller.mpc.base import make_planner
 
     def one_iteration(p):
         return InjectedPlanner(make_planner("nominal", solver="osqp", solver_settings={"max_iter": 1},

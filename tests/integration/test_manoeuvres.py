@@ -5,12 +5,11 @@ from __future__ import annotations
 
 import math
 
+import ecas.tools.manoeuvres as m
 import numpy as np
 import pytest
-
-import tools.manoeuvres as m
-from ego_controller.params import G_MPS2, KMH, VehicleParams
-from tools.manoeuvres import DWELL_S, FREQ_HZ, delta_03g, sine_with_dwell, steer_profile
+from ecas.ego_controller.params import G_MPS2, KMH, VehicleParams
+from ecas.tools.manoeuvres import DWELL_S, FREQ_HZ, delta_03g, sine_with_dwell, steer_profile
 
 
 def test_steer_profile_is_the_standards_sine_with_dwell():
@@ -126,7 +125,7 @@ def test_iso_best_line_with_shifted_corners_keeps_its_clearance_beyond_the_secti
 
 def test_iso_cone_gap_is_the_rectangle_to_circle_distance():
     """_cone_gap against hand-computed distances: beside a long side, off a corner (diagonal), inside."""
-    from ego_controller.kpi import footprint
+    from ecas.ego_controller.kpi import footprint
 
     fp = footprint(0.0, 0.0, 0.0, 4.0, 2.0)
     assert m._cone_gap(fp, 0.0, 2.0, 0.15) == pytest.approx(1.0 - 0.15, abs=1e-12)
@@ -205,7 +204,7 @@ def test_iso_course_plan_brakes_only_when_the_line_needs_it():
 def test_iso3888_2_a_run_cut_short_does_not_pass(monkeypatch):
     """A run that ends before the course does (here: a quarter of the duration) is not a pass, though it
     touched no cone."""
-    import bridge.cosim as bc
+    import ecas.bridge.cosim as bc
 
     real = bc.CoSim.run
     monkeypatch.setattr(bc.CoSim, "run", lambda self, d, progress=None: real(self, 0.25 * d, progress))

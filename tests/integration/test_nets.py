@@ -11,9 +11,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-from ego_controller.errors import ConfigError, EcasError
-from tools import netbuild as nb
+from ecas.ego_controller.errors import ConfigError, EcasError
+from ecas.tools import netbuild as nb
 
 sumolib = pytest.importorskip("sumolib")
 
@@ -221,7 +220,7 @@ def test_shipped_nets_load_in_libsumo(tmp_path):
 DRIVE = """
 import sys
 import libsumo
-from tools import netbuild as nb
+from ecas.tools import netbuild as nb
 
 folder = sys.argv[1]
 for name in sys.argv[2:]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import csv
 
-from tools.paper import available_planners, run_paper
+from ecas.tools.paper import available_planners, run_paper
 
 SPEED_COLS = ["planner", "speed_kmh", "iaca_delta_rad", "iaca_ax_mps2", "max_abs_ey_m", "min_gap_m", "collision",
               "paper_iaca_delta_rad", "paper_iaca_ax_mps2"]

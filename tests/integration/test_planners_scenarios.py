@@ -8,9 +8,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
-from tools.run import run_scenario
-from tools.scenario import load_scenario
+from ecas.tools.run import run_scenario
+from ecas.tools.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
 SUBSET = ["paper_r750_stopped", "curve_r500_mu10", "slow_lead", "braking_lead", "s_curve_3lane"]

@@ -9,9 +9,8 @@ import shutil
 from pathlib import Path
 
 import pytest
-
-from bridge import EgoPlugin
-from ego_controller.errors import ConfigError
+from ecas.bridge import EgoPlugin
+from ecas.ego_controller.errors import ConfigError
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "plugin"
 ROOT = Path(__file__).resolve().parents[2]

@@ -9,11 +9,10 @@ import sys
 from pathlib import Path
 
 import pytest
-
-from tools.check import BASE_SCENARIO
-from tools.run import run_scenario
-from tools.scenario import DEFAULT_SCENARIO, load_scenario
-from tools.sweep import run_case_forked
+from ecas.tools.check import BASE_SCENARIO
+from ecas.tools.run import run_scenario
+from ecas.tools.scenario import DEFAULT_SCENARIO, load_scenario
+from ecas.tools.sweep import run_case_forked
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = sorted((ROOT / "sumo_nets" / "scenarios").glob("*.toml"))
@@ -62,7 +61,7 @@ def test_default_scenario_outputs_and_rerun_is_identical(tmp_path):
 
 
 def _ecas(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "tools.cli", *args], capture_output=True, text=True, cwd=cwd,
+    return subprocess.run([sys.executable, "-m", "ecas.tools.cli", *args], capture_output=True, text=True, cwd=cwd,
                           timeout=120)
 
 

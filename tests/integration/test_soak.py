@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import os
 
-from tools.check import SOAK_GROWTH_MAX, SOAK_MIN_VEHICLES, run_soak, trace_problems
+from ecas.tools.check import SOAK_GROWTH_MAX, SOAK_MIN_VEHICLES, run_soak, trace_problems
 
 MINUTES = float(os.environ.get("ECAS_SOAK_MINUTES", "2"))
 

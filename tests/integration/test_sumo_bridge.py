@@ -23,10 +23,9 @@ import numpy as np
 import pytest
 import sumolib
 import sumolib.geomhelper as gh
-
-from bridge.sumo import SumoWorld
-from ego_controller.errors import ConfigError, EcasError
-from ego_controller.types import Obstacle
+from ecas.bridge.sumo import SumoWorld
+from ecas.ego_controller.errors import ConfigError, EcasError
+from ecas.ego_controller.types import Obstacle
 
 R_CURVE = 300.0
 LANE_W = 3.2
@@ -511,7 +510,7 @@ def test_obstacles_and_push_ego_are_cheap_with_30_vehicles(world, capsys):
 def test_centre_line_spikes_from_backward_internal_lanes_are_dropped():
     """netconvert can leave a centimetre-long internal lane pointing backwards at a joint in a curve;
     the reference must not double back there (the heading would flip for one segment)."""
-    from bridge.sumo import _forward_points
+    from ecas.bridge.sumo import _forward_points
 
     pts = [(0.0, 0.0), (10.0, 0.0), (9.99, 0.001), (20.0, 0.0), (30.0, 0.0)]
     keep = _forward_points(pts)

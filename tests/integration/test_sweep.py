@@ -8,9 +8,8 @@ import sys
 from pathlib import Path
 
 import pytest
-
-from ego_controller.errors import ConfigError
-from tools.sweep import load_sweep, run_sweep
+from ecas.ego_controller.errors import ConfigError
+from ecas.tools.sweep import load_sweep, run_sweep
 
 ROOT = Path(__file__).resolve().parents[2]
 BASE = ROOT / "sumo_nets" / "scenarios" / "paper_r750_stopped.toml"
@@ -58,7 +57,7 @@ def test_malformed_sweep_is_a_config_error_before_any_run(tmp_path, body, expect
 def test_malformed_sweep_exit_code_2(tmp_path):
     """Through the CLI: exit 2 and one `error:` line."""
     p = _sweep(tmp_path, '[axes]\n"ego.sped_kmh" = [60.0]\n')
-    r = subprocess.run([sys.executable, "-m", "tools.cli", "sweep", str(p), "--out", str(tmp_path / "o")],
+    r = subprocess.run([sys.executable, "-m", "ecas.tools.cli", "sweep", str(p), "--out", str(tmp_path / "o")],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and r.stderr.startswith("error: ") and "Traceback" not in r.stderr
 

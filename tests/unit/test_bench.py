@@ -7,8 +7,7 @@ import json
 import re
 
 import pytest
-
-from tools import bench
+from ecas.tools import bench
 
 
 def test_bench_planner_prints_osqp_and_piqp_rows(capsys, tmp_path):
@@ -35,7 +34,7 @@ def test_bench_planner_prints_osqp_and_piqp_rows(capsys, tmp_path):
 
 
 def test_bench_planner_rejects_unknown_solver():
-    from ego_controller.errors import ConfigError
+    from ecas.ego_controller.errors import ConfigError
 
     with pytest.raises(ConfigError, match="unknown solver"):
         bench.main(["planner", "--steps", "2", "--solvers", "osqp,gurobi", "--no-cvxpy"])

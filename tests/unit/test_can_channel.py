@@ -11,19 +11,18 @@ from types import SimpleNamespace
 
 import can
 import pytest
-
-from bridge.can import messages as M
-from bridge.can.bus import BusSpec
-from bridge.can.channel import CanChannel, CanLog, DirectChannel, RemoteCanChannel, RemotePlant, make_channel
-from bridge.can.codec import default_codec
-from bridge.can.e2e import E2EStatus
-from bridge.can.ecu import TargetEcu
-from bridge.can.faults import FaultInjector, FaultSpec
-from bridge.can.pacing import Pacer
-from bridge.can.vehicle import VehicleNode
-from ego_controller.errors import ConfigError
-from ego_controller.plant import Plant
-from tools.can_cmd import decode_log, replay_log
+from ecas.bridge.can import messages as M
+from ecas.bridge.can.bus import BusSpec
+from ecas.bridge.can.channel import CanChannel, CanLog, DirectChannel, RemoteCanChannel, RemotePlant, make_channel
+from ecas.bridge.can.codec import default_codec
+from ecas.bridge.can.e2e import E2EStatus
+from ecas.bridge.can.ecu import TargetEcu
+from ecas.bridge.can.faults import FaultInjector, FaultSpec
+from ecas.bridge.can.pacing import Pacer
+from ecas.bridge.can.vehicle import VehicleNode
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.plant import Plant
+from ecas.tools.can_cmd import decode_log, replay_log
 
 PLAN = SimpleNamespace(status="solved", fallback=None, info={"engaged": True}, iterations=12)
 CODEC = default_codec()
@@ -278,7 +277,7 @@ def test_bench_can_prints_the_cycle_cost(capsys, tmp_path):
     """`ecas bench can` on a short sequence (no scenario runs): the per-cycle median and its stages."""
     import json
 
-    from tools import bench
+    from ecas.tools import bench
 
     out_json = tmp_path / "can.json"
     assert bench.main(["can", "--cycles", "200", "--rounds", "1", "--no-runs", "--json", str(out_json)]) == 0

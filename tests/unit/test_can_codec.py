@@ -8,14 +8,13 @@ import math
 
 import cantools
 import pytest
+from ecas.bridge.can import messages as M
+from ecas.bridge.can.channel import CommandSender
+from ecas.bridge.can.codec import DBC_PATH, Codec, EncodeRefused, default_codec
+from ecas.bridge.can.e2e import E2EChecker, E2EStatus
+from ecas.ego_controller.params import PlantParams
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-from bridge.can import messages as M
-from bridge.can.channel import CommandSender
-from bridge.can.codec import DBC_PATH, Codec, EncodeRefused, default_codec
-from bridge.can.e2e import E2EChecker, E2EStatus
-from ego_controller.params import PlantParams
 
 CODEC = default_codec()
 ALL = sorted(CODEC.by_name)
@@ -155,7 +154,7 @@ def test_qp_status_words_map_to_the_dbc_enumeration():
 
 
 def test_codec_names_an_unknown_message_and_a_missing_file(tmp_path):
-    from ego_controller.errors import ConfigError
+    from ecas.ego_controller.errors import ConfigError
 
     with pytest.raises(ConfigError, match="no message 'NOPE'"):
         CODEC["NOPE"]

@@ -4,13 +4,12 @@
 from __future__ import annotations
 
 import pytest
-
-from bridge.can import messages as M
-from bridge.can.channel import CommandSender
-from bridge.can.codec import default_codec
-from bridge.can.ecu import EcuParams, TargetEcu
-from ego_controller.errors import ConfigError
-from ego_controller.params import PlantParams
+from ecas.bridge.can import messages as M
+from ecas.bridge.can.channel import CommandSender
+from ecas.bridge.can.codec import default_codec
+from ecas.bridge.can.ecu import EcuParams, TargetEcu
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.params import PlantParams
 
 CODEC = default_codec()
 
@@ -134,7 +133,7 @@ def test_steering_request_off_holds_the_angle():
     sc = CODEC[M.STEER_CMD]
     s_ctr = link.sender.e2e[sc.frame_id]
     data = sc.encode(M.steer_cmd(0.2, 0.0, False, s_ctr.counter))
-    data[0] = __import__("bridge.can.e2e", fromlist=["e2e_crc"]).e2e_crc(sc.frame_id, data)
+    data[0] = __import__("ecas.bridge.can.e2e", fromlist=["e2e_crc"]).e2e_crc(sc.frame_id, data)
     link.ecu.receive(sc.frame_id, data)
     frames = link.frames(0.0, (0.0,) * 4)
     link.ecu.receive(*frames[1])

@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import pytest
-
-from bridge.can.bus import BusSpec
-from bridge.can.faults import FaultInjector, FaultSpec
-from ego_controller.errors import ConfigError
+from ecas.bridge.can.bus import BusSpec
+from ecas.bridge.can.faults import FaultInjector, FaultSpec
+from ecas.ego_controller.errors import ConfigError
 
 
 def test_fault_spec_parses_the_issue_example():

@@ -8,10 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
-
-from ego_controller.constraints import (
+from ecas.ego_controller.constraints import (
     SideDecision,
     choose_side,
     collision_halfplane,
@@ -22,8 +19,10 @@ from ego_controller.constraints import (
     safety_radius,
     step_mode,
 )
-from ego_controller.kpi import footprint, rect_gap
-from ego_controller.params import MPCParams, VehicleParams
+from ecas.ego_controller.kpi import footprint, rect_gap
+from ecas.ego_controller.params import MPCParams, VehicleParams
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 HEADING_CAP = MPCParams().max_planning_heading_rad  # 0.2 rad: the planner's default inflation heading
 # the largest inflation heading MPCParams accepts (1.0 rad): the properties must hold up to it

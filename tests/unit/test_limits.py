@@ -15,14 +15,13 @@ from __future__ import annotations
 
 import math
 
+from ecas.bridge.can import messages as M
+from ecas.bridge.can.channel import CYCLE_S, CommandSender
+from ecas.bridge.can.codec import default_codec
+from ecas.bridge.can.ecu import EcuParams
+from ecas.ego_controller.params import PlantParams
+from ecas.tools.check import _limits_setup, command_path, limit_violations, limits_strategy
 from hypothesis import HealthCheck, given, settings
-
-from bridge.can import messages as M
-from bridge.can.channel import CYCLE_S, CommandSender
-from bridge.can.codec import default_codec
-from bridge.can.ecu import EcuParams
-from ego_controller.params import PlantParams
-from tools.check import _limits_setup, command_path, limit_violations, limits_strategy
 
 PLANT = PlantParams()
 

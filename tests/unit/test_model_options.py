@@ -8,10 +8,8 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
-
-from ego_controller.errors import ConfigError
-from ego_controller.models import (
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.models import (
     dynamic_ltv_matrices,
     heading_ltv_matrices,
     lti_discrete,
@@ -20,11 +18,12 @@ from ego_controller.models import (
     steady_state_gains,
     zoh,
 )
-from ego_controller.mpc.nominal import NominalMPC
-from ego_controller.mpc.offset_free import OffsetFreeMPC
-from ego_controller.mpc.robust import RobustMPC
-from ego_controller.params import G_MPS2, MPCParams, VehicleParams
-from ego_controller.types import EgoState
+from ecas.ego_controller.mpc.nominal import NominalMPC
+from ecas.ego_controller.mpc.offset_free import OffsetFreeMPC
+from ecas.ego_controller.mpc.robust import RobustMPC
+from ecas.ego_controller.params import G_MPS2, MPCParams, VehicleParams
+from ecas.ego_controller.types import EgoState
+from scipy.integrate import solve_ivp
 
 VEH = VehicleParams()
 C = 12.15 * G_MPS2 * VEH.mass_kg / VEH.wheelbase_m  # the default stiffness per unit of axle lever (mu 1)
@@ -191,7 +190,7 @@ def test_the_qp_solution_obeys_each_model_option(opts, solver):
     """With each option the QP's predicted states satisfy that option's model, step by step, to the solvers'
     tolerance (2e-3: OSQP's eps 1e-4 on states of order 10-100 m, PIQP's tighter), on a curve with the
     ego off the line; the plan is finite, its steering within the bound."""
-    from ego_controller.reference import Reference
+    from ecas.ego_controller.reference import Reference
 
     s = np.linspace(0.0, 300.0, 601)
     R = 150.0
@@ -257,7 +256,7 @@ def test_the_default_planner_builds_the_papers_qp():
 def test_a_non_finite_yaw_rate_is_a_bad_state_only_for_the_dynamic_model():
     """EgoState.finite covers what every planner reads (pose, speed); the dynamic model also reads v_y and
     r, so a NaN there is its bad state (fallback), while the kinematic planner plans as usual."""
-    from ego_controller.reference import Reference
+    from ecas.ego_controller.reference import Reference
 
     ref = Reference.from_polyline(np.column_stack([np.linspace(0, 300, 301), np.zeros(301)]), 3.5, 3.5)
     ego = EgoState(0.0, 0.0, 0.0, 20.0, vy=0.0, r=math.nan)

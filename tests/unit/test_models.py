@@ -7,8 +7,7 @@ import math
 
 import numpy as np
 import pytest
-
-from ego_controller.models import (
+from ecas.ego_controller.models import (
     augmented_matrices,
     kinematic_bicycle,
     kinematic_bicycle_exact,
@@ -18,7 +17,7 @@ from ego_controller.models import (
     terminal_lqr_weights,
     zoh,
 )
-from ego_controller.params import VehicleParams
+from ecas.ego_controller.params import VehicleParams
 
 VEH = VehicleParams()
 OTHER = VehicleParams(lf_m=1.1, lr_m=1.6, length_m=4.9)

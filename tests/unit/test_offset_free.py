@@ -10,18 +10,17 @@ import math
 
 import numpy as np
 import pytest
+from ecas.bridge.cosim import TRACE_COLUMNS, CoSim
+from ecas.bridge.stack import StackConfig, build_stack
+from ecas.bridge.world import AnalyticWorld
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.models import kinematic_bicycle_exact, lti_discrete, lti_matrices, zoh
+from ecas.ego_controller.mpc.base import make_planner
+from ecas.ego_controller.mpc.offset_free import OffsetFreeMPC, disturbance_matrix, observer_gain, observer_poles
+from ecas.ego_controller.params import MPCParams, OffsetFreeParams, VehicleParams
+from ecas.ego_controller.reference import Reference
+from ecas.ego_controller.types import EgoState
 from scipy.linalg import solve_discrete_are
-
-from bridge.cosim import TRACE_COLUMNS, CoSim
-from bridge.stack import StackConfig, build_stack
-from bridge.world import AnalyticWorld
-from ego_controller.errors import ConfigError
-from ego_controller.models import kinematic_bicycle_exact, lti_discrete, lti_matrices, zoh
-from ego_controller.mpc.base import make_planner
-from ego_controller.mpc.offset_free import OffsetFreeMPC, disturbance_matrix, observer_gain, observer_poles
-from ego_controller.params import MPCParams, OffsetFreeParams, VehicleParams
-from ego_controller.reference import Reference
-from ego_controller.types import EgoState
 
 VEH = VehicleParams()
 MPC = MPCParams()

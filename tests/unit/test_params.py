@@ -6,9 +6,8 @@ import dataclasses
 import math
 
 import pytest
-
-from ego_controller.errors import ConfigError
-from ego_controller.params import (
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.params import (
     LeadVehicleParams,
     MPCParams,
     PlantParams,

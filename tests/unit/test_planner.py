@@ -8,18 +8,17 @@ import math
 
 import numpy as np
 import pytest
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.kpi import footprint, rect_gap
+from ecas.ego_controller.models import lti_discrete, terminal_lqr_weights
+from ecas.ego_controller.mpc.base import PLANNERS, Plan, make_planner
+from ecas.ego_controller.mpc.solvers import SOLVERS, QPResult
+from ecas.ego_controller.params import MPCParams, VehicleParams
+from ecas.ego_controller.reference import Reference
+from ecas.ego_controller.types import EgoState, Obstacle
+from ecas.tools.demo import demo_reference
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-from ego_controller.errors import ConfigError
-from ego_controller.kpi import footprint, rect_gap
-from ego_controller.models import lti_discrete, terminal_lqr_weights
-from ego_controller.mpc.base import PLANNERS, Plan, make_planner
-from ego_controller.mpc.solvers import SOLVERS, QPResult
-from ego_controller.params import MPCParams, VehicleParams
-from ego_controller.reference import Reference
-from ego_controller.types import EgoState, Obstacle
-from tools.demo import demo_reference
 
 VEH = VehicleParams()
 MPC = MPCParams()
@@ -497,7 +496,7 @@ def test_closing_from_behind_rule_6():
     closes 5.3 m/s x 4 s + 0.5 s x 27.3 m/s = 34.9 m > its 12.1 m gap -> blocks; the same car 60 m
     behind does not (55.5 m > 34.9 m); a car at the ego's speed 20 m behind does not (15.5 > 11 m);
     one ahead of the ego never does."""
-    from ego_controller.constraints import closing_from_behind
+    from ecas.ego_controller.constraints import closing_from_behind
 
     def f(s_o, v_o):
         return closing_from_behind(s_o, v_o, 4.5, 100.0, 22.0, 4.5, 130.0, 15.0, 45.0, 0.5, 4.0, 1.4)

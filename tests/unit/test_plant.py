@@ -9,13 +9,12 @@ import time
 
 import numpy as np
 import pytest
+from ecas.ego_controller.errors import EcasError
+from ecas.ego_controller.params import G_MPS2, PlantParams, TyreParams, VehicleParams
+from ecas.ego_controller.plant import Plant
+from ecas.ego_controller.types import VehicleMeasurement
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-from ego_controller.errors import EcasError
-from ego_controller.params import G_MPS2, PlantParams, TyreParams, VehicleParams
-from ego_controller.plant import Plant
-from ego_controller.types import VehicleMeasurement
 
 VEH = VehicleParams()
 TYRE = TyreParams()

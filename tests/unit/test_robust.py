@@ -7,13 +7,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from ego_controller.mpc.base import make_planner
-from ego_controller.mpc.robust import RobustMPC
-from ego_controller.params import MPCParams, RobustParams, VehicleParams
-from ego_controller.reference import Reference
-from ego_controller.robust_sets import TubeKey, tube_sets
-from ego_controller.types import EgoState, Obstacle
+from ecas.ego_controller.mpc.base import make_planner
+from ecas.ego_controller.mpc.robust import RobustMPC
+from ecas.ego_controller.params import MPCParams, RobustParams, VehicleParams
+from ecas.ego_controller.reference import Reference
+from ecas.ego_controller.robust_sets import TubeKey, tube_sets
+from ecas.ego_controller.types import EgoState, Obstacle
 
 VEH = VehicleParams()
 MPC = MPCParams()
@@ -37,7 +36,7 @@ def _closed_loop(plant: str, seed: int, steps: int = 80, e_y0: float = 1.0):
     (a vertex or a random convex combination of W's vertices). Returns the per-step records."""
     rng = np.random.default_rng(seed)
     pl = make_planner("robust")
-    from ego_controller.robust_sets import lpv_models
+    from ecas.ego_controller.robust_sets import lpv_models
 
     _, models, A_bar, B_bar = lpv_models(RP.v_nom_mps, MPC.ts_s, VEH, RP.speed_spread, RP.n_vertices)
     xi = np.array([100.0, e_y0, RP.v_nom_mps, 0.0])
@@ -69,7 +68,7 @@ def test_monte_carlo_true_state_stays_in_the_tube(plant):
     disturbance (the LPV mismatch (A - A_bar) xi + (B - B_bar) u, or the drawn w) lies in W; the true
     state stays in X (|e_psi| <= 0.15 rad, speed in the band) and the applied input in U. With the LPV
     plant the lateral error settles (|y| < 0.1 m at the end)."""
-    from ego_controller.robust_sets import h_rep
+    from ecas.ego_controller.robust_sets import h_rep
 
     F, g = h_rep(TS.W @ TS.Z.basis)
     for seed in range(10):

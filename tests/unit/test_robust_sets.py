@@ -9,12 +9,10 @@ import json
 
 import numpy as np
 import pytest
-from scipy.linalg import solve_discrete_are
-
-from ego_controller.errors import ConfigError, InfeasibleError
-from ego_controller.models import lti_discrete
-from ego_controller.params import MPCParams, RobustParams, VehicleParams
-from ego_controller.robust_sets import (
+from ecas.ego_controller.errors import ConfigError, InfeasibleError
+from ecas.ego_controller.models import lti_discrete
+from ecas.ego_controller.params import MPCParams, RobustParams, VehicleParams
+from ecas.ego_controller.robust_sets import (
     TubeKey,
     band_centres,
     box_vertices,
@@ -25,6 +23,7 @@ from ego_controller.robust_sets import (
     tube_sets,
     unit_directions,
 )
+from scipy.linalg import solve_discrete_are
 
 VEH = VehicleParams()
 MPC = MPCParams()
@@ -199,7 +198,7 @@ def test_a_bad_parameter_set_raises_infeasible_error_naming_the_bound():
     bad = RobustParams(speed_spread=0.5, band_ratio=1.25, max_lat_accel_mps2=15.0)
     with pytest.raises(InfeasibleError, match=r"robust sets at v_c = 22\.22 m/s .*U_bar delta: .* is empty"):
         tube_sets(TubeKey(22.222, VEH, MPC, bad))
-    from ego_controller.mpc.base import make_planner
+    from ecas.ego_controller.mpc.base import make_planner
 
     with pytest.raises(InfeasibleError, match="speed_spread"):
         make_planner("robust", robust=bad)
@@ -224,7 +223,7 @@ def test_band_centres_cover_the_speed_range():
 def test_ecas_sets_writes_the_figures_and_the_json(tmp_path):
     """`ecas sets --out DIR`: states.png, inputs.png, tube.png and sets.json with alpha, s and the support
     values; the figures match the default band."""
-    from tools.cli import main
+    from ecas.tools.cli import main
 
     assert main(["sets", "--out", str(tmp_path)]) == 0
     for png in ("states.png", "inputs.png", "tube.png"):
@@ -239,7 +238,7 @@ def test_ecas_sets_writes_the_figures_and_the_json(tmp_path):
 
 def test_ecas_sets_with_a_bad_spread_exits_2(tmp_path, capsys):
     """A spread that empties the tightened sets: exit code 2 and one `error: robust sets ...` line."""
-    from tools.cli import main
+    from ecas.tools.cli import main
 
     assert main(["sets", "--out", str(tmp_path), "--spread", "0.45"]) == 2
     err = capsys.readouterr().err.strip().splitlines()

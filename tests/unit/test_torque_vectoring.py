@@ -9,19 +9,18 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
-
-from ego_controller.errors import ConfigError
-from ego_controller.params import G_MPS2, PlantParams, TVParams, VehicleParams
-from ego_controller.torque_vectoring import (
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.params import G_MPS2, PlantParams, TVParams, VehicleParams
+from ecas.ego_controller.torque_vectoring import (
     YAW_RATE_TAU_S,
     TorqueVectoring,
     TVCommand,
     cg_force_jacobian,
     cg_forces,
 )
-from ego_controller.types import VehicleMeasurement
+from ecas.ego_controller.types import VehicleMeasurement
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 VEH = VehicleParams()
 R = VEH.wheel_radius_m
