@@ -1,6 +1,6 @@
 """ECAS bridge: SUMO co-simulation (libsumo or TraCI), the multi-rate loop, the CAN interface.
 
-    from ecas.bridge import EgoPlugin      # ECAS inside a SUMO simulation you own (see bridge/plugin.py)
+from ecas.bridge import EgoPlugin      # ECAS inside a SUMO simulation you own (see bridge/plugin.py)
 """
 
 

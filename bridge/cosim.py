@@ -70,8 +70,30 @@ MRM_STANDSTILL_MPS = 0.05  # m/s, below this the MRM holds the ego (minimal-risk
 LANE_HOLD_TAU_S = 1.0  # s, time constant of the lateral offset under the lane-keeping law (poles ~3 rad/s, zeta 0.7)
 MRM_K_EY, MRM_K_EPSI = 0.05, 0.5  # rad/m, rad/rad: the lane-keeping law of the planner's braking fallback
 
-TRACE_COLUMNS = ("t", "x", "y", "psi", "vx", "vy", "r", "delta", "ax", "ey", "epsi", "beta", "mz",
-                 "T_fl", "T_fr", "T_rl", "T_rr", "min_gap_m", "delta_cmd", "ax_cmd", "v_cmd", "s")
+TRACE_COLUMNS = (
+    "t",
+    "x",
+    "y",
+    "psi",
+    "vx",
+    "vy",
+    "r",
+    "delta",
+    "ax",
+    "ey",
+    "epsi",
+    "beta",
+    "mz",
+    "T_fl",
+    "T_fr",
+    "T_rl",
+    "T_rr",
+    "min_gap_m",
+    "delta_cmd",
+    "ax_cmd",
+    "v_cmd",
+    "s",
+)
 
 
 FAILURE_KINDS = ("qp", "bad_state", "exception", "nonfinite_plan", "collision_predicted")  # planner_failures_by_kind
@@ -120,11 +142,22 @@ class EgoEngine:
     whole ticks; perceive() hands it the obstacles seen at world time t_obs, and every plan uses them
     extrapolated at constant velocity to the plan's time (zero offset when the world steps at ts)."""
 
-    def __init__(self, ref: Reference, planner, tv: TorqueVectoring, plant: Plant,
-                 vehicle: VehicleParams | None = None, plant_params: PlantParams | None = None,
-                 friction_override: float | None = None, keep_plans_every: int = 5, channel=None,
-                 t0_s: float = 0.0, trace_every: int = 1, path_every: int = 1,
-                 mrm_after_failures: int = MRM_AFTER_FAILURES):
+    def __init__(
+        self,
+        ref: Reference,
+        planner,
+        tv: TorqueVectoring,
+        plant: Plant,
+        vehicle: VehicleParams | None = None,
+        plant_params: PlantParams | None = None,
+        friction_override: float | None = None,
+        keep_plans_every: int = 5,
+        channel=None,
+        t0_s: float = 0.0,
+        trace_every: int = 1,
+        path_every: int = 1,
+        mrm_after_failures: int = MRM_AFTER_FAILURES,
+    ):
         self.ref, self.planner, self.tv, self.plant = ref, planner, tv, plant
         self.vehicle = vehicle or VehicleParams()
         self.guard = CommandGuard(plant_params or PlantParams())
@@ -246,9 +279,11 @@ class EgoEngine:
         self._lk_brake = self._lk_keep = False
         if self._judge(plan) and len(self._streak) >= self.mrm_after:
             kinds = ", ".join(f"{k} x{self._streak.count(k)}" for k in FAILURE_KINDS if k in self._streak)
-            self.mrm = {"t_s": t_plan, "standstill_t_s": None,
-                        "reason": f"{len(self._streak)} consecutive planner failures ({kinds}; last status "
-                                  f"{plan.status!r})"}
+            self.mrm = {
+                "t_s": t_plan,
+                "standstill_t_s": None,
+                "reason": f"{len(self._streak)} consecutive planner failures ({kinds}; last status {plan.status!r})",
+            }
             self._mrm_plan(t_plan, count=False)  # this period's status is the planner's
             return
         if self._periods % self.keep_plans_every == 0:
@@ -301,9 +336,15 @@ class EgoEngine:
             self._streak = []
             return False
         if len(self.failure_log) < FAILURE_LOG_MAX:
-            self.failure_log.append({"t_s": round(self._t_plan, 6), "kind": kind, "status": st,
-                                     "obstacle": hit.id if kind == "collision_predicted" else None,
-                                     "lane_hold": self._lk_keep})
+            self.failure_log.append(
+                {
+                    "t_s": round(self._t_plan, 6),
+                    "kind": kind,
+                    "status": st,
+                    "obstacle": hit.id if kind == "collision_predicted" else None,
+                    "lane_hold": self._lk_keep,
+                }
+            )
         self.failures[kind] += 1
         if not counts:
             self._streak = []  # handled: the run of failures towards the MRM is broken
@@ -477,9 +518,27 @@ class EgoEngine:
                 self._chunks.append(self._buf)
                 self._buf = np.zeros_like(self._buf)
                 self._row = 0
-            self._buf[self._row] = (t, meas.X, meas.Y, meas.psi, meas.vx, meas.vy, meas.r, meas.delta, meas.ax,
-                                    pr.e_y, pr.e_psi, meas.beta, cmd.mz_nm, *torques,
-                                    g if math.isfinite(g) else np.nan, self._delta_cmd, self._ax_cmd, v_cmd, pr.s)
+            self._buf[self._row] = (
+                t,
+                meas.X,
+                meas.Y,
+                meas.psi,
+                meas.vx,
+                meas.vy,
+                meas.r,
+                meas.delta,
+                meas.ax,
+                pr.e_y,
+                pr.e_psi,
+                meas.beta,
+                cmd.mz_nm,
+                *torques,
+                g if math.isfinite(g) else np.nan,
+                self._delta_cmd,
+                self._ax_cmd,
+                v_cmd,
+                pr.s,
+            )
             self._row += 1
         self.timings["tv_s"] += t1 - t0
         self.timings["plant_s"] += t2 - t1
@@ -496,8 +555,13 @@ class EgoEngine:
     def trace(self) -> np.ndarray:
         return np.vstack([*self._chunks, self._buf[: self._row]]) if self._chunks else self._buf[: self._row].copy()
 
-    def result(self, end_reason: str = "duration", world_collisions: int = 0, extra_timings: dict | None = None,
-               world_events: dict | None = None) -> LoopResult:
+    def result(
+        self,
+        end_reason: str = "duration",
+        world_collisions: int = 0,
+        extra_timings: dict | None = None,
+        world_events: dict | None = None,
+    ) -> LoopResult:
         """The run's LoopResult (summary as `ecas run` writes it). end_reason: the world's, unless the
         ego's own run ended first."""
         ref, planner, tv, v, ch = self.ref, self.planner, self.tv, self.vehicle, self.channel
@@ -545,8 +609,7 @@ class EgoEngine:
             "sim_time_s": float(sim_time),
             "wall_time_s": wall,
             "realtime_factor": float(sim_time / wall) if wall > 0 else None,
-            "planner_ms": {"median": float(np.median(pm)), "p99": float(np.percentile(pm, 99)),
-                           "max": float(pm.max())},
+            "planner_ms": {"median": float(np.median(pm)), "p99": float(np.percentile(pm, 99)), "max": float(pm.max())},
             "planner_status": self.statuses,
             "qp_failures": int(counters.get("qp_failures", 0)),
             "qp_backup_solves": int(counters.get("qp_backup_solves", 0)),  # the backup solver asked ...
@@ -588,14 +651,38 @@ class EgoEngine:
 class CoSim:
     """Runs one ego stack against a world (SUMO or analytic), one planner period at a time."""
 
-    def __init__(self, world, ref: Reference, planner, tv: TorqueVectoring, plant: Plant,
-                 vehicle: VehicleParams | None = None, plant_params: PlantParams | None = None,
-                 friction_override: float | None = None, keep_plans_every: int = 5, channel=None,
-                 trace_every: int = 1, path_every: int = 1, mrm_after_failures: int = MRM_AFTER_FAILURES):
+    def __init__(
+        self,
+        world,
+        ref: Reference,
+        planner,
+        tv: TorqueVectoring,
+        plant: Plant,
+        vehicle: VehicleParams | None = None,
+        plant_params: PlantParams | None = None,
+        friction_override: float | None = None,
+        keep_plans_every: int = 5,
+        channel=None,
+        trace_every: int = 1,
+        path_every: int = 1,
+        mrm_after_failures: int = MRM_AFTER_FAILURES,
+    ):
         self.world = world
-        self.engine = EgoEngine(ref, planner, tv, plant, vehicle, plant_params, friction_override, keep_plans_every,
-                                channel, t0_s=0.0, trace_every=trace_every, path_every=path_every,
-                                mrm_after_failures=mrm_after_failures)
+        self.engine = EgoEngine(
+            ref,
+            planner,
+            tv,
+            plant,
+            vehicle,
+            plant_params,
+            friction_override,
+            keep_plans_every,
+            channel,
+            t0_s=0.0,
+            trace_every=trace_every,
+            path_every=path_every,
+            mrm_after_failures=mrm_after_failures,
+        )
         self.ts = self.engine.ts
 
     @property
@@ -639,6 +726,9 @@ class CoSim:
                 progress((period + 1) * self.ts)
             if eng.end_reason is not None:
                 break
-        events = {"counts": counts, "log": log, "end_detected_t_s": round(eng.time_s, 6)
-                  if end_reason in ("ego_removed", "world_ended") else None}
+        events = {
+            "counts": counts,
+            "log": log,
+            "end_detected_t_s": round(eng.time_s, 6) if end_reason in ("ego_removed", "world_ended") else None,
+        }
         return eng.result(end_reason, world_collisions, {"world_s": world_s}, world_events=events)

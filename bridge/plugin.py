@@ -40,19 +40,36 @@ from .sumo import SumoWorld, psi_from_sumo_angle
 class EgoPlugin:
     """One ego taken over inside a user's SUMO simulation (libsumo or a TraCI connection)."""
 
-    def __init__(self, sumo, ego_id: str, planner: str = "nominal", solver: str = "osqp",
-                 torque_vectoring: bool = True, can: str = "none", out: str | Path | None = None,
-                 friction: float | None = None, perception_range_m: float = 200.0, speed_kmh: float | None = None,
-                 mpc: MPCParams | None = None, vehicle: VehicleParams | None = None, plots: bool = True,
-                 gui: bool = False):
+    def __init__(
+        self,
+        sumo,
+        ego_id: str,
+        planner: str = "nominal",
+        solver: str = "osqp",
+        torque_vectoring: bool = True,
+        can: str = "none",
+        out: str | Path | None = None,
+        friction: float | None = None,
+        perception_range_m: float = 200.0,
+        speed_kmh: float | None = None,
+        mpc: MPCParams | None = None,
+        vehicle: VehicleParams | None = None,
+        plots: bool = True,
+        gui: bool = False,
+    ):
         if not isinstance(ego_id, str) or not ego_id:
             raise ConfigError(f"ego.id: expected a vehicle id, got {ego_id!r}")
         if friction is not None and not (0.0 < friction <= 1.5):
             raise ConfigError(f"road.friction: {friction} is out of range: must be in (0, 1.5]")
         self.api = sumo
         self.ego_id = ego_id
-        self.cfg = StackConfig(planner=planner, solver=solver, torque_vectoring=torque_vectoring,
-                               mpc=mpc or MPCParams(), vehicle=vehicle or VehicleParams())
+        self.cfg = StackConfig(
+            planner=planner,
+            solver=solver,
+            torque_vectoring=torque_vectoring,
+            mpc=mpc or MPCParams(),
+            vehicle=vehicle or VehicleParams(),
+        )
         # build a planner once now, so that a bad planner/solver name fails at construction
         build_stack(self.cfg, 0.0, 0.0, 0.0, 1.0)
         self.can_spec = can
@@ -147,8 +164,9 @@ class EgoPlugin:
             from .can.channel import make_channel  # python-can only when a bus is used
 
             self.channel = make_channel(self.can_spec, self.cfg.plant)
-        self.engine = EgoEngine(self.ref, planner, tv, plant, v, self.cfg.plant, self.friction, channel=self.channel,
-                                t0_s=t)
+        self.engine = EgoEngine(
+            self.ref, planner, tv, plant, v, self.cfg.plant, self.friction, channel=self.channel, t0_s=t
+        )
         self.takeover_time_s = t
         w.push_ego(self.ego_id, x, y, psi, speed, self._sumo_length, v.cg_to_front_bumper_m)
         self.engine.perceive(w.obstacles((x, y), self.range_m), t)
@@ -163,8 +181,9 @@ class EgoPlugin:
         if self._summary is not None:
             return self._summary
         if self.engine is None:
-            raise ConfigError(f"ego.id: vehicle {self.ego_id!r} never departed (the simulation ran to "
-                              f"t = {self._t_last:g} s)")
+            raise ConfigError(
+                f"ego.id: vehicle {self.ego_id!r} never departed (the simulation ran to t = {self._t_last:g} s)"
+            )
         try:
             result = self.engine.result(self.end_reason or "simulation_end", len(self._collision_pairs))
         finally:
@@ -181,8 +200,9 @@ class EgoPlugin:
         if self.out is not None:
             from ecas.tools.output import write_run  # matplotlib only when figures are wanted
 
-            write_run(self.out, result, self.ref, f"{self.ego_id}: {self.cfg.planner}/{self.cfg.solver}",
-                      plots=self.plots)
+            write_run(
+                self.out, result, self.ref, f"{self.ego_id}: {self.cfg.planner}/{self.cfg.solver}", plots=self.plots
+            )
         self._summary = s
         self.world.close()  # attach mode: leaves the user's simulation running
         return s

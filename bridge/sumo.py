@@ -33,8 +33,14 @@ import numpy as np
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.types import Obstacle
 
-__all__ = ["EgoTakeover", "RouteGeometry", "SumoVehicleState", "SumoWorld", "psi_from_sumo_angle",
-           "sumo_angle_from_psi"]
+__all__ = [
+    "EgoTakeover",
+    "RouteGeometry",
+    "SumoVehicleState",
+    "SumoWorld",
+    "psi_from_sumo_angle",
+    "sumo_angle_from_psi",
+]
 
 COLLISION_ACTIONS = ("none", "warn", "teleport", "remove")
 # moveToXY keepRoute bitset: 1 = map onto the vehicle's own route only, 2 = keep the exact x, y (may
@@ -48,8 +54,12 @@ _MAX_OBSTACLE_ROUTE_EDGES = 200  # an obstacle's route follows the lane's succes
 try:  # the TraCI client raises its own classes (plugin mode with a user's TraCI connection)
     import traci.exceptions as _traci_exc
 
-    _SUMO_ERRORS: tuple = (libsumo.TraCIException, libsumo.FatalTraCIError, _traci_exc.TraCIException,
-                           _traci_exc.FatalTraCIError)
+    _SUMO_ERRORS: tuple = (
+        libsumo.TraCIException,
+        libsumo.FatalTraCIError,
+        _traci_exc.TraCIException,
+        _traci_exc.FatalTraCIError,
+    )
 except ImportError:  # pragma: no cover - traci ships with libsumo
     _SUMO_ERRORS = (libsumo.TraCIException, libsumo.FatalTraCIError)
 
@@ -405,8 +415,14 @@ class SumoWorld:
             import sumo as _sumo_pkg
             import traci
 
-            cmd = [os.path.join(_sumo_pkg.SUMO_HOME, "bin", "sumo-gui"), *cmd[1:], "--start", "--quit-on-end",
-                   "--window-size", "1200,700"]
+            cmd = [
+                os.path.join(_sumo_pkg.SUMO_HOME, "bin", "sumo-gui"),
+                *cmd[1:],
+                "--start",
+                "--quit-on-end",
+                "--window-size",
+                "1200,700",
+            ]
             self.command = tuple(cmd)
             self._api = traci
         try:
@@ -652,13 +668,14 @@ class SumoWorld:
             edge = V.getRoadID(ego_id)
             lane_index = V.getLaneIndex(ego_id)
             if edge.startswith(":"):  # on a junction: the rest of the route from the next edge
-                edges = route[idx + 1:] if idx + 1 < len(route) else route[idx:]
+                edges = route[idx + 1 :] if idx + 1 < len(route) else route[idx:]
                 lane_pos = 0.0
             else:
                 edges = route[idx:]
                 lane_pos = V.getLanePosition(ego_id)
-            state = EgoTakeover(edges, lane_index, lane_pos, V.getSpeed(ego_id), V.getLength(ego_id),
-                                V.getWidth(ego_id), edge)
+            state = EgoTakeover(
+                edges, lane_index, lane_pos, V.getSpeed(ego_id), V.getLength(ego_id), V.getWidth(ego_id), edge
+            )
             V.setSpeedMode(ego_id, 0)
             V.setLaneChangeMode(ego_id, 0)
             V.setColor(ego_id, (255, 0, 0, 255))
@@ -666,15 +683,25 @@ class SumoWorld:
         self._dims[ego_id] = (state.length_m, state.width_m)
         return state
 
-    def _add_vehicle(self, vid: str, edges: list[str], lane: int, pos: float, speed: float, length: float,
-                     width: float, decel: float | None) -> None:
+    def _add_vehicle(
+        self,
+        vid: str,
+        edges: list[str],
+        lane: int,
+        pos: float,
+        speed: float,
+        length: float,
+        width: float,
+        decel: float | None,
+    ) -> None:
         """Route, type and vehicle of one inserted vehicle; lane changes off (ECAS or the scenario
         decides where it drives)."""
         route_id, type_id = f"ecas_route_{vid}", f"ecas_type_{vid}"
         self._api.route.add(route_id, edges)
         self._make_type(type_id, length, width, decel)
-        self._api.vehicle.add(vid, route_id, type_id, depart="now", departLane=str(lane), departPos=repr(pos),
-                              departSpeed=repr(speed))
+        self._api.vehicle.add(
+            vid, route_id, type_id, depart="now", departLane=str(lane), departPos=repr(pos), departSpeed=repr(speed)
+        )
         self._api.vehicle.setLaneChangeMode(vid, 0)
 
     def _check_route(self, key: str, route_edges: object) -> tuple[str, ...]:
@@ -748,8 +775,16 @@ class SumoWorld:
             d_b = _check_finite(f"{key}.brake_decel_mps2", brake_decel_mps2, 0.1, 15.0, " m/s^2")
             brake = _Brake(t_b, d_b)
         with _Boundary(f" (inserting {key} {obs_id!r} on {edge}_{lane} at {pos:g} m)"):
-            self._add_vehicle(obs_id, self._route_ahead(edge, lane), lane, pos, speed, length, width,
-                              brake.decel_mps2 if brake else None)
+            self._add_vehicle(
+                obs_id,
+                self._route_ahead(edge, lane),
+                lane,
+                pos,
+                speed,
+                length,
+                width,
+                brake.decel_mps2 if brake else None,
+            )
             self._insert_at(obs_id, edge, lane, pos)
             self._api.vehicle.setSpeed(obs_id, speed)  # held until changed; speed 0 = stays put
         self._dims[obs_id] = (length, width)

@@ -56,8 +56,9 @@ class AnalyticObstacle:
 class AnalyticWorld:
     """Obstacles on an analytic road, advanced exactly each step."""
 
-    def __init__(self, ref: Reference, obstacles: list[AnalyticObstacle], step_s: float = 0.1,
-                 perception_range_m: float = 200.0):
+    def __init__(
+        self, ref: Reference, obstacles: list[AnalyticObstacle], step_s: float = 0.1, perception_range_m: float = 200.0
+    ):
         self.ref = ref
         self.items = list(obstacles)
         self.step_s = step_s
@@ -153,17 +154,34 @@ class SumoAdapter:
         self.sw.push_ego(self.ego_id, x, y, psi, speed_mps, self.length_m, self.cg_to_front_m)
 
     # ------------------------------------------------------------------ fault injection
-    def schedule_insert(self, t_s: float, vid: str, edge: str, lane: int, pos_m: float, speed_mps: float,
-                        length_m: float = 4.5, width_m: float = 1.8, brake_at_s: float | None = None,
-                        brake_decel_mps2: float | None = None, index: int | None = None) -> None:
+    def schedule_insert(
+        self,
+        t_s: float,
+        vid: str,
+        edge: str,
+        lane: int,
+        pos_m: float,
+        speed_mps: float,
+        length_m: float = 4.5,
+        width_m: float = 1.8,
+        brake_at_s: float | None = None,
+        brake_decel_mps2: float | None = None,
+        index: int | None = None,
+    ) -> None:
         """Insert an obstacle (SumoWorld.add_obstacle) at SUMO time t_s; edge, lane and position are
         checked now, so that a bad scenario fails before the run."""
         sw = self.sw
         key = f"obstacle[{index}]" if index is not None else f"obstacle[{vid!r}]"
         sw._check_edge(f"{key}.edge", edge)
         sw._check_lane_pos(key, edge, lane, pos_m, "pos")
-        self._schedule.append(_Scheduled(float(t_s), "insert", vid, (edge, lane, pos_m, speed_mps, length_m, width_m,
-                                                                      brake_at_s, brake_decel_mps2, index)))
+        self._schedule.append(
+            _Scheduled(
+                float(t_s),
+                "insert",
+                vid,
+                (edge, lane, pos_m, speed_mps, length_m, width_m, brake_at_s, brake_decel_mps2, index),
+            )
+        )
 
     def schedule_remove(self, t_s: float, vid: str) -> None:
         """Remove a vehicle (SumoWorld.remove_vehicle; the ego too) at SUMO time t_s."""

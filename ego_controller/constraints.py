@@ -62,8 +62,7 @@ class HalfPlane:
         return self.value(x, y) <= tol
 
 
-def ego_extent(front_m: float, rear_m: float, half_width_m: float, rel_heading_rad: float
-               ) -> tuple[float, float]:
+def ego_extent(front_m: float, rear_m: float, half_width_m: float, rel_heading_rad: float) -> tuple[float, float]:
     """Half-extents (along, across) of the axis-aligned box that holds the ego footprint, reflected
     about its CG, for any relative heading up to |rel_heading_rad| [m].
 
@@ -81,8 +80,15 @@ def _extent(a: float, b: float, th):
     return a * np.cos(phi) + b * np.sin(phi)
 
 
-def road_halfplanes(x_ref: float, y_ref: float, psi_ref: float, left_width_m: float, right_width_m: float,
-                    ego_half_extent_m: float, margin_m: float = 0.0) -> tuple[HalfPlane, HalfPlane]:
+def road_halfplanes(
+    x_ref: float,
+    y_ref: float,
+    psi_ref: float,
+    left_width_m: float,
+    right_width_m: float,
+    ego_half_extent_m: float,
+    margin_m: float = 0.0,
+) -> tuple[HalfPlane, HalfPlane]:
     """The virtual straight road at one prediction step (paper labels "upper", "equation upper",
     "lower", "equation lower"): a line through P1 on the left (outer) edge and one through P2 on the
     right (inner) edge, both with the slope psi_ref of the reference at that step, moved inwards by
@@ -114,23 +120,40 @@ class ObstacleGeometry:
         return c * dx + s * dy, -s * dx + c * dy
 
 
-def inflate(cx: float, cy: float, psi: float, length_m: float, width_m: float,
-            ego_along_m: float, ego_across_m: float, lateral_margin_m: float) -> ObstacleGeometry:
-    return ObstacleGeometry(cx, cy, psi, 0.5 * length_m + ego_along_m,
-                            0.5 * width_m + ego_across_m + lateral_margin_m)
+def inflate(
+    cx: float,
+    cy: float,
+    psi: float,
+    length_m: float,
+    width_m: float,
+    ego_along_m: float,
+    ego_across_m: float,
+    lateral_margin_m: float,
+) -> ObstacleGeometry:
+    return ObstacleGeometry(cx, cy, psi, 0.5 * length_m + ego_along_m, 0.5 * width_m + ego_across_m + lateral_margin_m)
 
 
-def safety_radius(v_ego_mps: float, v_obs_mps: float, t_gap_s: float, lead_length_m: float,
-                  lead_lr_m: float) -> float:
+def safety_radius(v_ego_mps: float, v_obs_mps: float, t_gap_s: float, lead_length_m: float, lead_lr_m: float) -> float:
     """Radius of the FCC/RCC circle: L_x + l_rL with L_x = v_x t + L_c (paper, after label
     "first-point"). The speed is the faster of the two so that a vehicle closing in from behind
     gets the same margin as one being approached."""
     return max(v_ego_mps, v_obs_mps, 0.0) * t_gap_s + lead_length_m + lead_lr_m
 
 
-def closing_from_behind(s_other_m: float, v_other_mps: float, len_other_m: float, s_ego_m: float, v_ego_mps: float,
-                        len_ego_m: float, s_target_m: float, v_target_mps: float, radius_m: float,
-                        headway_s: float, window_max_s: float, window_min_s: float) -> bool:
+def closing_from_behind(
+    s_other_m: float,
+    v_other_mps: float,
+    len_other_m: float,
+    s_ego_m: float,
+    v_ego_mps: float,
+    len_ego_m: float,
+    s_target_m: float,
+    v_target_mps: float,
+    radius_m: float,
+    headway_s: float,
+    window_max_s: float,
+    window_min_s: float,
+) -> bool:
     """Rule 6: does a vehicle behind the ego (arc length s_other < s_ego) reach it while the ego passes the
     target? The pass lasts until the ego is radius_m past the target, T = (s_target - s_ego + R) /
     (v_ego - v_target), within [window_min_s, window_max_s]; the other vehicle reaches the ego when the
@@ -179,8 +202,9 @@ def collision_rows(cx, cy, psi, half_along, half_across, side, is_fcc, radius_m,
     return nx, ny, nx * p3x + ny * p3y
 
 
-def collision_halfplane(geo: ObstacleGeometry, side: Side, mode: Mode, radius_m: float,
-                        lateral_w_m: float) -> HalfPlane:
+def collision_halfplane(
+    geo: ObstacleGeometry, side: Side, mode: Mode, radius_m: float, lateral_w_m: float
+) -> HalfPlane:
     """FCC / RCC / side / behind half-plane of one obstacle at one prediction step.
 
     FCC (labels "first-point" .. "equation FCC"): the line through P3, on the obstacle's longitudinal
@@ -203,8 +227,9 @@ def collision_halfplane(geo: ObstacleGeometry, side: Side, mode: Mode, radius_m:
     if mode == "behind":
         r = max(radius_m, geo.half_along_m)  # t.(z - c) <= -r
         return HalfPlane(c, s, c * geo.cx + s * geo.cy - r, "behind")
-    ax, ay, b = collision_rows(geo.cx, geo.cy, geo.psi, geo.half_along_m, geo.half_across_m, side,
-                               mode == "fcc", radius_m, lateral_w_m)
+    ax, ay, b = collision_rows(
+        geo.cx, geo.cy, geo.psi, geo.half_along_m, geo.half_across_m, side, mode == "fcc", radius_m, lateral_w_m
+    )
     return HalfPlane(float(ax), float(ay), float(b), mode)
 
 
@@ -223,10 +248,19 @@ class SideDecision:
     mode: Mode  # "fcc" (pass, FCC/RCC by position), "side" (stay clear) or "behind" (no room)
 
 
-def choose_side(ego_ey_m: float, obs_ey_m: float, obs_width_m: float, half_across_m: float,
-                left_edge_ey_m: float, right_edge_ey_m: float, ego_width_m: float, margin_m: float,
-                blocked: list[tuple[float, float]] = (), previous: SideDecision | None = None,
-                obstacle_behind: bool = False) -> SideDecision:
+def choose_side(
+    ego_ey_m: float,
+    obs_ey_m: float,
+    obs_width_m: float,
+    half_across_m: float,
+    left_edge_ey_m: float,
+    right_edge_ey_m: float,
+    ego_width_m: float,
+    margin_m: float,
+    blocked: list[tuple[float, float]] = (),
+    previous: SideDecision | None = None,
+    obstacle_behind: bool = False,
+) -> SideDecision:
     """The passing-side rule of this module's docstring, in road coordinates (e_y, left positive).
 
     left_edge_ey_m / right_edge_ey_m: the road edges' e_y at the obstacle (right one negative).

@@ -21,8 +21,7 @@ from .errors import ConfigError
 # ---------------------------------------------------------------------------------- geometry
 
 
-def footprint(x: float, y: float, psi: float, length: float, width: float,
-              centre_offset: float = 0.0) -> np.ndarray:
+def footprint(x: float, y: float, psi: float, length: float, width: float, centre_offset: float = 0.0) -> np.ndarray:
     """Corners (4, 2) [m] of a length x width rectangle with heading psi [rad], counter-clockwise
     starting at the rear right. The geometric centre is `centre_offset` metres ahead of (x, y)
     along psi (the ego's (x, y) is its CG: offset = (front bumper - rear bumper)/2 measured from
@@ -33,8 +32,14 @@ def footprint(x: float, y: float, psi: float, length: float, width: float,
     hl, hw = 0.5 * length, 0.5 * width
     lx, ly = hl * c, hl * s  # half-length vector
     wx, wy = -hw * s, hw * c  # half-width vector (to the left)
-    return np.array(((cx - lx - wx, cy - ly - wy), (cx + lx - wx, cy + ly - wy),
-                     (cx + lx + wx, cy + ly + wy), (cx - lx + wx, cy - ly + wy)))
+    return np.array(
+        (
+            (cx - lx - wx, cy - ly - wy),
+            (cx + lx - wx, cy + ly - wy),
+            (cx + lx + wx, cy + ly + wy),
+            (cx - lx + wx, cy - ly + wy),
+        )
+    )
 
 
 def _points(poly: Any) -> list[tuple[float, float]]:
@@ -120,8 +125,7 @@ def _rect_frame(rows: Any) -> tuple[float, float, float, float, float, float] | 
     return (0.5 * (x0 + x2), 0.5 * (y0 + y2), ax / la, ay / la, 0.5 * la, 0.5 * math.sqrt(lb2))
 
 
-def _rect_side(frame: tuple[float, float, float, float, float, float],
-               rows: Any) -> tuple[bool, float]:
+def _rect_side(frame: tuple[float, float, float, float, float, float], rows: Any) -> tuple[bool, float]:
     """The other polygon's vertices in the rectangle's own frame: (separated along one of the
     rectangle's two axes, smallest squared vertex-to-rectangle distance)."""
     cx, cy, ux, uy, hl, hw = frame
@@ -197,8 +201,7 @@ def iaca(t: Sequence[float], values: Sequence[float], t_in: float, t_fin: float)
     tt = np.asarray(t, dtype=float)
     vv = np.abs(np.asarray(values, dtype=float))
     if tt.ndim != 1 or vv.shape != tt.shape:
-        raise ConfigError(f"iaca: t and values must be 1-D of the same length, got shapes "
-                          f"{tt.shape} and {vv.shape}")
+        raise ConfigError(f"iaca: t and values must be 1-D of the same length, got shapes {tt.shape} and {vv.shape}")
     if tt.size < 2:
         raise ConfigError(f"iaca: need at least 2 samples, got {tt.size}")
     if not (math.isfinite(t_in) and math.isfinite(t_fin)):
@@ -208,8 +211,7 @@ def iaca(t: Sequence[float], values: Sequence[float], t_in: float, t_fin: float)
     if np.any(np.diff(tt) < 0.0):
         raise ConfigError("iaca: t must be non-decreasing")
     if t_in < tt[0] or t_fin > tt[-1]:
-        raise ConfigError(f"iaca: window [{t_in}, {t_fin}] s is outside the samples "
-                          f"[{tt[0]}, {tt[-1]}] s")
+        raise ConfigError(f"iaca: window [{t_in}, {t_fin}] s is outside the samples [{tt[0]}, {tt[-1]}] s")
     inside = (tt > t_in) & (tt < t_fin)
     ts = np.concatenate(([t_in], tt[inside], [t_fin]))
     vs = np.concatenate(([np.interp(t_in, tt, vv)], vv[inside], [np.interp(t_fin, tt, vv)]))
@@ -244,15 +246,23 @@ class KPIAccumulator:
         self._gap_min: dict[Any, float] = {}
         self._collision = False
 
-    def update(self, t: float, delta: float, ax: float, mz: float, e_y: float, e_psi: float,
-               beta: float, gaps: Mapping[Any, float] | None = None,
-               in_manoeuvre: bool = False) -> None:
+    def update(
+        self,
+        t: float,
+        delta: float,
+        ax: float,
+        mz: float,
+        e_y: float,
+        e_psi: float,
+        beta: float,
+        gaps: Mapping[Any, float] | None = None,
+        in_manoeuvre: bool = False,
+    ) -> None:
         """One control step: time t [s] (non-decreasing), road-wheel angle delta [rad], longitudinal
         acceleration ax [m/s^2], torque-vectoring yaw moment mz [N m], lateral and heading errors
         e_y [m], e_psi [rad], sideslip beta [rad], gaps {obstacle id: footprint gap [m]}."""
         if self.n_steps and t < self._t_prev:
-            raise ConfigError(f"KPIAccumulator.update: t = {t} s is before the previous step "
-                              f"({self._t_prev} s)")
+            raise ConfigError(f"KPIAccumulator.update: t = {t} s is before the previous step ({self._t_prev} s)")
         cur = (abs(delta), abs(ax), abs(mz))
         if self.n_steps == 0:
             self._t0 = t

@@ -30,8 +30,9 @@ def kinematic_bicycle_exact(xi, u, vehicle: VehicleParams = VehicleParams()) -> 
     delta, ax = u
     L = vehicle.wheelbase_m
     beta = math.atan(vehicle.lr_m / L * math.tan(delta))
-    return np.array([vx * math.cos(psi + beta), vx * math.sin(psi + beta), ax,
-                     vx * math.cos(beta) * math.tan(delta) / L])
+    return np.array(
+        [vx * math.cos(psi + beta), vx * math.sin(psi + beta), ax, vx * math.cos(beta) * math.tan(delta) / L]
+    )
 
 
 def lti_matrices(v_nom_mps: float, vehicle: VehicleParams = VehicleParams()) -> tuple[np.ndarray, np.ndarray]:
@@ -58,8 +59,9 @@ def zoh(A: np.ndarray, B: np.ndarray, ts_s: float) -> tuple[np.ndarray, np.ndarr
     return E[:n, :n], E[:n, n:]
 
 
-def lti_discrete(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = VehicleParams(),
-                 gains: tuple[float, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
+def lti_discrete(
+    v_nom_mps: float, ts_s: float, vehicle: VehicleParams = VehicleParams(), gains: tuple[float, float] | None = None
+) -> tuple[np.ndarray, np.ndarray]:
     """A_d, B_d of the kinematic model at v_nom, in closed form.
 
     The model is nilpotent (A^3 = 0), so the ZOH integrals are finite polynomials in ts: this is
@@ -84,8 +86,13 @@ def lti_discrete(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = Vehicle
     return Ad, Bd
 
 
-def lti_discrete_delayed(v_nom_mps: float, ts_s: float, delay_s: float, vehicle: VehicleParams = VehicleParams(),
-                         gains: tuple[float, float] | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def lti_discrete_delayed(
+    v_nom_mps: float,
+    ts_s: float,
+    delay_s: float,
+    vehicle: VehicleParams = VehicleParams(),
+    gains: tuple[float, float] | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """`lti_discrete` with the steering acting delay_s (0 <= delay <= ts) late: over step k the road wheels
     hold delta_{k-1} for the first delay_s, then delta_k (a zero-order hold with a fractional input delay;
     Franklin, Powell & Workman, "Digital Control of Dynamic Systems", 3rd ed., sec. 4.3.4):
@@ -108,8 +115,9 @@ def lti_discrete_delayed(v_nom_mps: float, ts_s: float, delay_s: float, vehicle:
     return Ad, B0, b1
 
 
-def steady_state_gains(v_mps: float, front_stiffness_npr: float, rear_stiffness_npr: float,
-                       vehicle: VehicleParams = VehicleParams()) -> tuple[float, float]:
+def steady_state_gains(
+    v_mps: float, front_stiffness_npr: float, rear_stiffness_npr: float, vehicle: VehicleParams = VehicleParams()
+) -> tuple[float, float]:
     """(beta / delta, L psi' / (v delta)) of the linear single-track model in steady cornering at v, axle
     cornering stiffnesses C_f, C_r [N/rad] (Rajamani 2012, "Vehicle Dynamics and Control", sec. 3.3:
     delta = L / R + K_v a_y with K_v = m (lr / C_f - lf / C_r) / L, beta = lr / R - lf m v^2 / (C_r L R)):
@@ -127,9 +135,14 @@ def steady_state_gains(v_mps: float, front_stiffness_npr: float, rear_stiffness_
     return (lr - m * lf * v2 / (rear_stiffness_npr * L)) / den, L / den
 
 
-def heading_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.ndarray,
-                         vehicle: VehicleParams = VehicleParams(), gains: list | None = None, delay_s: float = 0.0
-                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def heading_ltv_matrices(
+    v_bar_mps: np.ndarray,
+    ts_s: float,
+    psi_bar_rad: np.ndarray,
+    vehicle: VehicleParams = VehicleParams(),
+    gains: list | None = None,
+    delay_s: float = 0.0,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The kinematic model linearised about a guessed speed v_bar_k and heading psi_bar_k per step instead
     of the frame's one speed and psi = 0 (a linear time-varying prediction, as in Falcone et al. 2007,
     "Predictive active steering control for autonomous vehicle systems", IEEE TCST 15(3)): over step k
@@ -153,13 +166,15 @@ def heading_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.nda
     Bd = np.empty((n, 4, 2))
     b1 = np.empty((n, 4))
     for k in range(n):
-        Ad[k], Bd[k], b1[k] = lti_discrete_delayed(float(v[k]), ts_s, delay_s, vehicle,
-                                                   None if gains is None else gains[k])
+        Ad[k], Bd[k], b1[k] = lti_discrete_delayed(
+            float(v[k]), ts_s, delay_s, vehicle, None if gains is None else gains[k]
+        )
     return _turned_back(Ad, Bd, b1, psi_bar)
 
 
-def _turned_back(Ad: np.ndarray, Bd: np.ndarray, b1: np.ndarray, psi_bar: np.ndarray
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def _turned_back(
+    Ad: np.ndarray, Bd: np.ndarray, b1: np.ndarray, psi_bar: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Per-step models (n, nx, nx) / (n, nx, 2) / (n, nx) in axes turned by psi_bar_k, with state
     [x, y, v, phi = psi - psi_bar, ...], written in the frame's axes with psi (in place): the position rows
     through R(psi_bar_k) (positions feed nothing back, so A[0:2, 0:2] stays I), and the affine term
@@ -174,9 +189,14 @@ def _turned_back(Ad: np.ndarray, Bd: np.ndarray, b1: np.ndarray, psi_bar: np.nda
     return Ad, Bd, b1, aff
 
 
-def single_track_matrices(v_mps: float, front_stiffness_npr: float, rear_stiffness_npr: float,
-                          vehicle: VehicleParams = VehicleParams(), yaw_tau_s: float = 0.0,
-                          yaw_loop_column: bool = False) -> tuple[np.ndarray, np.ndarray]:
+def single_track_matrices(
+    v_mps: float,
+    front_stiffness_npr: float,
+    rear_stiffness_npr: float,
+    vehicle: VehicleParams = VehicleParams(),
+    yaw_tau_s: float = 0.0,
+    yaw_loop_column: bool = False,
+) -> tuple[np.ndarray, np.ndarray]:
     """Continuous A, B of the linear dynamic single-track model at speed v in axes along a heading psi_bar
     (Rajamani 2012, "Vehicle Dynamics and Control", sec. 2.3, eq. 2.31 with axle stiffnesses C_f, C_r):
     state [x, y, v, phi = psi - psi_bar, v_y (body lateral velocity), r (yaw rate)], input [delta, a_x],
@@ -215,9 +235,15 @@ def single_track_matrices(v_mps: float, front_stiffness_npr: float, rear_stiffne
     return A, B
 
 
-def dynamic_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.ndarray, stiffness_npr: list,
-                         vehicle: VehicleParams = VehicleParams(), yaw_tau_s: float = 0.0, delay_s: float = 0.0
-                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+def dynamic_ltv_matrices(
+    v_bar_mps: np.ndarray,
+    ts_s: float,
+    psi_bar_rad: np.ndarray,
+    stiffness_npr: list,
+    vehicle: VehicleParams = VehicleParams(),
+    yaw_tau_s: float = 0.0,
+    delay_s: float = 0.0,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """`single_track_matrices` per step k at v_bar_k, discretised by ZOH with the road wheels delay_s late (as
     `lti_discrete_delayed`: B_0 from the hold over ts - delay, b_1 = A_d(ts - delay) B_d(delay); the torque
     vectoring's yaw loop reads the command itself, so its term is held over the whole step), in axes
@@ -248,8 +274,9 @@ def dynamic_ltv_matrices(v_bar_mps: np.ndarray, ts_s: float, psi_bar_rad: np.nda
     return _turned_back(Ad, Bd, b1, psi_bar)
 
 
-def path_error_matrices(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = VehicleParams()
-                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def path_error_matrices(
+    v_nom_mps: float, ts_s: float, vehicle: VehicleParams = VehicleParams()
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Path-error model (paper label off:model) eta = [x, v_x, y, psi, e_y, e_psi] with the
     reference curvature kappa as the disturbance d:
 
@@ -276,8 +303,9 @@ def path_error_matrices(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = 
     return Ad, BBd[:, :2], BBd[:, 2:]
 
 
-def augmented_matrices(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = VehicleParams()
-                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def augmented_matrices(
+    v_nom_mps: float, ts_s: float, vehicle: VehicleParams = VehicleParams()
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Curvature-augmented model (paper label eq:Offset_MPC): Xi = [eta; d] with d(k+1) = d(k),
     A~ = [[A_eta, B_eta_d], [0, I]], B~ = [B_eta; 0], C~ = blockdiag(C_eta, C_eta_d) with the
     measured outputs y = [x, v_x, y, psi, e_y, e_psi] (C_eta = I) and d estimated (C_eta_d = 1)."""
@@ -292,9 +320,16 @@ def augmented_matrices(v_nom_mps: float, ts_s: float, vehicle: VehicleParams = V
 
 
 @functools.lru_cache(maxsize=4096)  # ~5 ms per DARE: shared by every planner of the process
-def terminal_lqr_weights(v_nom_mps: float, ts_s: float, q_ey: float, q_epsi: float, q_v: float,
-                         r_delta: float, r_ax: float, vehicle: VehicleParams = VehicleParams()
-                         ) -> tuple[float, float, float, float]:
+def terminal_lqr_weights(
+    v_nom_mps: float,
+    ts_s: float,
+    q_ey: float,
+    q_epsi: float,
+    q_v: float,
+    r_delta: float,
+    r_ax: float,
+    vehicle: VehicleParams = VehicleParams(),
+) -> tuple[float, float, float, float]:
     """Infinite-horizon LQR cost-to-go of the kinematic model's lateral subsystem ([y, psi] | delta,
     from `lti_discrete`) and speed subsystem (v | a_x): the stabilising DARE solutions
     P_lat = [[p_ey, p_ey_psi], [p_ey_psi, p_psi]] and p_v. Returns (p_ey, p_ey_psi, p_psi, p_v)."""

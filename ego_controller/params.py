@@ -21,11 +21,11 @@ from .errors import ConfigError
 T = TypeVar("T", bound="Validated")
 
 
-def p(default: Any, lo: float | None = None, hi: float | None = None, unit: str = "", doc: str = "",
-      lo_open: bool = False):
+def p(
+    default: Any, lo: float | None = None, hi: float | None = None, unit: str = "", doc: str = "", lo_open: bool = False
+):
     """A dataclass field with a range and a unit. `lo_open`: the lower bound is exclusive."""
-    return field(default=default, metadata={"lo": lo, "hi": hi, "unit": unit, "doc": doc,
-                                            "lo_open": lo_open})
+    return field(default=default, metadata={"lo": lo, "hi": hi, "unit": unit, "doc": doc, "lo_open": lo_open})
 
 
 def _fmt_range(lo, hi, lo_open) -> str:
@@ -61,7 +61,8 @@ class Validated:
                     unit = f" {meta['unit']}" if meta["unit"] else ""
                     raise ConfigError(
                         f"{type(self).__name__}.{f.name}: {v!r}{unit} is outside the allowed range "
-                        f"{_fmt_range(lo, hi, lo_open)}{unit}")
+                        f"{_fmt_range(lo, hi, lo_open)}{unit}"
+                    )
         self._check()
 
     def _check(self) -> None:
@@ -75,8 +76,9 @@ class Validated:
         prefix = f"{where}." if where else ""
         for key in data:
             if key not in names:
-                raise ConfigError(f"{prefix}{key}: unknown key{nearest(key, names)}; "
-                                  f"allowed: {', '.join(sorted(names))}")
+                raise ConfigError(
+                    f"{prefix}{key}: unknown key{nearest(key, names)}; allowed: {', '.join(sorted(names))}"
+                )
         kwargs = {}
         for key, value in data.items():
             default = names[key].default
@@ -91,7 +93,7 @@ class Validated:
             msg = str(exc)
             # "VehicleParams.lf_m: ..." -> "<where>.lf_m: ..."
             if where and msg.startswith(cls.__name__ + "."):
-                msg = prefix + msg[len(cls.__name__) + 1:]
+                msg = prefix + msg[len(cls.__name__) + 1 :]
             raise ConfigError(msg) from None
 
     def with_(self: T, **changes: Any) -> T:
@@ -133,8 +135,10 @@ class VehicleParams(Validated):
 
     def _check(self) -> None:
         if self.front_overhang_m + self.wheelbase_m > self.length_m:
-            raise ConfigError(f"VehicleParams.length_m: {self.length_m} m is shorter than wheelbase "
-                              f"{self.wheelbase_m:.2f} m plus front overhang {self.front_overhang_m} m")
+            raise ConfigError(
+                f"VehicleParams.length_m: {self.length_m} m is shorter than wheelbase "
+                f"{self.wheelbase_m:.2f} m plus front overhang {self.front_overhang_m} m"
+            )
 
 
 @dataclass(frozen=True)
@@ -187,8 +191,13 @@ class MPCParams(Validated):
 
     ts_s: float = p(0.1, 0.01, 1.0, "s", "sampling time (paper)")
     horizon: int = p(14, 2, 100, "steps", "prediction horizon N (paper)")
-    q_ey: float = p(0.1, 0.0, 1e6, "1/m^2", "weight on lateral error; q_epsi/q_ey ~ (v tau)^2 sets a lane-return "
-                   "time tau ~ 1.5 s at 80 km/h")
+    q_ey: float = p(
+        0.1,
+        0.0,
+        1e6,
+        "1/m^2",
+        "weight on lateral error; q_epsi/q_ey ~ (v tau)^2 sets a lane-return time tau ~ 1.5 s at 80 km/h",
+    )
     q_epsi: float = p(100.0, 0.0, 1e6, "1/rad^2", "weight on heading error")
     q_v: float = p(0.5, 0.0, 1e6, "s^2/m^2", "weight on speed error to v_ref")
     q_x: float = p(0.0, 0.0, 1e6, "1/m^2", "weight on longitudinal position error (0: speed governs)")
@@ -202,9 +211,15 @@ class MPCParams(Validated):
     max_lat_accel_frac: float = p(0.8, 0.05, 1.5, "-", "steering bound also keeps v^2 delta/L <= frac mu g")
     min_ax_mps2: float = p(-8.0, -15.0, 0.0, "m/s^2", "braking bound (also capped at -0.9 mu g)")
     max_ax_mps2: float = p(2.0, 0.0, 10.0, "m/s^2", "traction bound")
-    t_gap_s: float = p(1.8, 0.0, 5.0, "s", "desired time gap t in L_x = v_x t + L_c (paper eq. first-point); "
-                      "1.8 s puts P3 ~50 m behind a stopped obstacle at 80 km/h, the distance a 5 m lane "
-                      "change needs at ~3 m/s^2 lateral")
+    t_gap_s: float = p(
+        1.8,
+        0.0,
+        5.0,
+        "s",
+        "desired time gap t in L_x = v_x t + L_c (paper eq. first-point); "
+        "1.8 s puts P3 ~50 m behind a stopped obstacle at 80 km/h, the distance a 5 m lane "
+        "change needs at ~3 m/s^2 lateral",
+    )
     lateral_safety_w_m: float = p(3.0, 0.5, 10.0, "m", "W: lateral radius of the FCC/RCC circle (paper)")
     lateral_margin_m: float = p(0.3, 0.0, 3.0, "m", "clearance added to the footprint inflation")
     road_margin_m: float = p(0.2, 0.0, 3.0, "m", "clearance kept from the road edge beyond half the width")
@@ -212,8 +227,14 @@ class MPCParams(Validated):
     max_obstacles: int = p(6, 0, 64, "-", "obstacles with rows in the fixed QP pattern (nearest first)")
     v_min_model_mps: float = p(1.0, 0.1, 10.0, "m/s", "lowest linearisation speed of the LTI model")
     max_planning_heading_rad: float = p(0.2, 0.0, 1.0, "rad", "relative heading used to inflate footprints")
-    behind_headway_s: float = p(0.5, 0.0, 5.0, "s", "passing-side rule 6: headway a car coming from behind in the "
-                                "target lane keeps when it reaches the ego (constraints.closing_from_behind)")
+    behind_headway_s: float = p(
+        0.5,
+        0.0,
+        5.0,
+        "s",
+        "passing-side rule 6: headway a car coming from behind in the "
+        "target lane keeps when it reaches the ego (constraints.closing_from_behind)",
+    )
     pass_window_max_s: float = p(4.0, 0.1, 30.0, "s", "passing-side rule 6: longest pass considered")
     # nominal planner only, all off by default (the paper's LTI kinematic model):
     # ltv_heading: linearise the prediction about the guessed heading of each step (models.heading_ltv_matrices)
@@ -223,34 +244,56 @@ class MPCParams(Validated):
     # dynamic single-track model with states v_y, r (models.dynamic_ltv_matrices); steer_delay_s below
     ltv_heading: bool = False
     slip_model: str = "kinematic"
-    steer_delay_s: float = p(0.0, 0.0, 1.0, "s", "nominal planner: the road wheels follow the steering command this "
-                             "late (<= ts; models.lti_discrete_delayed), 0: at once (the paper)")
-    yaw_control_tau_s: float = p(0.0, 0.0, 1.0, "s", "slip_model dynamic: time constant of the torque vectoring's "
-                                 "yaw-rate loop in the model (its YAW_RATE_TAU_S with torque vectoring on), 0: passive")
-    cornering_stiffness_per_load: float = p(12.15, 1.0, 50.0, "1/rad", "slip_model steady_state / dynamic: axle "
-                                            "cornering stiffness = this * mu * static axle load (TyreParams by * "
-                                            "cy, the Magic Formula's B C, as D = mu F_z)")
+    steer_delay_s: float = p(
+        0.0,
+        0.0,
+        1.0,
+        "s",
+        "nominal planner: the road wheels follow the steering command this "
+        "late (<= ts; models.lti_discrete_delayed), 0: at once (the paper)",
+    )
+    yaw_control_tau_s: float = p(
+        0.0,
+        0.0,
+        1.0,
+        "s",
+        "slip_model dynamic: time constant of the torque vectoring's "
+        "yaw-rate loop in the model (its YAW_RATE_TAU_S with torque vectoring on), 0: passive",
+    )
+    cornering_stiffness_per_load: float = p(
+        12.15,
+        1.0,
+        50.0,
+        "1/rad",
+        "slip_model steady_state / dynamic: axle "
+        "cornering stiffness = this * mu * static axle load (TyreParams by * "
+        "cy, the Magic Formula's B C, as D = mu F_z)",
+    )
 
     def _check(self) -> None:
         if not isinstance(self.ltv_heading, bool):
             raise ConfigError(f"MPCParams.ltv_heading: expected true or false, got {self.ltv_heading!r}")
         if self.yaw_control_tau_s > 0.0 and self.slip_model != "dynamic":
-            raise ConfigError(f"MPCParams.yaw_control_tau_s: {self.yaw_control_tau_s} s needs slip_model \"dynamic\" "
-                              f"(the yaw loop is a state of the dynamic model), not {self.slip_model!r}")
+            raise ConfigError(
+                f'MPCParams.yaw_control_tau_s: {self.yaw_control_tau_s} s needs slip_model "dynamic" '
+                f"(the yaw loop is a state of the dynamic model), not {self.slip_model!r}"
+            )
         if self.cornering_stiffness_per_load != 12.15 and self.slip_model == "kinematic":
-            raise ConfigError(f"MPCParams.cornering_stiffness_per_load: {self.cornering_stiffness_per_load} is not "
-                              f"read by slip_model \"kinematic\"; set slip_model \"steady_state\" or \"dynamic\"")
+            raise ConfigError(
+                f"MPCParams.cornering_stiffness_per_load: {self.cornering_stiffness_per_load} is not "
+                f'read by slip_model "kinematic"; set slip_model "steady_state" or "dynamic"'
+            )
         if self.steer_delay_s > self.ts_s:
             raise ConfigError(f"MPCParams.steer_delay_s: {self.steer_delay_s} s must not exceed ts_s {self.ts_s} s")
         if self.slip_model not in SLIP_MODELS:
-            raise ConfigError(f"MPCParams.slip_model: {self.slip_model!r} is not one of "
-                              f"{', '.join(SLIP_MODELS)}{nearest(str(self.slip_model), SLIP_MODELS)}")
+            raise ConfigError(
+                f"MPCParams.slip_model: {self.slip_model!r} is not one of "
+                f"{', '.join(SLIP_MODELS)}{nearest(str(self.slip_model), SLIP_MODELS)}"
+            )
         if self.min_ax_mps2 >= self.max_ax_mps2:
-            raise ConfigError(f"MPCParams.min_ax_mps2: {self.min_ax_mps2} must be below max_ax_mps2 "
-                              f"{self.max_ax_mps2}")
+            raise ConfigError(f"MPCParams.min_ax_mps2: {self.min_ax_mps2} must be below max_ax_mps2 {self.max_ax_mps2}")
         if not isinstance(self.horizon, int) or isinstance(self.horizon, bool):
-            raise ConfigError(f"MPCParams.horizon: expected an integer number of steps >= 2, "
-                              f"got {self.horizon!r}")
+            raise ConfigError(f"MPCParams.horizon: expected an integer number of steps >= 2, got {self.horizon!r}")
 
 
 @dataclass(frozen=True)
@@ -262,10 +305,16 @@ class TVParams(Validated):
     ff_accel: float = p(1.0, 0.0, 2.0, "-", "feed-forward of the planned a_x (M a R), 0 = paper's P only")
     yaw_rate_margin: float = p(0.85, 0.1, 1.0, "-", "yaw-rate reference bounded by margin * mu g / v")
     w_error_fx: float = p(1.0, 0.0, 1e6, "1/N^2", "W_E weight on F_x error")
-    w_error_fy: float = p(0.0, 0.0, 1e6, "1/N^2", "W_E weight on F_y error; 0: F_y is reachable only "
-                          "through sin(delta) "
-                        "at the front, weighting it makes the WLS drive the front and brake the rear "
-                        "(measured: +-1000 N m, 0.39 m/s speed error)")
+    w_error_fy: float = p(
+        0.0,
+        0.0,
+        1e6,
+        "1/N^2",
+        "W_E weight on F_y error; 0: F_y is reachable only "
+        "through sin(delta) "
+        "at the front, weighting it makes the WLS drive the front and brake the rear "
+        "(measured: +-1000 N m, 0.39 m/s speed error)",
+    )
     w_error_gz: float = p(4.0, 0.0, 1e6, "1/(N m)^2", "W_E weight on G_z error")
     w_df: float = p(0.05, 1e-9, 1e6, "1/N^2", "W_df: weight on the correction size")
     w_f: float = p(0.01, 0.0, 1e6, "1/N^2", "W_f: weight on the total tyre force")
@@ -281,10 +330,12 @@ KMH = 1.0 / 3.6  # (m/s) per (km/h)
 G_MPS2 = 9.81  # m/s^2, standard gravity
 
 
-SLACK_DOC = ("L1 weight of the soft rows in this planner (the nominal's is MPCParams.slack_weight, 1e4). On the "
-             "benchmark scene's QPs of the robust planner, 1e3 and 3e3 give the same slacks as 1e4 (the penalty "
-             "stays exact: checked with PIQP at 1e-9) and cut OSQP's max_iter failures (cold start) from 19 to 4 "
-             "(1e3) and 8 (3e3) of 150; OSQP's accuracy problem with large L1 weights is in solvers.py")
+SLACK_DOC = (
+    "L1 weight of the soft rows in this planner (the nominal's is MPCParams.slack_weight, 1e4). On the "
+    "benchmark scene's QPs of the robust planner, 1e3 and 3e3 give the same slacks as 1e4 (the penalty "
+    "stays exact: checked with PIQP at 1e-9) and cut OSQP's max_iter failures (cold start) from 19 to 4 "
+    "(1e3) and 8 (3e3) of 150; OSQP's accuracy problem with large L1 weights is in solvers.py"
+)
 
 
 @dataclass(frozen=True)
@@ -305,23 +356,30 @@ class OffsetFreeParams(Validated):
     e_psi_max_rad: float = p(0.15, 0.01, 1.0, "rad", "|e_psi| bound (paper off:const)")
     sigma_w_dy_mps: float = p(0.005, 1e-6, 10.0, "m/s", "process noise of d_y per step (random walk)")
     sigma_w_dpsi_radps: float = p(0.001, 1e-7, 1.0, "rad/s", "process noise of d_psi per step (random walk)")
-    sigma_v_y_m: float = p(0.002, 1e-7, 1.0, "m", "one-step prediction noise of y (unmodelled intra-period "
-                           "dynamics)")
+    sigma_v_y_m: float = p(0.002, 1e-7, 1.0, "m", "one-step prediction noise of y (unmodelled intra-period dynamics)")
     sigma_v_psi_rad: float = p(0.0004, 1e-8, 0.1, "rad", "one-step prediction noise of psi")
     d_y_max_mps: float = p(2.0, 0.0, 20.0, "m/s", "clamp of the d_y estimate")
     d_psi_max_radps: float = p(0.2, 0.0, 2.0, "rad/s", "clamp of the d_psi estimate")
-    outlier_y_m: float = p(0.5, 0.01, 100.0, "m", "a one-step prediction error beyond this is not a "
-                           "disturbance (teleport, restart): the estimate is kept, not updated")
+    outlier_y_m: float = p(
+        0.5,
+        0.01,
+        100.0,
+        "m",
+        "a one-step prediction error beyond this is not a "
+        "disturbance (teleport, restart): the estimate is kept, not updated",
+    )
     outlier_psi_rad: float = p(0.1, 0.001, 3.2, "rad", "same for the heading")
-    psi_row_scale_m_per_rad: float = p(10.0, 0.01, 1e4, "m/rad", "scale of the soft e_psi rows (their slack "
-                                       "is the road slack, in metres)")
+    psi_row_scale_m_per_rad: float = p(
+        10.0, 0.01, 1e4, "m/rad", "scale of the soft e_psi rows (their slack is the road slack, in metres)"
+    )
     hold_during_manoeuvre: bool = True  # keep d_hat while an obstacle is being passed (see OffsetFreeMPC)
     slack_weight: float = p(1e3, 1.0, 1e9, "1/m", SLACK_DOC)
 
     def _check(self) -> None:
         if not isinstance(self.hold_during_manoeuvre, bool):
-            raise ConfigError(f"OffsetFreeParams.hold_during_manoeuvre: expected true or false, "
-                              f"got {self.hold_during_manoeuvre!r}")
+            raise ConfigError(
+                f"OffsetFreeParams.hold_during_manoeuvre: expected true or false, got {self.hold_during_manoeuvre!r}"
+            )
 
 
 @dataclass(frozen=True)
@@ -343,32 +401,78 @@ class RobustParams(Validated):
     v_nom_mps: float = p(22.222, 1.0, 60.0, "m/s", "centre of the reference band (80 km/h, paper)")
     speed_spread: float = p(0.2, 0.0, 0.5, "-", "LPV speed range v_c (1 +/- spread) (paper design: +/- 20 %)")
     n_vertices: int = p(3, 2, 9, "-", "J: LPV vertices over the speed range (label Pset)")
-    band_ratio: float = p(1.25, 1.01, 2.0, "-", "ratio of neighbouring band centres (<= (1+s)/(1-s) "
-                          "keeps every speed inside some band with margin)")
+    band_ratio: float = p(
+        1.25,
+        1.01,
+        2.0,
+        "-",
+        "ratio of neighbouring band centres (<= (1+s)/(1-s) keeps every speed inside some band with margin)",
+    )
     v_band_min_mps: float = p(1.0, 0.1, 60.0, "m/s", "lowest band centre")
-    v_band_max_mps: float = p(28.0, 1.0, 80.0, "m/s", "highest band centre (the bands above 28 m/s have empty "
-                              "tightened steering sets at the default spread: 100 km/h needs a smaller one)")
-    e_y_max_m: float = p(7.5, 0.1, 50.0, "m", "X: |e_y| bound (1.5 lanes of 5 m: the paper's two-lane road seen "
-                         "from either lane centre; the road rows bind first)")
+    v_band_max_mps: float = p(
+        28.0,
+        1.0,
+        80.0,
+        "m/s",
+        "highest band centre (the bands above 28 m/s have empty "
+        "tightened steering sets at the default spread: 100 km/h needs a smaller one)",
+    )
+    e_y_max_m: float = p(
+        7.5,
+        0.1,
+        50.0,
+        "m",
+        "X: |e_y| bound (1.5 lanes of 5 m: the paper's two-lane road seen "
+        "from either lane centre; the road rows bind first)",
+    )
     e_psi_max_rad: float = p(0.15, 0.01, 1.0, "rad", "X: |e_psi| bound (paper off:const value)")
-    max_lat_accel_mps2: float = p(7.85, 0.1, 20.0, "m/s^2", "U: |delta| <= a L / v_c^2 (0.8 g, the nominal "
-                                  "planner's bound at mu = 1), capped at MPCParams.max_steer_rad")
-    q_y: float = p(1.0, 0.0, 1e6, "1/m^2", "ancillary LQR weight on the lateral error (at v_nom; scaled by "
-                   "(v_nom / v_c)^2 in each band)")
+    max_lat_accel_mps2: float = p(
+        7.85,
+        0.1,
+        20.0,
+        "m/s^2",
+        "U: |delta| <= a L / v_c^2 (0.8 g, the nominal planner's bound at mu = 1), capped at MPCParams.max_steer_rad",
+    )
+    q_y: float = p(
+        1.0,
+        0.0,
+        1e6,
+        "1/m^2",
+        "ancillary LQR weight on the lateral error (at v_nom; scaled by (v_nom / v_c)^2 in each band)",
+    )
     q_psi: float = p(30.0, 0.0, 1e6, "1/rad^2", "ancillary LQR weight on the heading error")
     q_x: float = p(1.0, 0.0, 1e6, "1/m^2", "ancillary LQR weight on the longitudinal position error")
     q_v: float = p(1.0, 0.0, 1e6, "s^2/m^2", "ancillary LQR weight on the speed error")
-    r_delta: float = p(300.0, 1e-9, 1e8, "1/rad^2", "ancillary LQR weight on steering at v_nom (scaled by "
-                       "(v_c / v_nom)^2; larger: smaller K, less input tightening, larger Z)")
+    r_delta: float = p(
+        300.0,
+        1e-9,
+        1e8,
+        "1/rad^2",
+        "ancillary LQR weight on steering at v_nom (scaled by "
+        "(v_c / v_nom)^2; larger: smaller K, less input tightening, larger Z)",
+    )
     r_ax: float = p(1.0, 1e-9, 1e6, "s^4/m^2", "ancillary LQR weight on acceleration")
-    epsilon_m: float = p(0.005, 1e-6, 1.0, "m", "accuracy of the outer mRPI approximation (Rakovic 2005, "
-                         "infinity norm)")
+    epsilon_m: float = p(
+        0.005, 1e-6, 1.0, "m", "accuracy of the outer mRPI approximation (Rakovic 2005, infinity norm)"
+    )
     max_terms: int = p(200, 2, 2000, "-", "s limit of the mRPI approximation")
-    slack_weight: float = p(3e3, 1.0, 1e9, "1/m", SLACK_DOC + "; 3e3 here: with 1e3 the dense_traffic "
-                            "scenario ended 0.17-0.23 m from a car, with 3e3 it passes (a chaotic case, see README)")
-    min_input_fraction: float = p(0.2, 0.0, 1.0, "-", "floor of the tightened steering bound, as a fraction "
-                                  "of the per-step bound, when friction makes it tighter than U (the "
-                                  "guarantee then does not hold; counted)")
+    slack_weight: float = p(
+        3e3,
+        1.0,
+        1e9,
+        "1/m",
+        SLACK_DOC + "; 3e3 here: with 1e3 the dense_traffic "
+        "scenario ended 0.17-0.23 m from a car, with 3e3 it passes (a chaotic case, see README)",
+    )
+    min_input_fraction: float = p(
+        0.2,
+        0.0,
+        1.0,
+        "-",
+        "floor of the tightened steering bound, as a fraction "
+        "of the per-step bound, when friction makes it tighter than U (the "
+        "guarantee then does not hold; counted)",
+    )
 
     def _check(self) -> None:
         for name in ("n_vertices", "max_terms"):
@@ -376,9 +480,13 @@ class RobustParams(Validated):
             if not isinstance(v, int) or isinstance(v, bool):
                 raise ConfigError(f"RobustParams.{name}: expected an integer, got {v!r}")
         if self.v_band_min_mps > self.v_band_max_mps:
-            raise ConfigError(f"RobustParams.v_band_min_mps: {self.v_band_min_mps} m/s must not exceed "
-                              f"v_band_max_mps {self.v_band_max_mps} m/s")
+            raise ConfigError(
+                f"RobustParams.v_band_min_mps: {self.v_band_min_mps} m/s must not exceed "
+                f"v_band_max_mps {self.v_band_max_mps} m/s"
+            )
         if self.speed_spread > 0 and self.band_ratio > (1 + self.speed_spread) / (1 - self.speed_spread):
-            raise ConfigError(f"RobustParams.band_ratio: {self.band_ratio} leaves speeds outside every band "
-                              f"(must be <= (1 + spread) / (1 - spread) = "
-                              f"{(1 + self.speed_spread) / (1 - self.speed_spread):.3f})")
+            raise ConfigError(
+                f"RobustParams.band_ratio: {self.band_ratio} leaves speeds outside every band "
+                f"(must be <= (1 + spread) / (1 - spread) = "
+                f"{(1 + self.speed_spread) / (1 - self.speed_spread):.3f})"
+            )

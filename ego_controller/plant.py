@@ -106,9 +106,17 @@ def _peak_slip(b: float, c: float, e: float) -> float:
 class Plant:
     """The nonlinear two-track vehicle. See the module docstring for the model and sources."""
 
-    def __init__(self, vehicle: VehicleParams = VehicleParams(), tyre: TyreParams = TyreParams(),
-                 params: PlantParams = PlantParams(), *, x: float = 0.0, y: float = 0.0,
-                 psi: float = 0.0, vx: float = 0.0) -> None:
+    def __init__(
+        self,
+        vehicle: VehicleParams = VehicleParams(),
+        tyre: TyreParams = TyreParams(),
+        params: PlantParams = PlantParams(),
+        *,
+        x: float = 0.0,
+        y: float = 0.0,
+        psi: float = 0.0,
+        vx: float = 0.0,
+    ) -> None:
         for name, v in (("x", x), ("y", y), ("psi", psi), ("vx", vx)):
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
                 raise ConfigError(f"Plant.{name}: expected a finite number, got {v!r}")
@@ -147,7 +155,7 @@ class Plant:
         self._alpha_pk = _peak_slip(tyre.by, tyre.cy, tyre.ey)  # [rad]
         self._sigma = tyre.relax_len_m
         # 1 / (dt (R^2 / J + 4 / m)) [N s/m]: bounds the implicit wheel stiffness (module docstring)
-        self._inv_h = 1.0 / (self._dt * (self._R ** 2 / self._J + 4.0 / m))
+        self._inv_h = 1.0 / (self._dt * (self._R**2 / self._J + 4.0 / m))
 
         # steering actuator
         tau = params.steer_time_constant_s
@@ -186,12 +194,23 @@ class Plant:
         try:
             t0, t1, t2, t3 = torques_nm
             m0, m1, m2, m3 = mu
-            vals = (float(steer_cmd_rad), float(t0), float(t1), float(t2), float(t3),
-                    float(m0), float(m1), float(m2), float(m3))
+            vals = (
+                float(steer_cmd_rad),
+                float(t0),
+                float(t1),
+                float(t2),
+                float(t3),
+                float(m0),
+                float(m1),
+                float(m2),
+                float(m3),
+            )
         except (TypeError, ValueError) as exc:
-            raise EcasError(f"Plant.step: expected a steering angle and 4 torques and 4 friction "
-                            f"coefficients (FL, FR, RL, RR), got {steer_cmd_rad!r}, {torques_nm!r}, "
-                            f"{mu!r}") from exc
+            raise EcasError(
+                f"Plant.step: expected a steering angle and 4 torques and 4 friction "
+                f"coefficients (FL, FR, RL, RR), got {steer_cmd_rad!r}, {torques_nm!r}, "
+                f"{mu!r}"
+            ) from exc
         s = sum(vals)
         if not (s - s == 0.0) or vals[5] < 0.0 or vals[6] < 0.0 or vals[7] < 0.0 or vals[8] < 0.0:
             self._reject(vals)  # slow path: name the bad value (or accept a sum overflow)
@@ -199,18 +218,27 @@ class Plant:
 
     @staticmethod
     def _reject(vals: tuple[float, ...]) -> None:
-        names = ("steer_cmd_rad", "torque FL", "torque FR", "torque RL", "torque RR",
-                 "mu FL", "mu FR", "mu RL", "mu RR")
+        names = (
+            "steer_cmd_rad",
+            "torque FL",
+            "torque FR",
+            "torque RL",
+            "torque RR",
+            "mu FL",
+            "mu FR",
+            "mu RL",
+            "mu RR",
+        )
         for name, v in zip(names, vals, strict=True):
             if not math.isfinite(v):
-                raise EcasError(f"Plant.step: non-finite command {name} = {v!r}; the controller "
-                                f"must send finite commands")
+                raise EcasError(
+                    f"Plant.step: non-finite command {name} = {v!r}; the controller must send finite commands"
+                )
             if name.startswith("mu") and v < 0.0:
                 raise EcasError(f"Plant.step: friction {name} = {v!r} is negative")
 
     # ------------------------------------------------------------------ model
-    def _forces(self, s, mu0: float, mu1: float, mu2: float, mu3: float, ax_prev: float,
-                ay_prev: float):
+    def _forces(self, s, mu0: float, mu1: float, mu2: float, mu3: float, ax_prev: float, ay_prev: float):
         """Tyre and body forces at state s (load transfer from ax_prev, ay_prev).
 
         Returns (FX, FY, MZ, fx, fy, fz, k, vden, alpha_kin): body-frame force sums [N] and
@@ -234,8 +262,12 @@ class Plant:
         dfx = self._kx * ax_prev
         dfy_f = self._ky_f * ay_prev
         dfy_r = self._ky_r * ay_prev
-        fzs = (self._fz_f0 - dfx - dfy_f, self._fz_f0 - dfx + dfy_f,
-               self._fz_r0 + dfx - dfy_r, self._fz_r0 + dfx + dfy_r)
+        fzs = (
+            self._fz_f0 - dfx - dfy_f,
+            self._fz_f0 - dfx + dfy_f,
+            self._fz_r0 + dfx - dfy_r,
+            self._fz_r0 + dfx + dfy_r,
+        )
         mus = (mu0, mu1, mu2, mu3)
 
         fx_l = [0.0, 0.0, 0.0, 0.0]
@@ -283,8 +315,7 @@ class Plant:
                 fy = an / rho * fy0
                 ksec = fx0 * bx / u  # secant Fx / kappa = Fx0(rho kpk) / (rho kpk)
                 # tangent dFx/dkappa of the combined force: an^2/rho^2 ksec + kn^2/rho^2 dFx0/ds
-                slope = (dmax * cx * bx * _cos(theta) * (1.0 - ex + ex / (1.0 + u * u))
-                         / (1.0 + phi * phi))
+                slope = dmax * cx * bx * _cos(theta) * (1.0 - ex + ex / (1.0 + u * u)) / (1.0 + phi * phi)
                 wk = kn * kn / (rho * rho)
                 k = ksec + wk * (slope - ksec)
                 # smallest stiffness with which the implicit step cannot overshoot zero slip
@@ -319,12 +350,21 @@ class Plant:
         FX -= self._cdrag * vx * (vx if vx >= 0.0 else -vx) + self._froll * roll
         return FX, FY, MZ, fx_l, fy_l, fz_l, k_l, vden_l, akin_l
 
-    def _step(self, steer_cmd: float, t0: float, t1: float, t2: float, t3: float,
-              mu0: float, mu1: float, mu2: float, mu3: float) -> None:
+    def _step(
+        self,
+        steer_cmd: float,
+        t0: float,
+        t1: float,
+        t2: float,
+        t3: float,
+        mu0: float,
+        mu1: float,
+        mu2: float,
+        mu3: float,
+    ) -> None:
         s = self._s
         dt = self._dt
-        FX, FY, MZ, fx_l, _fy, fz_l, k_l, vden_l, akin_l = self._forces(
-            s, mu0, mu1, mu2, mu3, self._ax, self._ay)
+        FX, FY, MZ, fx_l, _fy, fz_l, k_l, vden_l, akin_l = self._forces(s, mu0, mu1, mu2, mu3, self._ax, self._ay)
         X, Y, psi, vx, vy, r = s[0], s[1], s[2], s[3], s[4], s[5]
         m, R, J = self._m, self._R, self._J
         cd = _cos(s[10])
@@ -456,13 +496,17 @@ class Plant:
         self._mu = vals[5:]
         self._step(*vals)
 
-    def advance(self, duration_s: float, steer_cmd_rad: float, torques_nm: Sequence[float],
-                mu: Sequence[float]) -> None:
+    def advance(
+        self, duration_s: float, steer_cmd_rad: float, torques_nm: Sequence[float], mu: Sequence[float]
+    ) -> None:
         """round(duration_s / dt) steps with the inputs held."""
-        if isinstance(duration_s, bool) or not isinstance(duration_s, (int, float)) \
-                or not math.isfinite(duration_s) or duration_s < 0.0:
-            raise EcasError(f"Plant.advance: duration_s must be a finite number >= 0, "
-                            f"got {duration_s!r}")
+        if (
+            isinstance(duration_s, bool)
+            or not isinstance(duration_s, (int, float))
+            or not math.isfinite(duration_s)
+            or duration_s < 0.0
+        ):
+            raise EcasError(f"Plant.advance: duration_s must be a finite number >= 0, got {duration_s!r}")
         vals = self._inputs(steer_cmd_rad, torques_nm, mu)
         self._mu = vals[5:]
         step = self._step
@@ -478,7 +522,17 @@ class Plant:
         s = self._s
         FX, FY, _mz, fx, fy, fz, _k, _v, _a = self._forces(s, *self._mu, self._ax, self._ay)
         return VehicleMeasurement(
-            X=s[0], Y=s[1], psi=s[2], vx=s[3], vy=s[4], r=s[5],
-            ax=FX / self._m, ay=FY / self._m, delta=s[10],
+            X=s[0],
+            Y=s[1],
+            psi=s[2],
+            vx=s[3],
+            vy=s[4],
+            r=s[5],
+            ax=FX / self._m,
+            ay=FY / self._m,
+            delta=s[10],
             omega=(s[6], s[7], s[8], s[9]),
-            fx=tuple(fx), fy=tuple(fy), fz=tuple(fz))
+            fx=tuple(fx),
+            fy=tuple(fy),
+            fz=tuple(fz),
+        )

@@ -49,7 +49,7 @@ def _natural_cubic(t: np.ndarray, y: np.ndarray, tt: np.ndarray):
     a = (t[i + 1][:, None] - tt[:, None]) / hi
     b = 1.0 - a
     mi, mj = m[i], m[i + 1]
-    val = a * y[i] + b * y[i + 1] + ((a ** 3 - a) * mi + (b ** 3 - b) * mj) * hi * hi / 6.0
+    val = a * y[i] + b * y[i + 1] + ((a**3 - a) * mi + (b**3 - b) * mj) * hi * hi / 6.0
     der = d[i] + ((1.0 - 3.0 * a * a) * mi + (3.0 * b * b - 1.0) * mj) * hi / 6.0
     der2 = a * mi + b * mj
     return tuple(val.T), tuple(der.T), tuple(der2.T)
@@ -67,8 +67,11 @@ class Projection:
 
 def wrap_angle(a):
     """Wrap an angle [rad] (float or array) to [-pi, pi)."""
-    return (np.asarray(a) + math.pi) % (2.0 * math.pi) - math.pi if np.ndim(a) else \
-        (a + math.pi) % (2.0 * math.pi) - math.pi
+    return (
+        (np.asarray(a) + math.pi) % (2.0 * math.pi) - math.pi
+        if np.ndim(a)
+        else (a + math.pi) % (2.0 * math.pi) - math.pi
+    )
 
 
 def _per_point(value, n: int, name: str) -> np.ndarray:
@@ -76,8 +79,7 @@ def _per_point(value, n: int, name: str) -> np.ndarray:
     if arr.ndim == 0:
         arr = np.full(n, float(arr))
     if arr.shape != (n,):
-        raise ConfigError(f"Reference.{name}: expected a scalar or {n} values (one per point), "
-                          f"got shape {arr.shape}")
+        raise ConfigError(f"Reference.{name}: expected a scalar or {n} values (one per point), got shape {arr.shape}")
     if not np.all(np.isfinite(arr)):
         raise ConfigError(f"Reference.{name}: values must be finite")
     return arr
@@ -110,16 +112,24 @@ class Reference:
         self.ds = float(self.s[1] - self.s[0])
         self._s0 = float(self.s[0])
         self._n = n
-        self._table = np.column_stack([self.x, self.y, self.psi, self.kappa, self.left_width, self.right_width,
-                                       self.friction])
+        self._table = np.column_stack(
+            [self.x, self.y, self.psi, self.kappa, self.left_width, self.right_width, self.friction]
+        )
         self._xl, self._yl, self._pl = self.x.tolist(), self.y.tolist(), self.psi.tolist()
         self._xy = np.column_stack([self.x, self.y])
 
     # ------------------------------------------------------------------ construction
     @classmethod
-    def from_polyline(cls, xy, left_width: float | np.ndarray = 2.5, right_width: float | np.ndarray = 2.5,
-                      friction: float | np.ndarray = 1.0, *, ds_m: float = 1.0,
-                      smooth_m: float = 6.0) -> Reference:
+    def from_polyline(
+        cls,
+        xy,
+        left_width: float | np.ndarray = 2.5,
+        right_width: float | np.ndarray = 2.5,
+        friction: float | np.ndarray = 1.0,
+        *,
+        ds_m: float = 1.0,
+        smooth_m: float = 6.0,
+    ) -> Reference:
         """Reference from lane-centre points `xy` (n, 2) [m].
 
         ds_m: sampling step of the dense arrays. smooth_m: length of the moving-average
@@ -168,8 +178,9 @@ class Reference:
         return cls(s, xs, ys, psi, kappa, np.interp(tt, t, lw), np.interp(tt, t, rw), np.interp(tt, t, mu))
 
     @classmethod
-    def from_curvature(cls, segments, *, x0=0.0, y0=0.0, psi0=0.0, left_width=2.5, right_width=2.5,
-                       friction=1.0, ds_m: float = 0.5) -> Reference:
+    def from_curvature(
+        cls, segments, *, x0=0.0, y0=0.0, psi0=0.0, left_width=2.5, right_width=2.5, friction=1.0, ds_m: float = 0.5
+    ) -> Reference:
         """Analytic reference from (length_m, kappa_start, kappa_end) segments: curvature linear in s
         within each segment (straight: 0, 0; arc: k, k; clothoid: k0, k1). Integrated with the
         trapezoidal rule on ds_m (paper eqs. Clothoid_heading, Clothoid_X, Clothoid_Y)."""
@@ -193,8 +204,16 @@ class Reference:
         x = x0 + np.concatenate([[0.0], np.cumsum(0.5 * (c[1:] + c[:-1]) * h)])
         y = y0 + np.concatenate([[0.0], np.cumsum(0.5 * (sn[1:] + sn[:-1]) * h)])
         n = s.size
-        return cls(s, x, y, psi, kappa, np.full(n, float(left_width)), np.full(n, float(right_width)),
-                   np.full(n, float(friction)))
+        return cls(
+            s,
+            x,
+            y,
+            psi,
+            kappa,
+            np.full(n, float(left_width)),
+            np.full(n, float(right_width)),
+            np.full(n, float(friction)),
+        )
 
     # ------------------------------------------------------------------ lookups
     @property
@@ -248,8 +267,9 @@ class Reference:
         v = np.maximum(np.asarray(speeds_mps, dtype=float), 0.0)
         return s0 + np.concatenate([[0.0], np.cumsum(v) * ts_s])
 
-    def project(self, x: float, y: float, psi: float = 0.0, s_hint: float | None = None,
-                window_m: float = 60.0) -> Projection:
+    def project(
+        self, x: float, y: float, psi: float = 0.0, s_hint: float | None = None, window_m: float = 60.0
+    ) -> Projection:
         """Closest point of the reference to (x, y): s, e_y (left positive), e_psi.
 
         With s_hint: first a few Newton steps along the tangent from the hint (a few microseconds);

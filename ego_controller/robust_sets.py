@@ -60,7 +60,7 @@ def box_vertices(lo, hi) -> np.ndarray:
     """(2^n, n) vertices of the box [lo, hi]."""
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     n = lo.size
-    idx = (np.arange(2 ** n)[:, None] >> np.arange(n)[None, :]) & 1
+    idx = (np.arange(2**n)[:, None] >> np.arange(n)[None, :]) & 1
     return np.where(idx == 1, hi, lo)
 
 
@@ -111,8 +111,9 @@ def unit_directions(n: int, count: int, seed: int = 0) -> np.ndarray:
 
 
 # ------------------------------------------------------------------------------ 1. LPV model
-def lpv_models(v_c_mps: float, ts_s: float, vehicle: VehicleParams, spread: float, n_vertices: int
-               ) -> tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray]], np.ndarray, np.ndarray]:
+def lpv_models(
+    v_c_mps: float, ts_s: float, vehicle: VehicleParams, spread: float, n_vertices: int
+) -> tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray]], np.ndarray, np.ndarray]:
     """(speeds (J,), [(A_j, B_j)], A_bar, B_bar): paper labels RMPC-dmodel, Pset, RMPC-model_nom."""
     speeds = v_c_mps * np.linspace(1.0 - spread, 1.0 + spread, n_vertices)
     models = [lti_discrete(float(v), ts_s, vehicle) for v in speeds]
@@ -156,8 +157,10 @@ def lqr_gain(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray) -> np.n
     K = -np.linalg.solve(R + B.T @ P @ B, B.T @ P @ A)
     rho = float(max(abs(np.linalg.eigvals(A + B @ K))))
     if not rho < 1.0:
-        raise InfeasibleError(f"robust sets: the ancillary LQR gain does not stabilise (A_bar, B_bar): "
-                              f"spectral radius of A_K = {rho:.4f} >= 1")
+        raise InfeasibleError(
+            f"robust sets: the ancillary LQR gain does not stabilise (A_bar, B_bar): "
+            f"spectral radius of A_K = {rho:.4f} >= 1"
+        )
     return K
 
 
@@ -211,8 +214,10 @@ def mrpi_outer(A_K: np.ndarray, W: np.ndarray, epsilon: float, max_terms: int = 
         return MRPI(0.0, 1, epsilon, 0.0, basis, A_K, zero, np.eye(n)[None], zero, np.zeros((0, 0)), np.zeros(0))
     resid = A_K @ basis - basis @ (basis.T @ A_K @ basis)
     if np.max(np.abs(resid)) > 1e-9:
-        raise InfeasibleError("robust sets: span(W) is not invariant under A_K (the alpha test of Rakovic 2005 "
-                              "needs W full-dimensional in an A_K-invariant subspace)")
+        raise InfeasibleError(
+            "robust sets: span(W) is not invariant under A_K (the alpha test of Rakovic 2005 "
+            "needs W full-dimensional in an A_K-invariant subspace)"
+        )
     Ar = basis.T @ A_K @ basis
     Wr = W @ basis
     F, g = h_rep(hull_vertices(Wr))
@@ -234,8 +239,10 @@ def mrpi_outer(A_K: np.ndarray, W: np.ndarray, epsilon: float, max_terms: int = 
             break
         powers.append(A_K @ powers[-1])
     if not alpha <= epsilon / (epsilon + m_s):
-        raise InfeasibleError(f"robust sets: the mRPI approximation did not reach epsilon = {epsilon} within "
-                              f"{max_terms} terms (alpha = {alpha:.3g}); A_K contracts too slowly")
+        raise InfeasibleError(
+            f"robust sets: the mRPI approximation did not reach epsilon = {epsilon} within "
+            f"{max_terms} terms (alpha = {alpha:.3g}); A_K contracts too slowly"
+        )
     powers_arr = np.stack(powers[:s])
     # Z's vertices in span(W): successive Minkowski sums of the A_r^i W_r, scaled by 1/(1 - alpha)
     Zr = np.zeros((1, r))
@@ -317,18 +324,30 @@ class TubeSets:
 
     def summary(self) -> dict:
         """JSON-able figures of the sets (`ecas sets`)."""
+
         def lst(a):
             return [float(x) for x in np.asarray(a).ravel()]
 
         return {
-            "v_c_mps": self.key.v_c_mps, "lpv_speeds_mps": lst(self.speeds), "J": int(self.speeds.size),
-            "A_bar": np.asarray(self.A_bar).tolist(), "B_bar": np.asarray(self.B_bar).tolist(),
-            "K": np.asarray(self.K).tolist(), "rho_A_K": self.rho,
-            "alpha": self.Z.alpha, "s": self.Z.s, "epsilon": self.Z.epsilon, "M_s": self.Z.m_s,
-            "states": list(STATE_NAMES), "state_units": list(STATE_UNITS),
-            "inputs": list(INPUT_NAMES), "input_units": list(INPUT_UNITS),
-            "X": {"lo": lst(self.x_lo), "hi": lst(self.x_hi)}, "U": {"lo": lst(self.u_lo), "hi": lst(self.u_hi)},
-            "W_box": {"lo": lst(self.w_lo), "hi": lst(self.w_hi)}, "W_vertices": np.asarray(self.W).tolist(),
+            "v_c_mps": self.key.v_c_mps,
+            "lpv_speeds_mps": lst(self.speeds),
+            "J": int(self.speeds.size),
+            "A_bar": np.asarray(self.A_bar).tolist(),
+            "B_bar": np.asarray(self.B_bar).tolist(),
+            "K": np.asarray(self.K).tolist(),
+            "rho_A_K": self.rho,
+            "alpha": self.Z.alpha,
+            "s": self.Z.s,
+            "epsilon": self.Z.epsilon,
+            "M_s": self.Z.m_s,
+            "states": list(STATE_NAMES),
+            "state_units": list(STATE_UNITS),
+            "inputs": list(INPUT_NAMES),
+            "input_units": list(INPUT_UNITS),
+            "X": {"lo": lst(self.x_lo), "hi": lst(self.x_hi)},
+            "U": {"lo": lst(self.u_lo), "hi": lst(self.u_hi)},
+            "W_box": {"lo": lst(self.w_lo), "hi": lst(self.w_hi)},
+            "W_vertices": np.asarray(self.W).tolist(),
             "W_chord_margin_y_m": self.chord_y_m,
             "Z_support": {"+e_i": lst(self.z_hi), "-e_i": lst(-self.z_lo)},
             "KZ_support": {"+e_j": lst(self.kz_hi), "-e_j": lst(-self.kz_lo)},
@@ -350,8 +369,10 @@ def state_box(v_c_mps: float, mpc: MPCParams, robust: RobustParams) -> tuple[np.
     step 0 of the local frame, where the disturbance is realised, y = e_y and psi = e_psi)."""
     s = robust.speed_spread
     reach = v_c_mps * (1.0 + s) * mpc.horizon * mpc.ts_s
-    return (np.array([-5.0, -robust.e_y_max_m, v_c_mps * (1.0 - s), -robust.e_psi_max_rad]),
-            np.array([reach + 5.0, robust.e_y_max_m, v_c_mps * (1.0 + s), robust.e_psi_max_rad]))
+    return (
+        np.array([-5.0, -robust.e_y_max_m, v_c_mps * (1.0 - s), -robust.e_psi_max_rad]),
+        np.array([reach + 5.0, robust.e_y_max_m, v_c_mps * (1.0 + s), robust.e_psi_max_rad]),
+    )
 
 
 @functools.lru_cache(maxsize=256)
@@ -387,21 +408,49 @@ def tube_sets(key: TubeKey) -> TubeSets:
     problems = []
     for i, name in enumerate(STATE_NAMES):
         if not xbar_lo[i] < xbar_hi[i]:
-            problems.append(f"X_bar {name}: [{x_lo[i]:.4g}, {x_hi[i]:.4g}] {STATE_UNITS[i]} minus Z "
-                            f"[{z_lo[i]:.4g}, {z_hi[i]:.4g}] is empty")
+            problems.append(
+                f"X_bar {name}: [{x_lo[i]:.4g}, {x_hi[i]:.4g}] {STATE_UNITS[i]} minus Z "
+                f"[{z_lo[i]:.4g}, {z_hi[i]:.4g}] is empty"
+            )
     for j, name in enumerate(INPUT_NAMES):
         if not ubar_lo[j] < ubar_hi[j]:
-            problems.append(f"U_bar {name}: [{u_lo[j]:.4g}, {u_hi[j]:.4g}] {INPUT_UNITS[j]} minus K Z "
-                            f"[{kz_lo[j]:.4g}, {kz_hi[j]:.4g}] is empty")
+            problems.append(
+                f"U_bar {name}: [{u_lo[j]:.4g}, {u_hi[j]:.4g}] {INPUT_UNITS[j]} minus K Z "
+                f"[{kz_lo[j]:.4g}, {kz_hi[j]:.4g}] is empty"
+            )
     if problems:
         raise InfeasibleError(
             f"robust sets at v_c = {v_c:.2f} m/s (LPV {speeds[0]:.2f} .. {speeds[-1]:.2f} m/s, |delta| <= "
-            f"{d_u:.4f} rad, |e_psi| <= {rp.e_psi_max_rad} rad): " + "; ".join(problems) +
-            " (the disturbance set grows with RobustParams.speed_spread, e_psi_max_rad and the steering bound "
-            "max_lat_accel_mps2: reduce them, or raise r_delta for a smaller K)")
+            f"{d_u:.4f} rad, |e_psi| <= {rp.e_psi_max_rad} rad): "
+            + "; ".join(problems)
+            + " (the disturbance set grows with RobustParams.speed_spread, e_psi_max_rad and the steering bound "
+            "max_lat_accel_mps2: reduce them, or raise r_delta for a smaller K)"
+        )
     rho = float(max(abs(np.linalg.eigvals(A_K))))
-    return TubeSets(key, speeds, A_bar, B_bar, K, A_K, rho, x_lo, x_hi, u_lo, u_hi, W, chord, Z, z_hi, z_lo,
-                    kz_hi, kz_lo, xbar_lo, xbar_hi, ubar_lo, ubar_hi)
+    return TubeSets(
+        key,
+        speeds,
+        A_bar,
+        B_bar,
+        K,
+        A_K,
+        rho,
+        x_lo,
+        x_hi,
+        u_lo,
+        u_hi,
+        W,
+        chord,
+        Z,
+        z_hi,
+        z_lo,
+        kz_hi,
+        kz_lo,
+        xbar_lo,
+        xbar_hi,
+        ubar_lo,
+        ubar_hi,
+    )
 
 
 def band_centres(robust: RobustParams) -> np.ndarray:

@@ -128,8 +128,9 @@ def wheel_positions(vehicle: VehicleParams) -> tuple[tuple[float, float], ...]:
     return ((vehicle.lf_m, hf), (vehicle.lf_m, -hf), (-vehicle.lr_m, hr), (-vehicle.lr_m, -hr))
 
 
-def cg_forces(fx: Sequence[float], fy: Sequence[float], delta_rad: float,
-              vehicle: VehicleParams = VehicleParams()) -> tuple[float, float, float]:
+def cg_forces(
+    fx: Sequence[float], fy: Sequence[float], delta_rad: float, vehicle: VehicleParams = VehicleParams()
+) -> tuple[float, float, float]:
     """F(f) = [F_x [N], F_y [N], G_z [N m]] at the CG from tyre forces in the wheel frames
     (paper eqs. F_x(f), F_y(f), G_z(f) and figure "Force conventions"); the front wheels are
     steered by delta_rad, the rear not. Rajamani 2012 sec. 2.5 / Kiencke & Nielsen sec. 7.1."""
@@ -197,10 +198,19 @@ class TorqueVectoring:
     """Speed control + CIM + WLS torque vectoring (module docstring). Stateless between steps
     apart from `fault_count`, so it can be stepped from any state (e.g. after a planner reset)."""
 
-    def __init__(self, vehicle: VehicleParams = VehicleParams(), tyre: TyreParams = TyreParams(),
-                 tv: TVParams = TVParams(), plant: PlantParams = PlantParams()) -> None:
-        for name, value, cls in (("vehicle", vehicle, VehicleParams), ("tyre", tyre, TyreParams),
-                                 ("tv", tv, TVParams), ("plant", plant, PlantParams)):
+    def __init__(
+        self,
+        vehicle: VehicleParams = VehicleParams(),
+        tyre: TyreParams = TyreParams(),
+        tv: TVParams = TVParams(),
+        plant: PlantParams = PlantParams(),
+    ) -> None:
+        for name, value, cls in (
+            ("vehicle", vehicle, VehicleParams),
+            ("tyre", tyre, TyreParams),
+            ("tv", tv, TVParams),
+            ("plant", plant, PlantParams),
+        ):
             if not isinstance(value, cls):
                 raise ConfigError(f"TorqueVectoring.{name}: expected {cls.__name__}, got {value!r}")
         self.vehicle, self.tyre, self.tv, self.plant = vehicle, tyre, tv, plant
@@ -220,8 +230,13 @@ class TorqueVectoring:
         k_us = (m / length) * (vehicle.lr_m / c_front - vehicle.lf_m / c_rear)
         self.k_us_mu1 = 0.0 if abs(k_us) < 1e-12 else k_us  # exactly neutral: rounding noise only
         self._c = (
-            m, vehicle.iz_kgm2, length, vehicle.wheel_radius_m, vehicle.lf_m,
-            0.5 * vehicle.track_front_m, 0.5 * vehicle.track_rear_m,
+            m,
+            vehicle.iz_kgm2,
+            length,
+            vehicle.wheel_radius_m,
+            vehicle.lf_m,
+            0.5 * vehicle.track_front_m,
+            0.5 * vehicle.track_rear_m,
         )
 
     # ------------------------------------------------------------------ pieces (also for tests)
@@ -246,17 +261,40 @@ class TorqueVectoring:
         return min(max(r_ss, -r_max), r_max)
 
     # ------------------------------------------------------------------ the 100 Hz step
-    def step(self, delta_cmd_rad: float, v_cmd_mps: float, ax_cmd_mps2: float,
-             meas: VehicleMeasurement, mu: Sequence[float]) -> TVCommand:
+    def step(
+        self, delta_cmd_rad: float, v_cmd_mps: float, ax_cmd_mps2: float, meas: VehicleMeasurement, mu: Sequence[float]
+    ) -> TVCommand:
         """One lower-level step (module docstring, stages 1-5)."""
         if len(mu) != 4:
-            raise ConfigError(f"TorqueVectoring.step: mu must hold 4 friction coefficients "
-                              f"(FL, FR, RL, RR), got {mu!r}")
+            raise ConfigError(
+                f"TorqueVectoring.step: mu must hold 4 friction coefficients (FL, FR, RL, RR), got {mu!r}"
+            )
         fx, fy, fz = meas.fx, meas.fy, meas.fz
         # one sum detects any NaN/inf among the inputs (finite values that overflow count too)
-        probe = (delta_cmd_rad + v_cmd_mps + ax_cmd_mps2 + meas.vx + meas.r + meas.delta
-                 + fx[0] + fx[1] + fx[2] + fx[3] + fy[0] + fy[1] + fy[2] + fy[3]
-                 + fz[0] + fz[1] + fz[2] + fz[3] + mu[0] + mu[1] + mu[2] + mu[3])
+        probe = (
+            delta_cmd_rad
+            + v_cmd_mps
+            + ax_cmd_mps2
+            + meas.vx
+            + meas.r
+            + meas.delta
+            + fx[0]
+            + fx[1]
+            + fx[2]
+            + fx[3]
+            + fy[0]
+            + fy[1]
+            + fy[2]
+            + fy[3]
+            + fz[0]
+            + fz[1]
+            + fz[2]
+            + fz[3]
+            + mu[0]
+            + mu[1]
+            + mu[2]
+            + mu[3]
+        )
         if not math.isfinite(probe):
             return self._fault()
 
@@ -311,7 +349,7 @@ class TorqueVectoring:
         f_x = fxb0 + fxb1 + fx[2] + fx[3]
         f_y = fyb0 + fyb1 + fy[2] + fy[3]
         lr = self.vehicle.lr_m
-        g_z = (lf * (fyb0 + fyb1) - hf * (fxb0 - fxb1) - lr * (fy[2] + fy[3]) - hr * (fx[2] - fx[3]))
+        g_z = lf * (fyb0 + fyb1) - hf * (fxb0 - fxb1) - lr * (fy[2] + fy[3]) - hr * (fx[2] - fx[3])
         ex, ey, ez = fx_des - f_x, fy_des - f_y, gz_des - g_z
         wx, wy, wz = tv.w_error_fx, tv.w_error_fy, tv.w_error_gz
         # Jacobian columns of the longitudinal forces: (dF_x, dF_y, dG_z)/df_x,i
@@ -339,10 +377,13 @@ class TorqueVectoring:
         wf = tv.w_f
         bf = wxc * ex + wys * ey
         wzez = wz * ez
-        b = [bf + m0 * wzez - wf * fx[0], bf + m1 * wzez - wf * fx[1],
-             wx * ex + m2 * wzez - wf * fx[2], wx * ex + m3 * wzez - wf * fx[3]]
-        theta = _solve_spd4([a00, a01, a02, a03, a01, a11, a12, a13,
-                             a02, a12, a22, a23, a03, a13, a23, a33], b)
+        b = [
+            bf + m0 * wzez - wf * fx[0],
+            bf + m1 * wzez - wf * fx[1],
+            wx * ex + m2 * wzez - wf * fx[2],
+            wx * ex + m3 * wzez - wf * fx[3],
+        ]
+        theta = _solve_spd4([a00, a01, a02, a03, a01, a11, a12, a13, a02, a12, a22, a23, a03, a13, a23, a33], b)
 
         # 4. torques: request R (f_x,i + theta_i); correction vs. the equal share bounded;
         #    friction circle; actuator limits
@@ -359,8 +400,7 @@ class TorqueVectoring:
         # 5. direct yaw moment of the left/right difference
         mz = (hf * c * (out[1] - out[0]) + hr * (out[3] - out[2])) / radius
         # absurd but finite inputs (e.g. 1e300 N) can overflow on the way: answer as a fault
-        if not math.isfinite(mz + out[0] + out[1] + out[2] + out[3] + t_ff + fx_des + fy_des
-                             + gz_des + r_ref):
+        if not math.isfinite(mz + out[0] + out[1] + out[2] + out[3] + t_ff + fx_des + fy_des + gz_des + r_ref):
             return self._fault()
         return TVCommand((out[0], out[1], out[2], out[3]), mz, t_ff, f_des, r_ref)
 

@@ -1,7 +1,7 @@
 """ECAS's shipped road networks, scenarios, sweeps and the paper's data (package data of the wheel).
 
-    from ecas.sumo_nets import data_path
-    data_path("scenarios", "paper_r750_stopped.toml")   # a pathlib.Path to the installed file
+from ecas.sumo_nets import data_path
+data_path("scenarios", "paper_r750_stopped.toml")   # a pathlib.Path to the installed file
 """
 
 from __future__ import annotations

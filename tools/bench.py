@@ -47,8 +47,13 @@ def _ms_stats(samples_s) -> dict:
     a = np.asarray(samples_s, dtype=float) * 1e3
     if a.size == 0:
         return {"n": 0, "median_ms": math.nan, "p99_ms": math.nan, "mean_ms": math.nan, "max_ms": math.nan}
-    return {"n": int(a.size), "median_ms": float(np.median(a)), "p99_ms": float(np.percentile(a, 99)),
-            "mean_ms": float(a.mean()), "max_ms": float(a.max())}
+    return {
+        "n": int(a.size),
+        "median_ms": float(np.median(a)),
+        "p99_ms": float(np.percentile(a, 99)),
+        "mean_ms": float(a.mean()),
+        "max_ms": float(a.max()),
+    }
 
 
 def _write_json(path: Path, data: dict) -> None:
@@ -65,17 +70,21 @@ def _have_cvxpy() -> bool:
 
 
 # ------------------------------------------------------------------------------- the scene
-SCENE = ("demo road (60 m straight, 60 m clothoid, R = 750 m right), two 5 m lanes; ego at s = 10 m, "
-         "80 km/h, right lane; obstacles: stopped car in the ego lane at s = 130 m, car at 50 km/h in the "
-         "left lane at s = 90 m, car at 90 km/h in the left lane at s = 0 m (behind)")
+SCENE = (
+    "demo road (60 m straight, 60 m clothoid, R = 750 m right), two 5 m lanes; ego at s = 10 m, "
+    "80 km/h, right lane; obstacles: stopped car in the ego lane at s = 130 m, car at 50 km/h in the "
+    "left lane at s = 90 m, car at 90 km/h in the left lane at s = 0 m (behind)"
+)
 
 
 def _scene_obstacles():
     from ecas.bridge.world import AnalyticObstacle
 
-    return [AnalyticObstacle("stopped", 130.0, 0.0, 0.0),
-            AnalyticObstacle("slow_left", 90.0, 5.0, 50.0 * KMH),
-            AnalyticObstacle("behind_left", 0.0, 5.0, 90.0 * KMH)]
+    return [
+        AnalyticObstacle("stopped", 130.0, 0.0, 0.0),
+        AnalyticObstacle("slow_left", 90.0, 5.0, 50.0 * KMH),
+        AnalyticObstacle("behind_left", 0.0, 5.0, 90.0 * KMH),
+    ]
 
 
 class _Recorder:
@@ -137,8 +146,9 @@ class _Probe:
             self.t_update += pc() - t0
             if self.capture:
                 bound = self._sig.bind(*args, **kwargs).arguments
-                self.captured.append((self.step, {k: np.array(v) if isinstance(v, np.ndarray) else v
-                                                  for k, v in bound.items()}, None))
+                self.captured.append(
+                    (self.step, {k: np.array(v) if isinstance(v, np.ndarray) else v for k, v in bound.items()}, None)
+                )
 
         def solve(*args, **kwargs):
             t0 = pc()
@@ -190,8 +200,12 @@ class _Series:
             self.phases.setdefault(k, []).append(v)
 
     def summary(self) -> dict:
-        out = {"label": self.label, "step": _ms_stats(self.total), "not_solved": self.not_solved,
-               "iterations_median": float(np.median(self.iterations)) if self.iterations else math.nan}
+        out = {
+            "label": self.label,
+            "step": _ms_stats(self.total),
+            "not_solved": self.not_solved,
+            "iterations_median": float(np.median(self.iterations)) if self.iterations else math.nan,
+        }
         tot = float(np.sum(self.total)) or math.nan
         out["phases"] = {k: {**_ms_stats(v), "share": float(np.sum(v)) / tot} for k, v in self.phases.items()}
         return out
@@ -211,9 +225,13 @@ class _Agreement:
         for key, v in self.d.items():
             a = np.asarray(v)
             over = (a[:, 0] > TOL_DELTA_RAD) | (a[:, 1] > TOL_AX_MPS2)
-            out[key] = {"n": len(v), "max_abs_d_delta0_rad": float(a[:, 0].max()),
-                        "max_abs_d_ax0_mps2": float(a[:, 1].max()),
-                        "p99_abs_d_ax0_mps2": float(np.percentile(a[:, 1], 99)), "n_over_tol": int(over.sum())}
+            out[key] = {
+                "n": len(v),
+                "max_abs_d_delta0_rad": float(a[:, 0].max()),
+                "max_abs_d_ax0_mps2": float(a[:, 1].max()),
+                "p99_abs_d_ax0_mps2": float(np.percentile(a[:, 1], 99)),
+                "n_over_tol": int(over.sum()),
+            }
         return out
 
 
@@ -232,16 +250,30 @@ class CvxpyMPC:
     AD_PAT = ((0, 0), (1, 1), (2, 2), (3, 3), (0, 2), (1, 3))
     BD_PAT = ((0, 1), (1, 0), (2, 1), (3, 0))
 
-    def __init__(self, horizon: int, rows_per_step: int, q_w: dict, eps: float = OSQP_EPS_ABS,
-                 eps_rel: float = OSQP_EPS_REL, max_iter: int = 4000):
+    def __init__(
+        self,
+        horizon: int,
+        rows_per_step: int,
+        q_w: dict,
+        eps: float = OSQP_EPS_ABS,
+        eps_rel: float = OSQP_EPS_REL,
+        max_iter: int = 4000,
+    ):
         import cvxpy as cp
 
         self.cp = cp
         N, H = horizon, rows_per_step
         self.N, self.H = N, H
         self.q_w = dict(q_w)
-        self.opts = dict(eps_abs=eps, eps_rel=eps_rel, max_iter=max_iter, polishing=False, adaptive_rho=True,
-                         check_termination=10, warm_starting=True)
+        self.opts = dict(
+            eps_abs=eps,
+            eps_rel=eps_rel,
+            max_iter=max_iter,
+            polishing=False,
+            adaptive_rho=True,
+            check_termination=10,
+            warm_starting=True,
+        )
         U, X, S = cp.Variable((N, 2)), cp.Variable((N + 1, 4)), cp.Variable((N, 2))
         self.U, self.X, self.S = U, X, S
         P = cp.Parameter
@@ -272,33 +304,57 @@ class CvxpyMPC:
         ]
         for h in range(H):
             col = 0 if h < 2 else 1
-            cons.append(cp.multiply(self.hax[:, h], X[1:, 0]) + cp.multiply(self.hay[:, h], X[1:, 1])
-                        - S[:, col] <= self.hb[:, h])
+            cons.append(
+                cp.multiply(self.hax[:, h], X[1:, 0]) + cp.multiply(self.hay[:, h], X[1:, 1]) - S[:, col]
+                <= self.hb[:, h]
+            )
         cons += [
             cp.abs(d[0] - self.u_prev[0]) <= self.rate,
             cp.abs(cp.diff(d)) <= self.rate,
-            U >= self.u_lo, U <= self.u_hi,
+            U >= self.u_lo,
+            U <= self.u_hi,
             S >= 0,
-            X[1:, 2] >= 0, X[1:, 2] <= self.v_max,
+            X[1:, 2] >= 0,
+            X[1:, 2] <= self.v_max,
         ]
         xN, yN, psiN = X[N, 0], X[N, 1], X[N, 3]
         qw = self.q_w
-        cost = (cp.sum_squares(cp.multiply(self.gy_x, X[1:, 0]) + cp.multiply(self.gy_y, X[1:, 1]) - self.gy_0)
-                + cp.sum_squares(cp.multiply(self.gs_x, X[1:, 0]) + cp.multiply(self.gs_y, X[1:, 1]) - self.gs_0)
-                + cp.sum_squares(cp.multiply(self.gv, X[1:, 2]) - self.gv_0)
-                + cp.sum_squares(cp.multiply(self.gp, X[1:, 3]) - self.gp_0)
-                + cp.sum_squares(self.t_x * xN + self.t_y * yN + self.t_p * psiN - self.t_0)
-                + qw["r_delta"] * cp.sum_squares(d) + qw["r_ax"] * cp.sum_squares(acc)
-                + qw["r_ddelta"] * (cp.sum_squares(cp.diff(d)) + cp.square(d[0] - self.u_prev[0]))
-                + qw["r_dax"] * (cp.sum_squares(cp.diff(acc)) + cp.square(acc[0] - self.u_prev[1]))
-                + qw["slack_weight"] * cp.sum(S) + cp.sum_squares(S))
+        cost = (
+            cp.sum_squares(cp.multiply(self.gy_x, X[1:, 0]) + cp.multiply(self.gy_y, X[1:, 1]) - self.gy_0)
+            + cp.sum_squares(cp.multiply(self.gs_x, X[1:, 0]) + cp.multiply(self.gs_y, X[1:, 1]) - self.gs_0)
+            + cp.sum_squares(cp.multiply(self.gv, X[1:, 2]) - self.gv_0)
+            + cp.sum_squares(cp.multiply(self.gp, X[1:, 3]) - self.gp_0)
+            + cp.sum_squares(self.t_x * xN + self.t_y * yN + self.t_p * psiN - self.t_0)
+            + qw["r_delta"] * cp.sum_squares(d)
+            + qw["r_ax"] * cp.sum_squares(acc)
+            + qw["r_ddelta"] * (cp.sum_squares(cp.diff(d)) + cp.square(d[0] - self.u_prev[0]))
+            + qw["r_dax"] * (cp.sum_squares(cp.diff(acc)) + cp.square(acc[0] - self.u_prev[1]))
+            + qw["slack_weight"] * cp.sum(S)
+            + cp.sum_squares(S)
+        )
         self.prob = cp.Problem(cp.Minimize(cost), cons)
         if not self.prob.is_dpp():
             raise RuntimeError("cvxpy baseline: the problem is not DPP")
         self.compiled = False
 
-    def set_params(self, Ad, Bd, xi0, ref, psi_ref, weights, hp, hp_active, u_lo, u_hi, rate_max, u_prev, v_max,
-                   q_w: dict, terminal=None) -> None:
+    def set_params(
+        self,
+        Ad,
+        Bd,
+        xi0,
+        ref,
+        psi_ref,
+        weights,
+        hp,
+        hp_active,
+        u_lo,
+        u_hi,
+        rate_max,
+        u_prev,
+        v_max,
+        q_w: dict,
+        terminal=None,
+    ) -> None:
         """The same arguments as TrackingQP.update, written into the parameters."""
         from ecas.ego_controller.mpc.qp import BIG
 
@@ -370,8 +426,14 @@ def _make(name: str, solver: str, vehicle: VehicleParams, mpc: MPCParams):
     return make_planner(name, solver=solver, vehicle=vehicle, mpc=mpc)
 
 
-def bench_planner(steps: int = 150, rounds: int = 5, solvers=("osqp", "piqp"), use_cvxpy: bool = True,
-                  max_obstacles: int | None = None, others: bool = True) -> dict:
+def bench_planner(
+    steps: int = 150,
+    rounds: int = 5,
+    solvers=("osqp", "piqp"),
+    use_cvxpy: bool = True,
+    max_obstacles: int | None = None,
+    others: bool = True,
+) -> dict:
     """Records the scene once, then replays it `rounds` times (plus one untimed warm-up round)
     for each solver's nominal MPC (and the cvxpy baseline), alternating the contenders at every
     step. Returns a JSON-able dict of the results."""
@@ -388,12 +450,23 @@ def _bench_planner(steps, rounds, solvers, use_cvxpy, max_obstacles, others) -> 
     ref, seq, loop = record_scene(steps, mpc, vehicle)
     t_rec = time.perf_counter() - t0
     n_obs_seen = [len(obs) for _, obs in seq]
-    res: dict = {"scene": SCENE, "steps": len(seq), "rounds": rounds, "horizon": mpc.horizon,
-                 "rows_per_step": 2 + mpc.max_obstacles, "max_obstacles": mpc.max_obstacles,
-                 "obstacles_in_scene": max(n_obs_seen) if n_obs_seen else 0,
-                 "recording": {"wall_s": t_rec, "collision": loop["collision"], "min_gap_m": loop["min_gap_m"],
-                               "planner_status": loop["planner_status"]},
-                 "contenders": {}, "notes": []}
+    res: dict = {
+        "scene": SCENE,
+        "steps": len(seq),
+        "rounds": rounds,
+        "horizon": mpc.horizon,
+        "rows_per_step": 2 + mpc.max_obstacles,
+        "max_obstacles": mpc.max_obstacles,
+        "obstacles_in_scene": max(n_obs_seen) if n_obs_seen else 0,
+        "recording": {
+            "wall_s": t_rec,
+            "collision": loop["collision"],
+            "min_gap_m": loop["min_gap_m"],
+            "planner_status": loop["planner_status"],
+        },
+        "contenders": {},
+        "notes": [],
+    }
 
     planners = {s: _make("nominal", s, vehicle, mpc) for s in solvers}
     probes = {s: _Probe(p, capture=(s == "osqp")) for s, p in planners.items()}
@@ -440,8 +513,9 @@ def _bench_planner(steps, rounds, solvers, use_cvxpy, max_obstacles, others) -> 
                 agree.add("project_vs_exact", planners["osqp"].qp.unpack(x)[0][0], exact[k])
     if use_cvxpy:
         if len(cap) != len(seq):
-            res["notes"].append(f"cvxpy: {len(seq) - len(cap)} step(s) without a QP (planner fallback) "
-                                "are not part of the baseline")
+            res["notes"].append(
+                f"cvxpy: {len(seq) - len(cap)} step(s) without a QP (planner fallback) are not part of the baseline"
+            )
         if cap:
             first = next(iter(cap.values()))[0]
             hz, H = planners["osqp"].horizon, planners["osqp"].rows_per_step
@@ -468,7 +542,7 @@ def _bench_planner(steps, rounds, solvers, use_cvxpy, max_obstacles, others) -> 
             p.reset()
         gc.collect()
         for k, (ego, obs) in enumerate(seq):
-            order = names[k % len(names):] + names[:k % len(names)] if names else []
+            order = names[k % len(names) :] + names[: k % len(names)] if names else []
             for s in order:
                 p, pr = planners[s], probes[s]
                 pr.reset()
@@ -476,9 +550,16 @@ def _bench_planner(steps, rounds, solvers, use_cvxpy, max_obstacles, others) -> 
                 plan = p.plan(ego, ref, obs)
                 dt = pc() - t0
                 qp_t = pr.t_update + pr.t_qpsolve
-                series[s].add(dt, not_solved=not plan.ok, iterations=plan.iterations,
-                              front_end=dt - qp_t, qp_update=pr.t_update, solver_update=pr.t_sv_update,
-                              solver_solve=pr.t_sv_solve, solver_internal=pr.t_internal)
+                series[s].add(
+                    dt,
+                    not_solved=not plan.ok,
+                    iterations=plan.iterations,
+                    front_end=dt - qp_t,
+                    qp_update=pr.t_update,
+                    solver_update=pr.t_sv_update,
+                    solver_solve=pr.t_sv_solve,
+                    solver_internal=pr.t_internal,
+                )
             if cvx is not None and k in cap:
                 kw, x_ref = cap[k]
                 t0 = pc()
@@ -487,8 +568,9 @@ def _bench_planner(steps, rounds, solvers, use_cvxpy, max_obstacles, others) -> 
                 st, u, t_int = cvx.solve()
                 t2 = pc()
                 ok = st == "optimal" and u is not None
-                cvx_series.add(t2 - t0, not_solved=not ok, param_update=t1 - t0, solve_call=t2 - t1,
-                               solver_internal=t_int)
+                cvx_series.add(
+                    t2 - t0, not_solved=not ok, param_update=t1 - t0, solve_call=t2 - t1, solver_internal=t_int
+                )
                 if ok and x_ref is not None:
                     agree.add("same_settings", u[0], planners["osqp"].qp.unpack(x_ref)[0][0])
                 if ok and k in exact:
@@ -505,16 +587,22 @@ def _bench_planner(steps, rounds, solvers, use_cvxpy, max_obstacles, others) -> 
         f = res["agreement"].get("formulation", {})
         res["cvxpy_agreement_ok"] = bool(f and f["n_over_tol"] == 0)
     osqp_med = res["contenders"].get("nominal/osqp", {}).get("step", {}).get("median_ms", math.nan)
-    targets = {"osqp_median_ms": osqp_med, "osqp_median_target_ms": TARGET_OSQP_MEDIAN_MS,
-               "osqp_median_ok": bool(osqp_med <= TARGET_OSQP_MEDIAN_MS)}
+    targets = {
+        "osqp_median_ms": osqp_med,
+        "osqp_median_target_ms": TARGET_OSQP_MEDIAN_MS,
+        "osqp_median_ok": bool(osqp_med <= TARGET_OSQP_MEDIAN_MS),
+    }
     if cvx_series is not None:
         c = res["contenders"]["cvxpy/osqp"]
         ratio = c["step"]["median_ms"] / osqp_med
         o = res["contenders"]["nominal/osqp"]["phases"]
         qp_part = o["qp_update"]["median_ms"] + o["solver_update"]["median_ms"] + o["solver_solve"]["median_ms"]
-        targets.update(cvxpy_ratio=ratio, cvxpy_ratio_target=TARGET_CVXPY_RATIO,
-                       cvxpy_ratio_ok=bool(ratio >= TARGET_CVXPY_RATIO),
-                       cvxpy_ratio_qp_only=c["step"]["median_ms"] / qp_part)
+        targets.update(
+            cvxpy_ratio=ratio,
+            cvxpy_ratio_target=TARGET_CVXPY_RATIO,
+            cvxpy_ratio_ok=bool(ratio >= TARGET_CVXPY_RATIO),
+            cvxpy_ratio_qp_only=c["step"]["median_ms"] / qp_part,
+        )
     res["targets"] = targets
 
     # the other planners, if this version has them
@@ -550,17 +638,25 @@ def _f(v, fmt="{:.3f}"):
 
 def format_planner(res: dict) -> str:
     L = []
-    L.append(f"ecas bench planner: nominal MPC, N = {res['horizon']}, {res['obstacles_in_scene']} obstacles in the "
-             f"scene ({res['rows_per_step']} half-plane rows/step: 2 road + {res['max_obstacles']} obstacle slots)")
+    L.append(
+        f"ecas bench planner: nominal MPC, N = {res['horizon']}, {res['obstacles_in_scene']} obstacles in the "
+        f"scene ({res['rows_per_step']} half-plane rows/step: 2 road + {res['max_obstacles']} obstacle slots)"
+    )
     L.append(f"  scene: {res['scene']}")
     rec = res["recording"]
-    L.append(f"  recorded closed loop: {res['steps']} steps ({rec['wall_s']:.2f} s wall), collision "
-             f"{rec['collision']}, min gap {_f(rec['min_gap_m'], '{:.2f}')} m, status {rec['planner_status']}")
-    L.append(f"  replayed {res['rounds']} rounds (+1 untimed warm-up), contenders alternating at every step; "
-             "times in ms per planner step")
+    L.append(
+        f"  recorded closed loop: {res['steps']} steps ({rec['wall_s']:.2f} s wall), collision "
+        f"{rec['collision']}, min gap {_f(rec['min_gap_m'], '{:.2f}')} m, status {rec['planner_status']}"
+    )
+    L.append(
+        f"  replayed {res['rounds']} rounds (+1 untimed warm-up), contenders alternating at every step; "
+        "times in ms per planner step"
+    )
     L.append("")
-    hdr = (f"  {'contender':<24}{'median':>8}{'p99':>8}{'mean':>8}{'max':>8}  {'front-end':>9}{'qp.upd':>8}"
-           f"{'sv.upd':>8}{'sv.solve':>9}{'internal':>9}{'solver%':>8}{'iters':>6}{'fail':>5}")
+    hdr = (
+        f"  {'contender':<24}{'median':>8}{'p99':>8}{'mean':>8}{'max':>8}  {'front-end':>9}{'qp.upd':>8}"
+        f"{'sv.upd':>8}{'sv.solve':>9}{'internal':>9}{'solver%':>8}{'iters':>6}{'fail':>5}"
+    )
     L.append(hdr)
     L.append("  " + "-" * (len(hdr) - 2))
     for key, c in res["contenders"].items():
@@ -570,6 +666,7 @@ def format_planner(res: dict) -> str:
             if name not in ph or (name == "solver_internal" and ph[name]["max_ms"] == 0.0):
                 return "-"  # PIQP reports no run time unless its compute_timings setting is on
             return _f(ph[name]["median_ms"])
+
         if key.startswith("cvxpy"):
             fe, qpu, svu, svs = "-", med("param_update"), "-", med("solve_call")
             share = ph["solve_call"]["share"]
@@ -579,44 +676,60 @@ def format_planner(res: dict) -> str:
             share = ph["solver_solve"]["share"]
             label = key
         iters = _f(c.get("iterations_median"), "{:.0f}") if not key.startswith("cvxpy") else "-"
-        L.append(f"  {label:<24}{_f(st['median_ms']):>8}{_f(st['p99_ms']):>8}{_f(st['mean_ms']):>8}"
-                 f"{_f(st['max_ms']):>8}  {fe:>9}{qpu:>8}{svu:>8}{svs:>9}{med('solver_internal'):>9}"
-                 f"{100 * share:>7.1f}%{iters:>6}{c['not_solved']:>5}")
+        L.append(
+            f"  {label:<24}{_f(st['median_ms']):>8}{_f(st['p99_ms']):>8}{_f(st['mean_ms']):>8}"
+            f"{_f(st['max_ms']):>8}  {fe:>9}{qpu:>8}{svu:>8}{svs:>9}{med('solver_internal'):>9}"
+            f"{100 * share:>7.1f}%{iters:>6}{c['not_solved']:>5}"
+        )
     L.append("")
-    L.append("  front-end = constraint generation etc. (plan - qp.update - qp.solve); qp.upd = TrackingQP.update "
-             "(cvxpy: parameter values); sv.upd = data into the solver; sv.solve = the solver call (cvxpy: "
-             "prob.solve); internal = the solver's own timer (QPResult.solve_time_s; OSQP: update + solve; '-': "
-             "not reported); solver% = sum(sv.solve) / sum(step)")
+    L.append(
+        "  front-end = constraint generation etc. (plan - qp.update - qp.solve); qp.upd = TrackingQP.update "
+        "(cvxpy: parameter values); sv.upd = data into the solver; sv.solve = the solver call (cvxpy: "
+        "prob.solve); internal = the solver's own timer (QPResult.solve_time_s; OSQP: update + solve; '-': "
+        "not reported); solver% = sum(sv.solve) / sum(step)"
+    )
     for n in res.get("notes", []):
         L.append(f"  note: {n}")
     t = res["targets"]
     L.append("")
     L.append("  targets:")
-    L.append(f"    osqp median <= {t['osqp_median_target_ms']} ms       {_f(t['osqp_median_ms'])} ms   "
-             f"{'PASS' if t['osqp_median_ok'] else 'FAIL'}")
+    L.append(
+        f"    osqp median <= {t['osqp_median_target_ms']} ms       {_f(t['osqp_median_ms'])} ms   "
+        f"{'PASS' if t['osqp_median_ok'] else 'FAIL'}"
+    )
     if "cvxpy_ratio" in t:
-        L.append(f"    cvxpy / osqp median >= {t['cvxpy_ratio_target']:.0f}x   {t['cvxpy_ratio']:.1f}x   "
-                 f"{'PASS' if t['cvxpy_ratio_ok'] else 'FAIL'}   (cvxpy step vs full osqp planner step; "
-                 f"vs the osqp QP part only: {t['cvxpy_ratio_qp_only']:.1f}x)")
+        L.append(
+            f"    cvxpy / osqp median >= {t['cvxpy_ratio_target']:.0f}x   {t['cvxpy_ratio']:.1f}x   "
+            f"{'PASS' if t['cvxpy_ratio_ok'] else 'FAIL'}   (cvxpy step vs full osqp planner step; "
+            f"vs the osqp QP part only: {t['cvxpy_ratio_qp_only']:.1f}x)"
+        )
     else:
         L.append(f"    cvxpy / osqp median >= {TARGET_CVXPY_RATIO:.0f}x   skipped (no baseline)")
     ag = res.get("agreement")
     if ag:
-        L.append(f"  first-input agreement (|d delta_0| tol {TOL_DELTA_RAD:.0e} rad, |d a_x0| tol {TOL_AX_MPS2:.0e} "
-                 "m/s^2; exact = the captured QP on PIQP at eps 1e-9):")
-        labels = {"same_settings": "cvxpy vs project, both OSQP at the project's eps",
-                  "formulation": "cvxpy on PIQP eps 1e-9 vs exact",
-                  "project_vs_exact": "project OSQP vs exact",
-                  "cvxpy_vs_exact": "cvxpy OSQP vs exact"}
+        L.append(
+            f"  first-input agreement (|d delta_0| tol {TOL_DELTA_RAD:.0e} rad, |d a_x0| tol {TOL_AX_MPS2:.0e} "
+            "m/s^2; exact = the captured QP on PIQP at eps 1e-9):"
+        )
+        labels = {
+            "same_settings": "cvxpy vs project, both OSQP at the project's eps",
+            "formulation": "cvxpy on PIQP eps 1e-9 vs exact",
+            "project_vs_exact": "project OSQP vs exact",
+            "cvxpy_vs_exact": "cvxpy OSQP vs exact",
+        }
         for key in ("same_settings", "formulation", "project_vs_exact", "cvxpy_vs_exact"):
             if key not in ag:
                 continue
             a = ag[key]
-            L.append(f"    {labels[key]:<40} max {a['max_abs_d_delta0_rad']:.2e} rad  {a['max_abs_d_ax0_mps2']:.2e} "
-                     f"m/s^2   over tol {a['n_over_tol']}/{a['n']} steps")
+            L.append(
+                f"    {labels[key]:<40} max {a['max_abs_d_delta0_rad']:.2e} rad  {a['max_abs_d_ax0_mps2']:.2e} "
+                f"m/s^2   over tol {a['n_over_tol']}/{a['n']} steps"
+            )
         if "cvxpy_agreement_ok" in res:
-            L.append(f"    cvxpy baseline = the project's QP: {'OK' if res['cvxpy_agreement_ok'] else 'MISMATCH'} "
-                     "(formulation check); differences are OSQP's tolerance, see 'vs exact'")
+            L.append(
+                f"    cvxpy baseline = the project's QP: {'OK' if res['cvxpy_agreement_ok'] else 'MISMATCH'} "
+                "(formulation check); differences are OSQP's tolerance, see 'vs exact'"
+            )
     if "cvxpy_compile_and_warmup_s" in res:
         L.append(f"  cvxpy compile + warm-up pass: {res['cvxpy_compile_and_warmup_s']:.2f} s")
     if res.get("others"):
@@ -625,15 +738,24 @@ def format_planner(res: dict) -> str:
             if "skipped" in o:
                 L.append(f"    {name:<12} skipped: {o['skipped']}")
             else:
-                L.append(f"    {name:<12} median {_f(o['step']['median_ms'])} ms   p99 {_f(o['step']['p99_ms'])} ms"
-                         f"   not solved {o['not_solved']}")
+                L.append(
+                    f"    {name:<12} median {_f(o['step']['median_ms'])} ms   p99 {_f(o['step']['p99_ms'])} ms"
+                    f"   not solved {o['not_solved']}"
+                )
     return "\n".join(L)
 
 
 # ---------------------------------------------------------------------------- bench run
-RUN_PARTS = (("world_s", "SUMO/world"), ("planner_s", "planner"), ("tv_s", "torque vectoring"),
-             ("plant_s", "plant"), ("kpi_s", "KPI/trace"), ("io_s", "I/O (output)"),
-             ("other_loop_s", "other: in loop"), ("other_setup_s", "other: setup/teardown"))
+RUN_PARTS = (
+    ("world_s", "SUMO/world"),
+    ("planner_s", "planner"),
+    ("tv_s", "torque vectoring"),
+    ("plant_s", "plant"),
+    ("kpi_s", "KPI/trace"),
+    ("io_s", "I/O (output)"),
+    ("other_loop_s", "other: in loop"),
+    ("other_setup_s", "other: setup/teardown"),
+)
 
 
 def bench_run(repeat: int = 3, scenario: Path | None = None) -> dict:
@@ -666,27 +788,40 @@ def bench_run(repeat: int = 3, scenario: Path | None = None) -> dict:
             loop = s["wall_time_s"]
             r = {k: float(tm.get(k, 0.0)) for k in ("world_s", "planner_s", "tv_s", "plant_s", "kpi_s")}
             r["io_s"] = io["s"]
-            r["other_loop_s"] = loop - sum(tm.get(k, 0.0) for k in ("world_s", "planner_s", "tv_s", "plant_s",
-                                                                      "kpi_s"))
+            r["other_loop_s"] = loop - sum(tm.get(k, 0.0) for k in ("world_s", "planner_s", "tv_s", "plant_s", "kpi_s"))
             r["other_setup_s"] = wall - loop - io["s"]
-            r.update(wall_s=wall, loop_wall_s=loop, sim_time_s=s["sim_time_s"],
-                     realtime_factor=s["realtime_factor"],
-                     realtime_factor_end_to_end=s["sim_time_s"] / wall if wall > 0 else math.nan,
-                     end_reason=s["end_reason"], collision=s["collision"],
-                     planner_ms_median=s["planner_ms"]["median"])
+            r.update(
+                wall_s=wall,
+                loop_wall_s=loop,
+                sim_time_s=s["sim_time_s"],
+                realtime_factor=s["realtime_factor"],
+                realtime_factor_end_to_end=s["sim_time_s"] / wall if wall > 0 else math.nan,
+                end_reason=s["end_reason"],
+                collision=s["collision"],
+                planner_ms_median=s["planner_ms"]["median"],
+            )
             runs.append(r)
     finally:
         run_mod.write_run = orig_write
     med = {k: statistics.median(r[k] for r in runs) for k in runs[0] if isinstance(runs[0][k], float)}
-    return {"scenario": str(sc.path), "repeat": repeat, "runs": runs, "median": med,
-            "target_realtime_factor": TARGET_RTF, "realtime_factor_ok": bool(med["realtime_factor"] >= TARGET_RTF)}
+    return {
+        "scenario": str(sc.path),
+        "repeat": repeat,
+        "runs": runs,
+        "median": med,
+        "target_realtime_factor": TARGET_RTF,
+        "realtime_factor_ok": bool(med["realtime_factor"] >= TARGET_RTF),
+    }
 
 
 def format_run(res: dict) -> str:
     runs, med = res["runs"], res["median"]
-    L = [f"ecas bench run: {Path(res['scenario']).name} x {res['repeat']} "
-         f"({runs[0]['sim_time_s']:.1f} s simulated per run, {runs[0]['end_reason']}, "
-         f"collision {runs[0]['collision']})", ""]
+    L = [
+        f"ecas bench run: {Path(res['scenario']).name} x {res['repeat']} "
+        f"({runs[0]['sim_time_s']:.1f} s simulated per run, {runs[0]['end_reason']}, "
+        f"collision {runs[0]['collision']})",
+        "",
+    ]
     cols = [f"run {i + 1}" for i in range(len(runs))] + ["median"]
     hdr = f"  {'':<24}" + "".join(f"{c:>18}" for c in cols)
     L.append(hdr)
@@ -697,16 +832,22 @@ def format_run(res: dict) -> str:
         L.append(f"  {label:<24}{cells}")
     L.append("  " + "-" * (len(hdr) - 2))
     L.append(f"  {'wall (run_scenario)':<24}" + "".join(f"{r['wall_s']:>9.3f} s {100.0:>5.1f}%" for r in allr))
-    L.append(f"  {'  of which the loop':<24}" + "".join(
-        f"{r['loop_wall_s']:>9.3f} s {100 * r['loop_wall_s'] / r['wall_s']:>5.1f}%" for r in allr))
+    L.append(
+        f"  {'  of which the loop':<24}"
+        + "".join(f"{r['loop_wall_s']:>9.3f} s {100 * r['loop_wall_s'] / r['wall_s']:>5.1f}%" for r in allr)
+    )
     L.append(f"  {'planner step median':<24}" + "".join(f"{r['planner_ms_median']:>15.3f} ms" for r in allr))
     L.append(f"  {'real-time factor':<24}" + "".join(f"{r['realtime_factor']:>17.1f}x" for r in allr))
     L.append(f"  {'  end to end':<24}" + "".join(f"{r['realtime_factor_end_to_end']:>17.1f}x" for r in allr))
     L.append("")
-    L.append("  real-time factor = simulated time / loop wall time (LoopResult.summary); end to end = over the whole "
-             "run_scenario call (SUMO start-up, reference, output writing included)")
-    L.append(f"  target: real-time factor >= {res['target_realtime_factor']:.0f}   median {med['realtime_factor']:.1f}x"
-             f"   {'PASS' if res['realtime_factor_ok'] else 'FAIL'}")
+    L.append(
+        "  real-time factor = simulated time / loop wall time (LoopResult.summary); end to end = over the whole "
+        "run_scenario call (SUMO start-up, reference, output writing included)"
+    )
+    L.append(
+        f"  target: real-time factor >= {res['target_realtime_factor']:.0f}   median {med['realtime_factor']:.1f}x"
+        f"   {'PASS' if res['realtime_factor_ok'] else 'FAIL'}"
+    )
     return "\n".join(L)
 
 
@@ -733,16 +874,21 @@ def _solvers(text: str) -> tuple[str, ...]:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="ecas bench", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        prog="ecas bench", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     sub = ap.add_subparsers(dest="what", required=True)
     pp = sub.add_parser("planner", help="planner step time: osqp, piqp and a cvxpy baseline")
     pp.add_argument("--steps", type=int, default=150, help="recorded closed-loop steps (default 150 = 15 s)")
     pp.add_argument("--rounds", type=int, default=5, help="timed replays of the recorded sequence (default 5)")
     pp.add_argument("--solvers", default="osqp,piqp", help="comma-separated (default osqp,piqp)")
     pp.add_argument("--no-cvxpy", action="store_true", help="skip the cvxpy baseline")
-    pp.add_argument("--max-obstacles", type=int, default=None,
-                    help="obstacle row slots of the QP (default: MPCParams.max_obstacles)")
+    pp.add_argument(
+        "--max-obstacles",
+        type=int,
+        default=None,
+        help="obstacle row slots of the QP (default: MPCParams.max_obstacles)",
+    )
     pp.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
     pr = sub.add_parser("run", help="real-time factor of the default SUMO scenario and its time breakdown")
     pr.add_argument("--repeat", type=int, default=3, help="runs (default 3)")

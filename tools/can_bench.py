@@ -27,8 +27,13 @@ TARGET_RTF_NONE = 50.0
 
 def _stats(samples_s) -> dict:
     a = np.asarray(samples_s, dtype=float) * 1e3
-    return {"n": int(a.size), "median_ms": float(np.median(a)), "p99_ms": float(np.percentile(a, 99)),
-            "mean_ms": float(a.mean()), "max_ms": float(a.max())}
+    return {
+        "n": int(a.size),
+        "median_ms": float(np.median(a)),
+        "p99_ms": float(np.percentile(a, 99)),
+        "mean_ms": float(a.mean()),
+        "max_ms": float(a.max()),
+    }
 
 
 def _stages(n: int) -> dict:
@@ -47,16 +52,24 @@ def _stages(n: int) -> dict:
     spec = BusSpec.parse("virtual")
     a, b = spec.open(), spec.open()
     pc = time.perf_counter
-    out = {"encode_commands": [], "bus_commands": [], "ecu_check_decode_cycle": [], "feedback_encode": [],
-           "bus_feedback": [], "feedback_decode": []}
+    out = {
+        "encode_commands": [],
+        "bus_commands": [],
+        "ecu_check_decode_cycle": [],
+        "feedback_encode": [],
+        "bus_feedback": [],
+        "feedback_decode": [],
+    }
     try:
         for k in range(n):
             t0 = pc()
             frames = sender.command_frames(0.02 * math.sin(k / 40.0), (120.0, 135.0, -40.0, 60.0))
             t1 = pc()
             for fid, data in frames:
-                a.send(Frame(timestamp=k * 0.01, arbitration_id=fid, data=data, is_extended_id=False, check=True),
-                       timeout=0.05)
+                a.send(
+                    Frame(timestamp=k * 0.01, arbitration_id=fid, data=data, is_extended_id=False, check=True),
+                    timeout=0.05,
+                )
             rx = []
             while (m := b.recv(0.0)) is not None:
                 rx.append(m)
@@ -68,8 +81,10 @@ def _stages(n: int) -> dict:
             ff = fb.frames(meas, eo)
             t4 = pc()
             for fid, data in ff:
-                b.send(Frame(timestamp=k * 0.01, arbitration_id=fid, data=data, is_extended_id=False, check=True),
-                       timeout=0.05)
+                b.send(
+                    Frame(timestamp=k * 0.01, arbitration_id=fid, data=data, is_extended_id=False, check=True),
+                    timeout=0.05,
+                )
             rx = []
             while (m := a.recv(0.0)) is not None:
                 rx.append(m)
@@ -112,8 +127,14 @@ def bench_cycle(cycles: int = 3000, rounds: int = 3) -> dict:
         samples.extend(ch.cost_s)
         round_medians.append(float(np.median(ch.cost_s)) * 1e3)
     frames = s["frames_sent"] + s["feedback_sent"]
-    return {"cycles": cycles, "rounds": rounds, "frames_per_cycle": frames / cycles, "cycle": _stats(samples),
-            "round_medians_ms": round_medians, "stages_median_ms": _stages(min(cycles, 2000))}
+    return {
+        "cycles": cycles,
+        "rounds": rounds,
+        "frames_per_cycle": frames / cycles,
+        "cycle": _stats(samples),
+        "round_medians_ms": round_medians,
+        "stages_median_ms": _stages(min(cycles, 2000)),
+    }
 
 
 def bench_rtf(repeat: int = 1, scenario: Path | None = None) -> dict:
@@ -127,14 +148,27 @@ def bench_rtf(repeat: int = 1, scenario: Path | None = None) -> dict:
         for mode in ("virtual", "none"):
             with tempfile.TemporaryDirectory(prefix="ecas_bench_can_") as tmp:
                 s = run_scenario(sc, Path(tmp) / "out", plots=False, quiet=True, can=mode)
-            res[mode].append({"realtime_factor": s["realtime_factor"], "wall_time_s": s["wall_time_s"],
-                              "can_s": s["timing_s"].get("can_s", 0.0), "collision": s["collision"],
-                              "min_gap_m": s["min_gap_m"], "max_abs_ey_m": s["max_abs_ey_m"],
-                              "iaca_delta_rad": s["iaca_delta_rad"], "iaca_mz_nm": s["iaca_mz_nm"],
-                              "cost_ms_median": (s.get("can") or {}).get("cost_ms_per_cycle", {}).get("median")})
+            res[mode].append(
+                {
+                    "realtime_factor": s["realtime_factor"],
+                    "wall_time_s": s["wall_time_s"],
+                    "can_s": s["timing_s"].get("can_s", 0.0),
+                    "collision": s["collision"],
+                    "min_gap_m": s["min_gap_m"],
+                    "max_abs_ey_m": s["max_abs_ey_m"],
+                    "iaca_delta_rad": s["iaca_delta_rad"],
+                    "iaca_mz_nm": s["iaca_mz_nm"],
+                    "cost_ms_median": (s.get("can") or {}).get("cost_ms_per_cycle", {}).get("median"),
+                }
+            )
     med = {m: statistics.median(r["realtime_factor"] for r in v) for m, v in res.items()}
-    return {"scenario": str(sc.path), "repeat": repeat, "runs": res, "median_realtime_factor": med,
-            "targets": {"virtual": TARGET_RTF_VIRTUAL, "none": TARGET_RTF_NONE}}
+    return {
+        "scenario": str(sc.path),
+        "repeat": repeat,
+        "runs": res,
+        "median_realtime_factor": med,
+        "targets": {"virtual": TARGET_RTF_VIRTUAL, "none": TARGET_RTF_NONE},
+    }
 
 
 def bench_can(cycles: int = 3000, rounds: int = 3, repeat: int = 1, with_runs: bool = True) -> dict:
@@ -154,22 +188,29 @@ def format_can(res: dict) -> str:
     c = res["cycle"]
     st = c["cycle"]
     ok = st["median_ms"] <= res["target_cycle_ms"]
-    L = [f"ecas bench can: CAN layer per 10 ms cycle on python-can's virtual bus "
-         f"({c['rounds']} x {c['cycles']} cycles, {c['frames_per_cycle']:.1f} frames per cycle)", "",
-         f"  cycle (CanChannel.tick + feedback)   median {st['median_ms']:.3f} ms   p99 {st['p99_ms']:.3f} ms   "
-         f"max {st['max_ms']:.3f} ms   rounds {', '.join(f'{m:.3f}' for m in c['round_medians_ms'])} ms",
-         "  stages (medians, timed separately):"]
-    labels = {"encode_commands": "encode commands (finite check, strict DBC ranges, E2E)",
-              "bus_commands": "commands: Message(check=True), send, receive",
-              "ecu_check_decode_cycle": "ECU: CRC + counter check, decode, limits, cycle",
-              "feedback_encode": "feedback encode (saturating)",
-              "bus_feedback": "feedback: Message(check=True), send, receive",
-              "feedback_decode": "feedback decode"}
+    L = [
+        f"ecas bench can: CAN layer per 10 ms cycle on python-can's virtual bus "
+        f"({c['rounds']} x {c['cycles']} cycles, {c['frames_per_cycle']:.1f} frames per cycle)",
+        "",
+        f"  cycle (CanChannel.tick + feedback)   median {st['median_ms']:.3f} ms   p99 {st['p99_ms']:.3f} ms   "
+        f"max {st['max_ms']:.3f} ms   rounds {', '.join(f'{m:.3f}' for m in c['round_medians_ms'])} ms",
+        "  stages (medians, timed separately):",
+    ]
+    labels = {
+        "encode_commands": "encode commands (finite check, strict DBC ranges, E2E)",
+        "bus_commands": "commands: Message(check=True), send, receive",
+        "ecu_check_decode_cycle": "ECU: CRC + counter check, decode, limits, cycle",
+        "feedback_encode": "feedback encode (saturating)",
+        "bus_feedback": "feedback: Message(check=True), send, receive",
+        "feedback_decode": "feedback decode",
+    }
     for k, v in c["stages_median_ms"].items():
         L.append(f"    {labels.get(k, k):<58} {v:.4f} ms")
     la = res.get("load_average")
-    L.append(f"  target: median <= {res['target_cycle_ms']} ms   {'PASS' if ok else 'FAIL'}"
-             + (f"   (load average {la[0]:.2f} on {__import__('os').cpu_count()} CPUs)" if la else ""))
+    L.append(
+        f"  target: median <= {res['target_cycle_ms']} ms   {'PASS' if ok else 'FAIL'}"
+        + (f"   (load average {la[0]:.2f} on {__import__('os').cpu_count()} CPUs)" if la else "")
+    )
     if "runs" in res:
         r = res["runs"]
         L.append("")
@@ -179,10 +220,14 @@ def format_can(res: dict) -> str:
             tgt = r["targets"][mode]
             one = r["runs"][mode][0]
             extra = f", CAN {one['can_s']:.2f} s of {one['wall_time_s']:.2f} s" if mode == "virtual" else ""
-            L.append(f"    --can {mode:<8} {v:6.1f}x   target >= {tgt:.0f}   {'PASS' if v >= tgt else 'FAIL'}"
-                     f"   (wall {one['wall_time_s']:.2f} s{extra})")
+            L.append(
+                f"    --can {mode:<8} {v:6.1f}x   target >= {tgt:.0f}   {'PASS' if v >= tgt else 'FAIL'}"
+                f"   (wall {one['wall_time_s']:.2f} s{extra})"
+            )
         a, b = r["runs"]["virtual"][0], r["runs"]["none"][0]
-        L.append(f"    KPIs virtual vs none: min gap {a['min_gap_m']:.3f} / {b['min_gap_m']:.3f} m, max |e_y| "
-                 f"{a['max_abs_ey_m']:.3f} / {b['max_abs_ey_m']:.3f} m, IACA_delta {a['iaca_delta_rad']:.5f} / "
-                 f"{b['iaca_delta_rad']:.5f} rad")
+        L.append(
+            f"    KPIs virtual vs none: min gap {a['min_gap_m']:.3f} / {b['min_gap_m']:.3f} m, max |e_y| "
+            f"{a['max_abs_ey_m']:.3f} / {b['max_abs_ey_m']:.3f} m, IACA_delta {a['iaca_delta_rad']:.5f} / "
+            f"{b['iaca_delta_rad']:.5f} rad"
+        )
     return "\n".join(L)

@@ -47,12 +47,14 @@ def _signals_text(c, data: bytes) -> str:
     except Exception as exc:  # a frame that does not fit its DBC message
         return f"(cannot decode: {exc}) {data.hex(' ')}"
     units = {s.name: s.unit for s in c.msg.signals}
-    return " ".join(f"{k}={_fmt(v)}" + (f" {units[k]}" if units.get(k) not in (None, "", "-") else "")
-                    for k, v in sig.items())
+    return " ".join(
+        f"{k}={_fmt(v)}" + (f" {units[k]}" if units.get(k) not in (None, "", "-") else "") for k, v in sig.items()
+    )
 
 
-def decode_log(path: Path, dbc: Path | None = None, out=None, summary_only: bool = False,
-               ids: set[int] | None = None) -> dict:
+def decode_log(
+    path: Path, dbc: Path | None = None, out=None, summary_only: bool = False, ids: set[int] | None = None
+) -> dict:
     """Print the decoded log; returns the counts (frames, per message, E2E results)."""
     out = out or sys.stdout
     codec = Codec(dbc)
@@ -70,8 +72,10 @@ def decode_log(path: Path, dbc: Path | None = None, out=None, summary_only: bool
         if c is None:
             unknown += 1
             if not summary_only:
-                print(f"{m.timestamp:12.6f} {direction} 0x{fid:03X} {'(not in the DBC)':<24} {bytes(m.data).hex(' ')}",
-                      file=out)
+                print(
+                    f"{m.timestamp:12.6f} {direction} 0x{fid:03X} {'(not in the DBC)':<24} {bytes(m.data).hex(' ')}",
+                    file=out,
+                )
             continue
         counts[c.name] = counts.get(c.name, 0) + 1
         note = ""
@@ -87,13 +91,18 @@ def decode_log(path: Path, dbc: Path | None = None, out=None, summary_only: bool
                 e2e["ok"] += 1
             note = f"  [E2E {st.value}]"
         if not summary_only:
-            print(f"{m.timestamp:12.6f} {direction} 0x{fid:03X} {c.name:<24} {_signals_text(c, bytes(m.data))}{note}",
-                  file=out)
+            print(
+                f"{m.timestamp:12.6f} {direction} 0x{fid:03X} {c.name:<24} {_signals_text(c, bytes(m.data))}{note}",
+                file=out,
+            )
     res = {"frames": len(frames), "messages": counts, "unknown": unknown, "e2e": e2e}
     per = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
-    print(f"{path.name}: {len(frames)} frames ({per}{f', {unknown} not in the DBC' if unknown else ''}); "
-          f"E2E: {e2e['checked']} protected frames, {e2e['ok']} ok, {e2e['crc_errors']} CRC errors, "
-          f"{e2e['counter_errors']} counter errors", file=out)
+    print(
+        f"{path.name}: {len(frames)} frames ({per}{f', {unknown} not in the DBC' if unknown else ''}); "
+        f"E2E: {e2e['checked']} protected frames, {e2e['ok']} ok, {e2e['crc_errors']} CRC errors, "
+        f"{e2e['counter_errors']} counter errors",
+        file=out,
+    )
     return res
 
 
@@ -117,8 +126,16 @@ def replay_log(path: Path, bus_spec: str, speed: float = 1.0, only: str = "all")
                 if wait > 0:
                     time.sleep(wait)
             try:
-                bus.send(Frame(timestamp=m.timestamp, arbitration_id=m.arbitration_id, data=bytes(m.data),
-                               is_extended_id=m.is_extended_id, check=True), timeout=0.05)
+                bus.send(
+                    Frame(
+                        timestamp=m.timestamp,
+                        arbitration_id=m.arbitration_id,
+                        data=bytes(m.data),
+                        is_extended_id=m.is_extended_id,
+                        check=True,
+                    ),
+                    timeout=0.05,
+                )
                 sent += 1
             except can.CanError:
                 errors += 1
@@ -130,8 +147,9 @@ def replay_log(path: Path, bus_spec: str, speed: float = 1.0, only: str = "all")
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="ecas can", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        prog="ecas can", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     sub = ap.add_subparsers(dest="what", required=True)
     d = sub.add_parser("decode", help="print the decoded signals of a log, with the E2E checks")
     d.add_argument("log", type=Path)
@@ -140,8 +158,9 @@ def main(argv=None) -> int:
     d.add_argument("--summary-only", action="store_true", help="only the closing summary line")
     r = sub.add_parser("replay", help="send a log's frames on a bus at their recorded timing")
     r.add_argument("log", type=Path)
-    r.add_argument("--can", required=True, metavar="BUS", help="socketcan:IFACE | udp_multicast[:GROUP][,port=N] | "
-                                                               "virtual:NAME")
+    r.add_argument(
+        "--can", required=True, metavar="BUS", help="socketcan:IFACE | udp_multicast[:GROUP][,port=N] | virtual:NAME"
+    )
     r.add_argument("--speed", type=float, default=1.0, help="timing factor (default 1: recorded timing; 0: no pauses)")
     r.add_argument("--only", choices=("all", "commands", "feedback"), default="all")
     args = ap.parse_args(argv)
@@ -163,6 +182,8 @@ def main(argv=None) -> int:
     if args.speed < 0:
         raise ConfigError(f"--speed: {args.speed} must be >= 0")
     res = replay_log(args.log, args.can, args.speed, args.only)
-    print(f"ecas can replay: {res['frames']} frames on {res['bus']} in {res['wall_s']:.2f} s "
-          f"(log span {res['log_span_s']:.2f} s), {res['send_errors']} send errors")
+    print(
+        f"ecas can replay: {res['frames']} frames on {res['bus']} in {res['wall_s']:.2f} s "
+        f"(log span {res['log_span_s']:.2f} s), {res['send_errors']} send errors"
+    )
     return 0

@@ -179,8 +179,9 @@ def _bad_inputs(tmp: Path) -> list[tuple[str, Path, list[str], str]]:
 
     def add(name, text, expect, **kw):
         p = scen(name, text, **kw)
-        cases.append((name, p, ["run", str(p), "--out", str(tmp / name / "out"), "--no-plots", "--can", "none"],
-                      expect))
+        cases.append(
+            (name, p, ["run", str(p), "--out", str(tmp / name / "out"), "--no-plots", "--can", "none"], expect)
+        )
 
     cases.append(("missing_scenario", tmp / "absent.toml", ["run", str(tmp / "absent.toml")], "file not found"))
     unreadable = scen("unreadable", BASE_SCENARIO)
@@ -191,8 +192,11 @@ def _bad_inputs(tmp: Path) -> list[tuple[str, Path, list[str], str]]:
     cases.append(("unreadable_scenario", unreadable, ["run", str(unreadable)], "cannot read"))
     add("toml_syntax", "[sumo\nnet = 1\n", "TOML syntax error")
     add("unknown_key", BASE_SCENARIO.replace("lane = 0", "lnae = 0"), 'ego.lnae: unknown key (did you mean "lane"?)')
-    add("wrong_type", BASE_SCENARIO.replace("speed_kmh = 80.0", 'speed_kmh = "fast"'),
-        "ego.speed_kmh: expected a number")
+    add(
+        "wrong_type",
+        BASE_SCENARIO.replace("speed_kmh = 80.0", 'speed_kmh = "fast"'),
+        "ego.speed_kmh: expected a number",
+    )
     add("out_of_range", BASE_SCENARIO + "[road]\nfriction = 2.0\n", "road.friction: 2.0 is out of range")
     add("net_missing", BASE_SCENARIO.replace("curve_r750.net.xml", "absent.net.xml"), "sumo.net: file")
     add("net_truncated", BASE_SCENARIO, "not a complete, well-formed XML", net=net_src[: len(net_src) // 2])
@@ -201,19 +205,33 @@ def _bad_inputs(tmp: Path) -> list[tuple[str, Path, list[str], str]]:
     add("route_not_connected", BASE_SCENARIO.replace('["e0", "e1", "e2"]', '["e0", "e2"]'), "are not connected")
     add("lane_out_of_range", BASE_SCENARIO.replace("lane = 0", "lane = 5"), "ego.lane")
     add("obstacle_beyond_lane_end", BASE_SCENARIO + '[[obstacle]]\nedge = "e1"\npos = 500.0\n', "obstacle[0].pos")
-    add("route_file_missing", BASE_SCENARIO.replace('net = "curve_r750.net.xml"',
-                                                    'net = "curve_r750.net.xml"\nroutes = "absent.rou.xml"'),
-        "sumo.routes: file")
-    add("route_file_empty", BASE_SCENARIO.replace('net = "curve_r750.net.xml"',
-                                                  'net = "curve_r750.net.xml"\nroutes = "empty.rou.xml"'),
-        "is empty", routes={"empty.rou.xml": ""})
-    add("fault_key_out_of_range", BASE_SCENARIO.replace("speed_kmh = 80.0", "speed_kmh = 80.0\nremove_at_s = -1.0"),
-        "ego.remove_at_s: -1.0 s is out of range")
+    add(
+        "route_file_missing",
+        BASE_SCENARIO.replace('net = "curve_r750.net.xml"', 'net = "curve_r750.net.xml"\nroutes = "absent.rou.xml"'),
+        "sumo.routes: file",
+    )
+    add(
+        "route_file_empty",
+        BASE_SCENARIO.replace('net = "curve_r750.net.xml"', 'net = "curve_r750.net.xml"\nroutes = "empty.rou.xml"'),
+        "is empty",
+        routes={"empty.rou.xml": ""},
+    )
+    add(
+        "fault_key_out_of_range",
+        BASE_SCENARIO.replace("speed_kmh = 80.0", "speed_kmh = 80.0\nremove_at_s = -1.0"),
+        "ego.remove_at_s: -1.0 s is out of range",
+    )
     sweep = tmp / "sweep" / "sweep.toml"
     sweep.parent.mkdir(parents=True, exist_ok=True)
     sweep.write_text(f'base = "{DEFAULT}"\n[axes]\n"ego.sped_kmh" = [60.0]\n')
-    cases.append(("malformed_sweep", sweep, ["sweep", str(sweep), "--out", str(tmp / "sweep" / "out")],
-                  'unknown key (did you mean "speed_kmh"?)'))
+    cases.append(
+        (
+            "malformed_sweep",
+            sweep,
+            ["sweep", str(sweep), "--out", str(tmp / "sweep" / "out")],
+            'unknown key (did you mean "speed_kmh"?)',
+        )
+    )
     return cases
 
 
@@ -223,14 +241,25 @@ def case_bad_input(out: str) -> dict:
     for name, path, args, expect in _bad_inputs(tmp):
         rc, _, err = _cli(args)
         lines = [ln for ln in err.splitlines() if ln.strip()]
-        good = (rc == 2 and len(lines) == 1 and lines[0].startswith(f"error: {path}") and expect in lines[0]
-                and "Traceback" not in err)
+        good = (
+            rc == 2
+            and len(lines) == 1
+            and lines[0].startswith(f"error: {path}")
+            and expect in lines[0]
+            and "Traceback" not in err
+        )
         ok += good
         rows.append({"case": name, "exit": rc, "error": lines[0] if lines else "", "holds": good})
     bad = [r["case"] for r in rows if not r["holds"]]
-    return {"injected": len(rows), "detected": ok, "holds": not bad,
-            "outcome": "exit 2 and one error line naming the file and key, each" if not bad
-            else f"wrong answer for: {', '.join(bad)}", "details": {"cases": rows}}
+    return {
+        "injected": len(rows),
+        "detected": ok,
+        "holds": not bad,
+        "outcome": "exit 2 and one error line naming the file and key, each"
+        if not bad
+        else f"wrong answer for: {', '.join(bad)}",
+        "details": {"cases": rows},
+    }
 
 
 # ------------------------------------------------------------------------------ solver failures
@@ -283,8 +312,14 @@ def install_planner_fault(kind: str | None, first: int = 0, count: int = 10**9, 
     def build(cfg, x, y, psi, v):
         planner, tv, plant = orig(cfg, x, y, psi, v)
         if max_iter is not None:
-            planner = make_planner(cfg.planner, solver=cfg.solver, vehicle=cfg.vehicle, mpc=cfg.mpc,
-                                   solver_settings={"max_iter": max_iter}, backup_solver=None)
+            planner = make_planner(
+                cfg.planner,
+                solver=cfg.solver,
+                vehicle=cfg.vehicle,
+                mpc=cfg.mpc,
+                solver_settings={"max_iter": max_iter},
+                backup_solver=None,
+            )
         holder["planner"] = InjectedPlanner(planner, kind, first, count)
         return holder["planner"], tv, plant
 
@@ -295,14 +330,20 @@ def install_planner_fault(kind: str | None, first: int = 0, count: int = 10**9, 
 KIND_OF = {"nan_state": "bad_state", "exception": "exception", None: "qp"}
 
 
-def case_solver(out: str, kind: str | None, first: int, count: int, expect_mrm: bool, duration_s: float,
-                max_iter: int | None = None) -> dict:
+def case_solver(
+    out: str, kind: str | None, first: int, count: int, expect_mrm: bool, duration_s: float, max_iter: int | None = None
+) -> dict:
     holder = install_planner_fault(kind, first, count, max_iter)
     o = Path(out)
     rc, s, err = _run(DEFAULT, o, "--can", "none", "--duration", str(duration_s))
     if rc != 0:
-        return {"injected": None, "detected": None, "holds": False, "outcome": f"exit {rc}: {err.strip()}",
-                "details": {}}
+        return {
+            "injected": None,
+            "detected": None,
+            "holds": False,
+            "outcome": f"exit {rc}: {err.strip()}",
+            "details": {},
+        }
     injected = holder["planner"].injected
     by_kind = s["planner_failures_by_kind"]
     detected = by_kind[KIND_OF[kind]]
@@ -322,16 +363,39 @@ def case_solver(out: str, kind: str | None, first: int, count: int, expect_mrm: 
         if not ey_end < 0.5:
             problems.append(f"stopped {ey_end:.2f} m off the lane centre")
     stop = s["mrm_standstill_t_s"]
-    outcome = (f"{detected} {KIND_OF[kind]} failures counted; "
-               + (f"MRM at {s['mrm_t_s']:.1f} s, standstill at {stop if stop is None else round(stop, 2)} s, "
-                  f"{ey_end:.2f} m off the lane centre" if s["mrm"] else "no MRM, the planner recovered")
-               + "; trace finite, within the actuator limits")
-    return {"injected": injected, "detected": detected, "holds": not problems,
-            "outcome": outcome if not problems else "; ".join(problems),
-            "details": {k: s.get(k) for k in ("planner_failures", "planner_failures_by_kind",
-                                               "max_consecutive_planner_failures", "mrm", "mrm_reason", "mrm_t_s",
-                                               "mrm_standstill_t_s", "fallbacks", "fallback_brake",
-                                               "commands_nonfinite", "commands_clipped", "end_reason")}}
+    outcome = (
+        f"{detected} {KIND_OF[kind]} failures counted; "
+        + (
+            f"MRM at {s['mrm_t_s']:.1f} s, standstill at {stop if stop is None else round(stop, 2)} s, "
+            f"{ey_end:.2f} m off the lane centre"
+            if s["mrm"]
+            else "no MRM, the planner recovered"
+        )
+        + "; trace finite, within the actuator limits"
+    )
+    return {
+        "injected": injected,
+        "detected": detected,
+        "holds": not problems,
+        "outcome": outcome if not problems else "; ".join(problems),
+        "details": {
+            k: s.get(k)
+            for k in (
+                "planner_failures",
+                "planner_failures_by_kind",
+                "max_consecutive_planner_failures",
+                "mrm",
+                "mrm_reason",
+                "mrm_t_s",
+                "mrm_standstill_t_s",
+                "fallbacks",
+                "fallback_brake",
+                "commands_nonfinite",
+                "commands_clipped",
+                "end_reason",
+            )
+        },
+    }
 
 
 def case_infeasible(out: str) -> dict:
@@ -339,8 +403,13 @@ def case_infeasible(out: str) -> dict:
     o = Path(out)
     rc, s, err = _run(FAULTS / "all_lanes_blocked.toml", o, "--can", "none")
     if rc != 0:
-        return {"injected": None, "detected": None, "holds": False, "outcome": f"exit {rc}: {err.strip()}",
-                "details": {}}
+        return {
+            "injected": None,
+            "detected": None,
+            "holds": False,
+            "outcome": f"exit {rc}: {err.strip()}",
+            "details": {},
+        }
     calls = sum(n for st, n in s["planner_status"].items() if st != "mrm")  # periods planned on the blocked road
     detected = s["planner_failures"]
     problems = trace_problems(o, gap_may_be_nan=False)
@@ -364,15 +433,35 @@ def case_infeasible(out: str) -> dict:
         problems.append(f"impact at {imp:.1f} km/h, above full braking from the start ({floor_kmh:.1f} km/h)")
     if s["end_reason"] != "duration":
         problems.append(f"end_reason {s['end_reason']}")
-    outcome = (f"exit 0; impact at {imp:.1f} km/h (full braking at {a_peak:.1f} m/s^2 from t = 0 gives "
-               f"{floor_kmh:.1f}; from {3.6 * v0:.0f} km/h, {d0:.1f} m), emergency braking from the first period, "
-               f"MRM at {s['mrm_t_s']:.1f} s; trace finite" if imp is not None and s["mrm"] else "")
-    return {"injected": calls, "detected": detected, "holds": not problems,
-            "outcome": outcome if not problems else "; ".join(problems),
-            "details": {k: s.get(k) for k in ("planner_failures_by_kind", "emergency_braking_periods", "mrm",
-                                               "mrm_reason", "mrm_t_s", "mrm_standstill_t_s", "impact_speed_kmh",
-                                               "impact_t_s", "collision", "sumo_collisions")}
-            | {"floor_kmh": floor_kmh, "a_peak_mps2": a_peak}}
+    outcome = (
+        f"exit 0; impact at {imp:.1f} km/h (full braking at {a_peak:.1f} m/s^2 from t = 0 gives "
+        f"{floor_kmh:.1f}; from {3.6 * v0:.0f} km/h, {d0:.1f} m), emergency braking from the first period, "
+        f"MRM at {s['mrm_t_s']:.1f} s; trace finite"
+        if imp is not None and s["mrm"]
+        else ""
+    )
+    return {
+        "injected": calls,
+        "detected": detected,
+        "holds": not problems,
+        "outcome": outcome if not problems else "; ".join(problems),
+        "details": {
+            k: s.get(k)
+            for k in (
+                "planner_failures_by_kind",
+                "emergency_braking_periods",
+                "mrm",
+                "mrm_reason",
+                "mrm_t_s",
+                "mrm_standstill_t_s",
+                "impact_speed_kmh",
+                "impact_t_s",
+                "collision",
+                "sumo_collisions",
+            )
+        }
+        | {"floor_kmh": floor_kmh, "a_peak_mps2": a_peak},
+    }
 
 
 # ------------------------------------------------------------------------------ SUMO faults
@@ -407,8 +496,13 @@ def case_sumo(out: str, scenario: str) -> dict:
     path = FAULTS / f"{scenario}.toml"
     rc, s, err = _run(path, o, "--can", "none")
     if rc != 0:
-        return {"injected": None, "detected": None, "holds": False, "outcome": f"exit {rc}: {err.strip()}",
-                "details": {}}
+        return {
+            "injected": None,
+            "detected": None,
+            "holds": False,
+            "outcome": f"exit {rc}: {err.strip()}",
+            "details": {},
+        }
     ev = s["world_events"]
     log = ev["log"]
     det = [e for e in log if e["event"] == det_ev]
@@ -433,16 +527,34 @@ def case_sumo(out: str, scenario: str) -> dict:
     if others:
         problems.append(f"{others} SUMO collisions between other vehicles")
     problems += trace_problems(o)
-    extra = {"lead_teleported": " (SUMO's own teleport of the stopped lead, --time-to-teleport 10)",
-             "simulation_ends_early": " (SUMO --end 6 before the 20 s duration)"}.get(scenario, "")
-    outcome = (f"{det_ev} detected at SUMO t = {det[0]['sumo_t_s']:.1f} s, {delay:.1f} s after the event{extra}; "
-               f"end_reason {s['end_reason']}; no collision"
-               + (f" (SUMO's per-lane check reported {len(ego_sumo)} with the ego at footprint gap "
-                  f">= {min(sumo_gaps):.2f} m: no contact)" if ego_sumo else "") if det else "")
-    return {"injected": len(inj), "detected": len(det), "holds": not problems,
-            "outcome": outcome if not problems else "; ".join(problems),
-            "details": {"world_events": ev, "end_reason": s["end_reason"], "sim_time_s": s["sim_time_s"],
-                        "min_gap_m": s["min_gap_m"]}}
+    extra = {
+        "lead_teleported": " (SUMO's own teleport of the stopped lead, --time-to-teleport 10)",
+        "simulation_ends_early": " (SUMO --end 6 before the 20 s duration)",
+    }.get(scenario, "")
+    outcome = (
+        f"{det_ev} detected at SUMO t = {det[0]['sumo_t_s']:.1f} s, {delay:.1f} s after the event{extra}; "
+        f"end_reason {s['end_reason']}; no collision"
+        + (
+            f" (SUMO's per-lane check reported {len(ego_sumo)} with the ego at footprint gap "
+            f">= {min(sumo_gaps):.2f} m: no contact)"
+            if ego_sumo
+            else ""
+        )
+        if det
+        else ""
+    )
+    return {
+        "injected": len(inj),
+        "detected": len(det),
+        "holds": not problems,
+        "outcome": outcome if not problems else "; ".join(problems),
+        "details": {
+            "world_events": ev,
+            "end_reason": s["end_reason"],
+            "sim_time_s": s["sim_time_s"],
+            "min_gap_m": s["min_gap_m"],
+        },
+    }
 
 
 # ------------------------------------------------------------------------------ CAN faults
@@ -491,8 +603,13 @@ def case_can(out: str, fault: str, duration_s: float) -> dict:
     full = f"{spec},start_s=1.0,stop_s={duration_s - 1.0:g},seed=7"
     rc, s, err = _run(DEFAULT, o, "--can", "virtual", "--can-fault", full, "--duration", str(duration_s))
     if rc != 0:
-        return {"injected": None, "detected": None, "holds": False, "outcome": f"exit {rc}: {err.strip()}",
-                "details": {}}
+        return {
+            "injected": None,
+            "detected": None,
+            "holds": False,
+            "outcome": f"exit {rc}: {err.strip()}",
+            "details": {},
+        }
     c = s["can"]
     flat = {**c, **{f"counter_{k}": v for k, v in c["counter"].items()}}
     names = {"frames_lost": "counter_lost", "counter_stale": "counter_stale", "counter_repeated": "counter_repeated"}
@@ -504,8 +621,10 @@ def case_can(out: str, fault: str, duration_s: float) -> dict:
     if detected != injected:
         problems.append(f"{injected} injected, {detected} detected")
     if rec["leaked"] or rec["accepted_foreign"]:
-        problems.append(f"{rec['leaked']} rejected frames reached the ECU's targets, {rec['accepted_foreign']} "
-                        f"foreign frames accepted")
+        problems.append(
+            f"{rec['leaked']} rejected frames reached the ECU's targets, {rec['accepted_foreign']} "
+            f"foreign frames accepted"
+        )
     if rec["plant_in"] != rec["ecu_out"]:
         problems.append("the plant got something else than the ECU's output")
     lat = c.get("safe_state_latency_cycles")
@@ -514,13 +633,34 @@ def case_can(out: str, fault: str, duration_s: float) -> dict:
     if not s["completed"] or s["collision"]:
         problems.append(f"run {s['end_reason']}, collision {s['collision']}")
     problems += trace_problems(o)
-    outcome = (f"{' + '.join(counters)} = {detected}; {rec['rejected']} frames rejected, none reached the plant"
-               + (f"; safe state {max(lat)} cycles after each stall" if fault == "silence" and lat else ""))
-    return {"injected": injected, "detected": detected, "holds": not problems,
-            "outcome": outcome if not problems else "; ".join(problems),
-            "details": {"spec": full, "can": {k: c.get(k) for k in (
-                "frames_sent", "frames_received", "crc_errors", "wrong_data_id", "counter", "late_frames",
-                "timeouts", "safe_state_entries", "rejected_commands", "safe_state_latency_cycles", "injected")}}}
+    outcome = f"{' + '.join(counters)} = {detected}; {rec['rejected']} frames rejected, none reached the plant" + (
+        f"; safe state {max(lat)} cycles after each stall" if fault == "silence" and lat else ""
+    )
+    return {
+        "injected": injected,
+        "detected": detected,
+        "holds": not problems,
+        "outcome": outcome if not problems else "; ".join(problems),
+        "details": {
+            "spec": full,
+            "can": {
+                k: c.get(k)
+                for k in (
+                    "frames_sent",
+                    "frames_received",
+                    "crc_errors",
+                    "wrong_data_id",
+                    "counter",
+                    "late_frames",
+                    "timeouts",
+                    "safe_state_entries",
+                    "rejected_commands",
+                    "safe_state_latency_cycles",
+                    "injected",
+                )
+            },
+        },
+    }
 
 
 # ------------------------------------------------------------------------------ limits
@@ -566,10 +706,14 @@ def _limits_setup() -> dict:
 
         plant = PlantParams()
         db = cantools.database.load_file(str(DBC_PATH))
-        _LIMITS.update(plant=plant, ecu=EcuParams.from_plant(plant), db=db,
-                       ranges={s.name: (s.minimum, s.maximum) for m in db.messages for s in m.signals},
-                       tv=TorqueVectoring(VehicleParams(), TyreParams(), TVParams(), plant),
-                       meas=Plant(VehicleParams(), TyreParams(), plant, vx=22.0).measure())
+        _LIMITS.update(
+            plant=plant,
+            ecu=EcuParams.from_plant(plant),
+            db=db,
+            ranges={s.name: (s.minimum, s.maximum) for m in db.messages for s in m.signals},
+            tv=TorqueVectoring(VehicleParams(), TyreParams(), TVParams(), plant),
+            meas=Plant(VehicleParams(), TyreParams(), plant, vx=22.0).measure(),
+        )
     return _LIMITS
 
 
@@ -602,7 +746,8 @@ def limit_violations(frames, applied) -> list[str]:
             if not -pp.max_brake_torque_nm <= t <= pp.max_drive_torque_nm:
                 bad.append(f"TorqueCmd_{w} = {t} N m beyond the wheel's limits")
         if abs(out.steer_rad) > pp.max_steer_rad + 1e-12 or not all(
-                math.isfinite(t) and -pp.max_brake_torque_nm <= t <= pp.max_drive_torque_nm for t in out.torques_nm):
+            math.isfinite(t) and -pp.max_brake_torque_nm <= t <= pp.max_drive_torque_nm for t in out.torques_nm
+        ):
             bad.append(f"ECU output {out.steer_rad}, {out.torques_nm} beyond the actuator limits")
     return bad
 
@@ -613,21 +758,34 @@ def limits_strategy():
     from hypothesis import strategies as st
 
     wild = st.floats()
-    return st.lists(st.tuples(st.tuples(wild, wild, wild), st.one_of(st.none(), st.tuples(wild, wild, wild, wild))),
-                    min_size=1, max_size=3)
+    return st.lists(
+        st.tuples(st.tuples(wild, wild, wild), st.one_of(st.none(), st.tuples(wild, wild, wild, wild))),
+        min_size=1,
+        max_size=3,
+    )
 
 
 def case_limits(out: str, examples: int) -> dict:
     try:
         from hypothesis import HealthCheck, given, settings
     except ImportError:
-        return {"injected": None, "detected": None, "holds": None,
-                "outcome": "skipped: needs hypothesis (pip install '.[test]')", "details": {}}
+        return {
+            "injected": None,
+            "detected": None,
+            "holds": None,
+            "outcome": "skipped: needs hypothesis (pip install '.[test]')",
+            "details": {},
+        }
 
     seen = {"examples": 0, "frames": 0, "violations": []}
 
-    @settings(max_examples=examples, deadline=None, derandomize=True, database=None,
-              suppress_health_check=[HealthCheck.too_slow])
+    @settings(
+        max_examples=examples,
+        deadline=None,
+        derandomize=True,
+        database=None,
+        suppress_health_check=[HealthCheck.too_slow],
+    )
     @given(limits_strategy())
     def prop(outputs):
         frames, applied = command_path(outputs)
@@ -644,10 +802,18 @@ def case_limits(out: str, examples: int) -> dict:
     except AssertionError as exc:
         err = str(exc)[:300]
     ok = not err and seen["examples"] >= examples
-    return {"injected": seen["examples"], "detected": len(seen["violations"]), "holds": ok,
-            "outcome": (f"{seen['examples']} examples ({seen['frames']} command frames): none beyond the DBC ranges, "
-                        f"the steering rate or the wheel torque limits" if ok else f"violation: {err}"),
-            "details": seen}
+    return {
+        "injected": seen["examples"],
+        "detected": len(seen["violations"]),
+        "holds": ok,
+        "outcome": (
+            f"{seen['examples']} examples ({seen['frames']} command frames): none beyond the DBC ranges, "
+            f"the steering rate or the wheel torque limits"
+            if ok
+            else f"violation: {err}"
+        ),
+        "details": seen,
+    }
 
 
 # ------------------------------------------------------------------------------ soak
@@ -675,16 +841,16 @@ def run_soak(minutes: float, out: Path, scenario: Path = SOAK) -> dict:
 
     duration = 60.0 * minutes
     sc = load_scenario(scenario, {"run.duration": duration})
-    cfg = StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring,
-                      mpc=sc.mpc_params())
+    cfg = StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring, mpc=sc.mpc_params())
     v = cfg.vehicle
     t_ref = duration / 6.0
     samples: list[tuple[float, float]] = []
     seen: set[str] = set()
     sw = SumoWorld(sc.net, sc.routes, step_length_s=cfg.mpc.ts_s, extra_options=sc.sumo_options, seed=sc.seed)
     try:
-        sw.add_ego(sc.ego_id, list(sc.ego_route), sc.ego_lane, sc.ego_depart_pos, sc.ego_speed_kmh * KMH,
-                   v.length_m, v.width_m)
+        sw.add_ego(
+            sc.ego_id, list(sc.ego_route), sc.ego_lane, sc.ego_depart_pos, sc.ego_speed_kmh * KMH, v.length_m, v.width_m
+        )
         geo = sw.ego_reference(list(sc.ego_route), sc.ego_lane)
         ref = Reference.from_polyline(geo.xy, geo.left_width_m, geo.right_width_m, geo.friction)
         d = ref.sample(max(sc.ego_depart_pos - v.cg_to_front_bumper_m, 0.0))
@@ -728,8 +894,9 @@ def case_soak(out: str, minutes: float) -> dict:
     if not s["completed"]:
         problems.append(f"run ended early: {s['end_reason']}")
     if caused:
-        problems.append(f"footprint collision with {s.get('impact_obstacle')} (ahead of the ego, or the ego out of "
-                        f"its lane)")
+        problems.append(
+            f"footprint collision with {s.get('impact_obstacle')} (ahead of the ego, or the ego out of its lane)"
+        )
     if any(not g > SUMO_DISMISS_GAP_M for g in sumo_gaps):
         problems.append(f"SUMO collisions with footprint contact (gap <= {SUMO_DISMISS_GAP_M} m): {ego_sumo}")
     if r["growth"] >= SOAK_GROWTH_MAX:
@@ -740,27 +907,62 @@ def case_soak(out: str, minutes: float) -> dict:
     sumo_note = f" (footprint gap to those cars >= {min(sumo_gaps):.2f} m: no contact)" if ego_sumo else ""
     rss = r["rss_mb"]
     ref_mb = next(m for t, m in rss if t >= r["t_ref_s"] - 1e-6)
-    outcome = (f"{minutes:g} min, {r['vehicles']} vehicles, RSS {ref_mb:.1f} MB at {r['t_ref_s'] / 60:.1f} min -> "
-               f"{rss[-1][1]:.1f} MB at the end ({100 * r['growth']:+.2f} %); collision {s['collision']}"
-               f"{' (hit from behind in its lane: not caused by the ego)' if s['collision'] and not caused else ''}"
-               f", min footprint gap {s['min_gap_m']:.2f} m; SUMO's per-lane check: {len(ego_sumo)} collisions with "
-               f"the ego{sumo_note}; "
-               f"MRM {s['mrm']}, planner failures {s['planner_failures']}; real-time factor "
-               f"{s['realtime_factor']:.1f}")
-    return {"injected": f"{minutes:g} min", "detected": f"{100 * r['growth']:+.2f} % RSS",
-            "holds": not problems, "outcome": outcome if not problems else "; ".join(problems),
-            "details": {"rss_mb": rss, "growth": r["growth"], "vehicles": r["vehicles"],
-                        "sumo_collisions_ego": ego_sumo, "sumo_collision_footprint_gaps_m": sumo_gaps,
-                        **{k: s.get(k) for k in ("collision", "sumo_collisions", "min_gap_m", "mrm", "mrm_t_s",
-                                                 "mrm_reason", "planner_failures", "planner_failures_by_kind",
-                                                 "planner_failure_log", "world_events", "wall_time_s",
-                                                 "realtime_factor", "impact_obstacle", "impact_obstacle_ahead",
-                                                 "impact_t_s", "impact_speed_kmh")}}}
+    outcome = (
+        f"{minutes:g} min, {r['vehicles']} vehicles, RSS {ref_mb:.1f} MB at {r['t_ref_s'] / 60:.1f} min -> "
+        f"{rss[-1][1]:.1f} MB at the end ({100 * r['growth']:+.2f} %); collision {s['collision']}"
+        f"{' (hit from behind in its lane: not caused by the ego)' if s['collision'] and not caused else ''}"
+        f", min footprint gap {s['min_gap_m']:.2f} m; SUMO's per-lane check: {len(ego_sumo)} collisions with "
+        f"the ego{sumo_note}; "
+        f"MRM {s['mrm']}, planner failures {s['planner_failures']}; real-time factor "
+        f"{s['realtime_factor']:.1f}"
+    )
+    return {
+        "injected": f"{minutes:g} min",
+        "detected": f"{100 * r['growth']:+.2f} % RSS",
+        "holds": not problems,
+        "outcome": outcome if not problems else "; ".join(problems),
+        "details": {
+            "rss_mb": rss,
+            "growth": r["growth"],
+            "vehicles": r["vehicles"],
+            "sumo_collisions_ego": ego_sumo,
+            "sumo_collision_footprint_gaps_m": sumo_gaps,
+            **{
+                k: s.get(k)
+                for k in (
+                    "collision",
+                    "sumo_collisions",
+                    "min_gap_m",
+                    "mrm",
+                    "mrm_t_s",
+                    "mrm_reason",
+                    "planner_failures",
+                    "planner_failures_by_kind",
+                    "planner_failure_log",
+                    "world_events",
+                    "wall_time_s",
+                    "realtime_factor",
+                    "impact_obstacle",
+                    "impact_obstacle_ahead",
+                    "impact_t_s",
+                    "impact_speed_kmh",
+                )
+            },
+        },
+    }
 
 
 # ------------------------------------------------------------------------------ determinism
-VOLATILE = ("wall_time_s", "realtime_factor", "planner_ms", "timing_s", "cost_ms_per_cycle", "scenario", "log",
-            "interface")
+VOLATILE = (
+    "wall_time_s",
+    "realtime_factor",
+    "planner_ms",
+    "timing_s",
+    "cost_ms_per_cycle",
+    "scenario",
+    "log",
+    "interface",
+)
 
 
 def _stable(d):
@@ -775,16 +977,28 @@ def case_one_run(out: str, args: list[str]) -> dict:
     """One run for the determinism case: the stable part of its summary and the trace's digest."""
     o = Path(out)
     rc, s, err = _run(DEFAULT, o, *args)
-    return {"rc": rc, "summary": _stable(s), "trace_sha256": hashlib.sha256((o / "trace.csv").read_bytes()).hexdigest()
-            if (o / "trace.csv").exists() else None, "holds": rc == 0, "outcome": err.strip()}
+    return {
+        "rc": rc,
+        "summary": _stable(s),
+        "trace_sha256": hashlib.sha256((o / "trace.csv").read_bytes()).hexdigest()
+        if (o / "trace.csv").exists()
+        else None,
+        "holds": rc == 0,
+        "outcome": err.strip(),
+    }
 
 
 def case_pool_vs_dask(out: str) -> dict:
     try:
         import distributed  # noqa: F401
     except ImportError:
-        return {"injected": None, "detected": None, "holds": None,
-                "outcome": "skipped: Dask is an optional extra (pip install '.[cluster]')", "details": {}}
+        return {
+            "injected": None,
+            "detected": None,
+            "holds": None,
+            "outcome": "skipped: Dask is an optional extra (pip install '.[cluster]')",
+            "details": {},
+        }
     from ecas.tools.sweep import load_sweep, run_sweep
 
     o = Path(out)
@@ -799,15 +1013,28 @@ def case_pool_vs_dask(out: str) -> dict:
     rows = {}
     for name in ("pool", "dask"):
         with (o / name / "results.csv").open(newline="") as f:
-            rows[name] = {r["case"]: {k: v for k, v in r.items() if not k.startswith(("planner_ms", "timing_s",
-                                                                                       "wall_time", "realtime"))}
-                          for r in csv.DictReader(f)}
+            rows[name] = {
+                r["case"]: {
+                    k: v for k, v in r.items() if not k.startswith(("planner_ms", "timing_s", "wall_time", "realtime"))
+                }
+                for r in csv.DictReader(f)
+            }
     same = rows["pool"] == rows["dask"] and len(rows["pool"]) == 2
-    diff = [k for cid in rows["pool"] for k in rows["pool"][cid] if rows["pool"][cid].get(k) != rows["dask"].get(
-        cid, {}).get(k)]
-    return {"injected": "2 cases x 2 executors", "detected": "identical" if same else f"{len(diff)} differ",
-            "holds": same, "outcome": "every summary column identical on the local pool and a Dask LocalCluster"
-            if same else f"differ: {diff[:5]}", "details": {}}
+    diff = [
+        k
+        for cid in rows["pool"]
+        for k in rows["pool"][cid]
+        if rows["pool"][cid].get(k) != rows["dask"].get(cid, {}).get(k)
+    ]
+    return {
+        "injected": "2 cases x 2 executors",
+        "detected": "identical" if same else f"{len(diff)} differ",
+        "holds": same,
+        "outcome": "every summary column identical on the local pool and a Dask LocalCluster"
+        if same
+        else f"differ: {diff[:5]}",
+        "details": {},
+    }
 
 
 # ------------------------------------------------------------------------------ manoeuvres
@@ -819,11 +1046,13 @@ def case_fmvss(out: str, tv: bool) -> dict:
     Path(out).mkdir(parents=True, exist_ok=True)
     (Path(out) / "fmvss126.json").write_text(json.dumps(r, indent=2))
     verdict = "PASS" if r["pass"] else f"FAIL at k = {', '.join(f'{k:g}' for k in failed)}"
-    return {"injected": f"{len(r['runs'])} runs (k 1.5..6.5)", "detected": f"{len(r['runs']) - len(failed)} pass",
-            "holds": r["pass"] if tv else True,
-            "outcome": f"{verdict} (delta_0.3g {r['delta_03g_rad']:.4f} rad)" + ("" if tv else
-                                                                               "; reported, not required"),
-            "details": {"pass": r["pass"], "failed_k": failed}}
+    return {
+        "injected": f"{len(r['runs'])} runs (k 1.5..6.5)",
+        "detected": f"{len(r['runs']) - len(failed)} pass",
+        "holds": r["pass"] if tv else True,
+        "outcome": f"{verdict} (delta_0.3g {r['delta_03g_rad']:.4f} rad)" + ("" if tv else "; reported, not required"),
+        "details": {"pass": r["pass"], "failed_k": failed},
+    }
 
 
 def case_iso(out: str, tv: bool) -> dict:
@@ -833,61 +1062,148 @@ def case_iso(out: str, tv: bool) -> dict:
     r = series[80.0]
     best = f"{highest:.0f} km/h" if highest is not None else "none of 40..80 km/h"
     Path(out).mkdir(parents=True, exist_ok=True)
-    (Path(out) / "iso3888_2.json").write_text(json.dumps({"at_80_kmh": r, "series": {
-        f"{sp:.0f}": {k: x[k] for k in ("pass", "cones_touched", "min_cone_gap_m")} for sp, x in series.items()}},
-        indent=2))
+    (Path(out) / "iso3888_2.json").write_text(
+        json.dumps(
+            {
+                "at_80_kmh": r,
+                "series": {
+                    f"{sp:.0f}": {k: x[k] for k in ("pass", "cones_touched", "min_cone_gap_m")}
+                    for sp, x in series.items()
+                },
+            },
+            indent=2,
+        )
+    )
     gap = "n/a" if r["min_cone_gap_m"] is None else f"{r['min_cone_gap_m']:+.3f} m"
-    outcome = (f"{'PASS' if r['pass'] else 'FAIL'}: {r['cones_touched']} of {r['cones']} cones touched (closest "
-               f"{gap}), entry {r['speed_at_entry_kmh']:.1f} km/h, {r['speed_at_section3_kmh']:.1f} km/h at section 3 "
-               f"(braking from the gate), max |beta| {r['max_abs_beta_rad']:.3f} rad, {r['qp_failures']} QP failures; "
-               f"series 40..80 km/h: highest passed {best}" + ("" if tv else "; reported, not required"))
-    return {"injected": "1 run at 80 km/h (+ the series)", "detected": f"{r['cones_touched']} cones",
-            "holds": r["pass"] if tv else True, "outcome": outcome,
-            "details": {**r, "series_highest_passed_kmh": highest}}
+    outcome = (
+        f"{'PASS' if r['pass'] else 'FAIL'}: {r['cones_touched']} of {r['cones']} cones touched (closest "
+        f"{gap}), entry {r['speed_at_entry_kmh']:.1f} km/h, {r['speed_at_section3_kmh']:.1f} km/h at section 3 "
+        f"(braking from the gate), max |beta| {r['max_abs_beta_rad']:.3f} rad, {r['qp_failures']} QP failures; "
+        f"series 40..80 km/h: highest passed {best}" + ("" if tv else "; reported, not required")
+    )
+    return {
+        "injected": "1 run at 80 km/h (+ the series)",
+        "detected": f"{r['cones_touched']} cones",
+        "holds": r["pass"] if tv else True,
+        "outcome": outcome,
+        "details": {**r, "series_highest_passed_kmh": highest},
+    }
 
 
 # ------------------------------------------------------------------------------ the campaign
 def campaign(quick: bool = False, soak_minutes: float = 2.0) -> list[Case]:
     dur = 5.0 if quick else 6.0  # the MRM from 1.6 s stops the ego from 80 km/h by ~4.2 s
     can_dur = 5.0 if quick else 8.0
-    cases = [Case("bad_input", "bad input", "malformed scenarios, networks, route files, a sweep (one run each)",
-                  "case_bad_input", {}, 120.0)]
-    cases.append(Case("solver.infeasible_all_lanes_blocked", "solver", "every lane blocked 20 m ahead at 80 km/h",
-                      "case_infeasible"))
+    cases = [
+        Case(
+            "bad_input",
+            "bad input",
+            "malformed scenarios, networks, route files, a sweep (one run each)",
+            "case_bad_input",
+            {},
+            120.0,
+        )
+    ]
+    cases.append(
+        Case(
+            "solver.infeasible_all_lanes_blocked",
+            "solver",
+            "every lane blocked 20 m ahead at 80 km/h",
+            "case_infeasible",
+        )
+    )
     for name, kind, first, count, mrm, what, extra in (
-            ("solver.max_iter_1", None, 0, 10**9, True, "OSQP max_iter = 1 from the start", {"max_iter": 1}),
-            ("solver.nan_state_short", "nan_state", 10, 3, False, "NaN state estimate for 3 periods at 1 s", {}),
-            ("solver.nan_state_long", "nan_state", 10, 30, True, "NaN state estimate from 1 s on", {}),
-            ("solver.exception_once", "exception", 10, 1, False, "one exception inside the solver call at 1 s", {}),
-            ("solver.exception_persistent", "exception", 10, 10**9, True, "the solver call raises from 1 s on", {})):
+        ("solver.max_iter_1", None, 0, 10**9, True, "OSQP max_iter = 1 from the start", {"max_iter": 1}),
+        ("solver.nan_state_short", "nan_state", 10, 3, False, "NaN state estimate for 3 periods at 1 s", {}),
+        ("solver.nan_state_long", "nan_state", 10, 30, True, "NaN state estimate from 1 s on", {}),
+        ("solver.exception_once", "exception", 10, 1, False, "one exception inside the solver call at 1 s", {}),
+        ("solver.exception_persistent", "exception", 10, 10**9, True, "the solver call raises from 1 s on", {}),
+    ):
         kw = {"kind": kind, "first": first, "count": count, "expect_mrm": mrm, "duration_s": dur, **extra}
         cases.append(Case(name, "solver", what, "case_solver", kw))
-    what = {"lead_removed": "the stopped lead is removed mid-manoeuvre (10.5 s)",
-            "lead_teleported": "SUMO teleports the stopped lead (jam, --time-to-teleport 10)",
-            "vehicle_appears_beside": "a car appears in the left lane beside the ego (9 s)",
-            "ego_removed": "SUMO removes the ego (5 s)",
-            "simulation_ends_early": "SUMO's --end 6 before the 20 s duration"}
+    what = {
+        "lead_removed": "the stopped lead is removed mid-manoeuvre (10.5 s)",
+        "lead_teleported": "SUMO teleports the stopped lead (jam, --time-to-teleport 10)",
+        "vehicle_appears_beside": "a car appears in the left lane beside the ego (9 s)",
+        "ego_removed": "SUMO removes the ego (5 s)",
+        "simulation_ends_early": "SUMO's --end 6 before the 20 s duration",
+    }
     for sc in SUMO_CASES:
         cases.append(Case(f"sumo.{sc}", "SUMO", what[sc], "case_sumo", {"scenario": sc}))
     for fault, (spec, _) in CAN_FAULTS.items():
-        cases.append(Case(f"can.{fault}", "CAN", f"{spec} over {can_dur:g} s (virtual bus)", "case_can",
-                          {"fault": fault, "duration_s": can_dur}))
+        cases.append(
+            Case(
+                f"can.{fault}",
+                "CAN",
+                f"{spec} over {can_dur:g} s (virtual bus)",
+                "case_can",
+                {"fault": fault, "duration_s": can_dur},
+            )
+        )
     n = 500 if quick else 10_000
-    cases.append(Case("limits.command_path", "limits", f"hypothesis, {n} planner-output sequences", "case_limits",
-                      {"examples": n}))
-    cases.append(Case("soak", "soak", f"{soak_minutes:g} min, long_loop, 36 looping cars", "case_soak",
-                      {"minutes": soak_minutes}, 120.0 + 30.0 * soak_minutes))
-    cases.append(Case("determinism.two_processes", "determinism", "the default scenario with seeded CAN faults, "
-                      "twice", "_determinism", {"duration_s": dur}))
+    cases.append(
+        Case(
+            "limits.command_path", "limits", f"hypothesis, {n} planner-output sequences", "case_limits", {"examples": n}
+        )
+    )
+    cases.append(
+        Case(
+            "soak",
+            "soak",
+            f"{soak_minutes:g} min, long_loop, 36 looping cars",
+            "case_soak",
+            {"minutes": soak_minutes},
+            120.0 + 30.0 * soak_minutes,
+        )
+    )
+    cases.append(
+        Case(
+            "determinism.two_processes",
+            "determinism",
+            "the default scenario with seeded CAN faults, twice",
+            "_determinism",
+            {"duration_s": dur},
+        )
+    )
     if not quick:
-        cases.append(Case("determinism.pool_vs_dask", "determinism", "2 sweep cases on the pool and on Dask",
-                          "case_pool_vs_dask", {}, 300.0, daemon=False))
-    cases.append(Case("manoeuvre.fmvss126_tv_on", "manoeuvre", "FMVSS 126 sine with dwell, torque vectoring on",
-                      "case_fmvss", {"tv": True}))
-    cases.append(Case("manoeuvre.fmvss126_tv_off", "manoeuvre", "the same without torque vectoring (reported)",
-                      "case_fmvss", {"tv": False}))
-    cases.append(Case("manoeuvre.iso3888_2_tv_on", "manoeuvre", "ISO 3888-2 double lane change at 80 km/h, TV on",
-                      "case_iso", {"tv": True}))
+        cases.append(
+            Case(
+                "determinism.pool_vs_dask",
+                "determinism",
+                "2 sweep cases on the pool and on Dask",
+                "case_pool_vs_dask",
+                {},
+                300.0,
+                daemon=False,
+            )
+        )
+    cases.append(
+        Case(
+            "manoeuvre.fmvss126_tv_on",
+            "manoeuvre",
+            "FMVSS 126 sine with dwell, torque vectoring on",
+            "case_fmvss",
+            {"tv": True},
+        )
+    )
+    cases.append(
+        Case(
+            "manoeuvre.fmvss126_tv_off",
+            "manoeuvre",
+            "the same without torque vectoring (reported)",
+            "case_fmvss",
+            {"tv": False},
+        )
+    )
+    cases.append(
+        Case(
+            "manoeuvre.iso3888_2_tv_on",
+            "manoeuvre",
+            "ISO 3888-2 double lane change at 80 km/h, TV on",
+            "case_iso",
+            {"tv": True},
+        )
+    )
     cases.append(Case("manoeuvre.iso3888_2_tv_off", "manoeuvre", "... TV off", "case_iso", {"tv": False}))
     return cases
 
@@ -898,8 +1214,13 @@ def _case_in_child(fn: str, out: str, kwargs: dict) -> dict:
             res = globals()[fn](out, **kwargs)
     except Exception as exc:
         tb = traceback.format_exc(limit=4).strip().splitlines()
-        res = {"holds": False, "injected": None, "detected": None, "details": {"traceback": tb},
-               "outcome": f"internal error: {type(exc).__name__}: {exc}"}
+        res = {
+            "holds": False,
+            "injected": None,
+            "detected": None,
+            "details": {"traceback": tb},
+            "outcome": f"internal error: {type(exc).__name__}: {exc}",
+        }
     from ecas.tools.output import clean_json
 
     return clean_json(res)
@@ -924,21 +1245,47 @@ def run_case(case: Case, out: Path) -> Result:
         shutil.rmtree(d)
     d.mkdir(parents=True)
     if case.fn == "_determinism":  # two separate processes, compared here
-        args = ["--can", "virtual", "--can-fault", "drop=0.02,corrupt=0.01,reorder=0.01,masquerade=0.01,seed=3",
-                "--duration", str(case.kwargs["duration_s"])]
+        args = [
+            "--can",
+            "virtual",
+            "--can-fault",
+            "drop=0.02,corrupt=0.01,reorder=0.01,masquerade=0.01,seed=3",
+            "--duration",
+            str(case.kwargs["duration_s"]),
+        ]
         a = in_child("case_one_run", d / "a", {"args": args}, case.timeout_s)
         b = in_child("case_one_run", d / "b", {"args": args}, case.timeout_s)
-        same = a.get("holds") and b.get("holds") and a["summary"] == b["summary"] and \
-            a["trace_sha256"] == b["trace_sha256"]
+        same = (
+            a.get("holds")
+            and b.get("holds")
+            and a["summary"] == b["summary"]
+            and a["trace_sha256"] == b["trace_sha256"]
+        )
         inj = a.get("summary", {}).get("can", {}).get("injected", {}) if a.get("holds") else {}
-        res = {"injected": "2 runs", "detected": "identical" if same else "different", "holds": bool(same),
-               "outcome": (f"summary (timings aside) and trace.csv identical, bit for bit; CAN faults injected "
-                           f"{json.dumps(inj)}" if same else f"runs differ ({a.get('outcome')} {b.get('outcome')})"),
-               "details": {"trace_sha256": a.get("trace_sha256")}}
+        res = {
+            "injected": "2 runs",
+            "detected": "identical" if same else "different",
+            "holds": bool(same),
+            "outcome": (
+                f"summary (timings aside) and trace.csv identical, bit for bit; CAN faults injected {json.dumps(inj)}"
+                if same
+                else f"runs differ ({a.get('outcome')} {b.get('outcome')})"
+            ),
+            "details": {"trace_sha256": a.get("trace_sha256")},
+        }
     else:
         res = in_child(case.fn, d, case.kwargs, case.timeout_s, case.daemon)
-    return Result(case.name, case.group, case.what, res.get("injected"), res.get("detected"), res.get("holds"),
-                  res.get("outcome", ""), res.get("details", {}), time.perf_counter() - t0)
+    return Result(
+        case.name,
+        case.group,
+        case.what,
+        res.get("injected"),
+        res.get("detected"),
+        res.get("holds"),
+        res.get("outcome", ""),
+        res.get("details", {}),
+        time.perf_counter() - t0,
+    )
 
 
 def _fmt(v) -> str:
@@ -951,55 +1298,65 @@ def write_report(out: Path, results: list[Result], wall_s: float, args: argparse
     held = sum(r.holds is True for r in results)
     failed = [r for r in results if r.holds is False]
     skipped = [r for r in results if r.holds is None]
-    lines = ["# ECAS reliability report (`ecas check`)", "",
-             f"{len(results)} cases: {held} hold, {len(failed)} do not, {len(skipped)} skipped; wall time "
-             f"{wall_s:.0f} s; exit code {code}.", "",
-             f"Campaign: {'quick (CI) form' if args.quick else 'default form'}, soak {args.soak_minutes:g} simulated "
-             f"minutes{'; only ' + args.only if args.only else ''}{'; without ' + args.skip if args.skip else ''}. "
-             f"Each case in its own process; its runs under "
-             f"`cases/<case>/`, every number in `check.json`.", "",
-             "| case | what | injected | detected | outcome | holds |", "|---|---|---|---|---|---|"]
+    lines = [
+        "# ECAS reliability report (`ecas check`)",
+        "",
+        f"{len(results)} cases: {held} hold, {len(failed)} do not, {len(skipped)} skipped; wall time "
+        f"{wall_s:.0f} s; exit code {code}.",
+        "",
+        f"Campaign: {'quick (CI) form' if args.quick else 'default form'}, soak {args.soak_minutes:g} simulated "
+        f"minutes{'; only ' + args.only if args.only else ''}{'; without ' + args.skip if args.skip else ''}. "
+        f"Each case in its own process; its runs under "
+        f"`cases/<case>/`, every number in `check.json`.",
+        "",
+        "| case | what | injected | detected | outcome | holds |",
+        "|---|---|---|---|---|---|",
+    ]
     for r in results:
         mark = {True: "yes", False: "**NO**", None: "skipped"}[r.holds]
         outcome = r.outcome.replace("|", "/").replace("\n", " ")
         lines.append(f"| `{r.name}` | {r.what} | {_fmt(r.injected)} | {_fmt(r.detected)} | {outcome} | {mark} |")
-    lines += ["", "## How the cases are judged", "",
-              f"- **Minimal-risk manoeuvre (MRM).** A planner period fails when the planner answers with a fallback "
-              f"(QP status other than solved, a non-finite state, an exception) or when its solved plan predicts a "
-              f"footprint overlap (the hard problem is infeasible; an overlap with an obstacle ahead also brakes at "
-              f"the road's limit in that period). After K = {MRM_AFTER_FAILURES} consecutive failed periods the "
-              f"engine brakes to a stop in its lane (lane-keeping law on the reference, a_x at -mu g, the torque "
-              f"vectoring's friction-circle share), latched, and holds the ego at standstill. "
-              f"K = {MRM_AFTER_FAILURES}: "
-              f"the planner's shifted previous plan is valid for N/2 - 1 = 6 periods (N = 14); the 7th failure is "
-              f"the first period without a valid plan. summary.json: `planner_failures_by_kind`, `mrm`, "
-              f"`mrm_reason`, `mrm_t_s`, `mrm_standstill_t_s`, `impact_speed_kmh` (null without a collision).",
-              "- **Solver faults**: injected count = planner calls with the fault; detected = summary.json "
-              "`planner_failures_by_kind` of its kind. The trace must be finite and within the actuator limits.",
-              "- **SUMO faults**: injected and detected are events of summary.json `world_events.log` (SUMO time); "
-              "detection must come within one 0.1 s step.",
-              "- **CAN faults**, one kind per run, injected in [1 s, duration - 1 s) so that each is detectable: drop "
-              "-> `frames_lost` (counter gaps), corrupt -> `crc_errors`, delay -> `late_frames` + `counter_stale` "
-              "(a delayed frame is either overtaken by its successor: stale, or in order but behind its time slot: "
-              "late), repeat -> `counter_repeated`, reorder -> `counter_stale`, masquerade -> `wrong_data_id` (the "
-              "CRC is that of another protected message's data ID), silence -> `safe_state_entries` (each stall's "
-              "safe-state latency <= 3 cycles). A rejected frame also leaves a gap that the next accepted frame "
-              "shows as a lost frame (side effect, not counted). Nothing rejected may reach the ECU's targets, "
-              "nothing foreign may be accepted, and the plant gets exactly the ECU's outputs (probes in the case's "
-              "process).",
-              f"- **Soak**: RSS from /proc/self/status at 1/6 of the run (minute 5 of 30) and at the end, growth below "
-              f"{100 * SOAK_GROWTH_MAX:.0f} %; >= {SOAK_MIN_VEHICLES} vehicles; a footprint collision counts against "
-              f"the ego unless it was hit from behind inside its own lane; SUMO's per-lane collisions with the ego are "
-              f"listed with the footprint gap to the other car (they count only with contact). The full length: "
-              f"`ecas check --soak-minutes 30 --only soak` (or ECAS_SOAK_MINUTES=30).",
-              "- **Determinism**: the stable part of summary.json (timings aside) and trace.csv's SHA-256.",
-              "- **Manoeuvres**: FMVSS 126 with torque vectoring must pass (S5.2.1-S5.2.3 at k = 1.5..6.5); without "
-              "it is reported. ISO 3888-2 at 80 km/h with torque vectoring must pass (no cone touched, entry speed "
-              "within 2 km/h, the course finished); without it is reported. The automated driver brakes from the "
-              "entry gate (the standard's driver releases the throttle there) along a speed profile whose line "
-              "uses at most 70 % of the friction, or where no course speed gets there (80 km/h: 72 %) the least "
-              "(`ecas.tools.manoeuvres.course_plan`); the planner is the nominal MPC "
-              "with the dynamic single-track prediction (`ISO_MPC`)."]
+    lines += [
+        "",
+        "## How the cases are judged",
+        "",
+        f"- **Minimal-risk manoeuvre (MRM).** A planner period fails when the planner answers with a fallback "
+        f"(QP status other than solved, a non-finite state, an exception) or when its solved plan predicts a "
+        f"footprint overlap (the hard problem is infeasible; an overlap with an obstacle ahead also brakes at "
+        f"the road's limit in that period). After K = {MRM_AFTER_FAILURES} consecutive failed periods the "
+        f"engine brakes to a stop in its lane (lane-keeping law on the reference, a_x at -mu g, the torque "
+        f"vectoring's friction-circle share), latched, and holds the ego at standstill. "
+        f"K = {MRM_AFTER_FAILURES}: "
+        f"the planner's shifted previous plan is valid for N/2 - 1 = 6 periods (N = 14); the 7th failure is "
+        f"the first period without a valid plan. summary.json: `planner_failures_by_kind`, `mrm`, "
+        f"`mrm_reason`, `mrm_t_s`, `mrm_standstill_t_s`, `impact_speed_kmh` (null without a collision).",
+        "- **Solver faults**: injected count = planner calls with the fault; detected = summary.json "
+        "`planner_failures_by_kind` of its kind. The trace must be finite and within the actuator limits.",
+        "- **SUMO faults**: injected and detected are events of summary.json `world_events.log` (SUMO time); "
+        "detection must come within one 0.1 s step.",
+        "- **CAN faults**, one kind per run, injected in [1 s, duration - 1 s) so that each is detectable: drop "
+        "-> `frames_lost` (counter gaps), corrupt -> `crc_errors`, delay -> `late_frames` + `counter_stale` "
+        "(a delayed frame is either overtaken by its successor: stale, or in order but behind its time slot: "
+        "late), repeat -> `counter_repeated`, reorder -> `counter_stale`, masquerade -> `wrong_data_id` (the "
+        "CRC is that of another protected message's data ID), silence -> `safe_state_entries` (each stall's "
+        "safe-state latency <= 3 cycles). A rejected frame also leaves a gap that the next accepted frame "
+        "shows as a lost frame (side effect, not counted). Nothing rejected may reach the ECU's targets, "
+        "nothing foreign may be accepted, and the plant gets exactly the ECU's outputs (probes in the case's "
+        "process).",
+        f"- **Soak**: RSS from /proc/self/status at 1/6 of the run (minute 5 of 30) and at the end, growth below "
+        f"{100 * SOAK_GROWTH_MAX:.0f} %; >= {SOAK_MIN_VEHICLES} vehicles; a footprint collision counts against "
+        f"the ego unless it was hit from behind inside its own lane; SUMO's per-lane collisions with the ego are "
+        f"listed with the footprint gap to the other car (they count only with contact). The full length: "
+        f"`ecas check --soak-minutes 30 --only soak` (or ECAS_SOAK_MINUTES=30).",
+        "- **Determinism**: the stable part of summary.json (timings aside) and trace.csv's SHA-256.",
+        "- **Manoeuvres**: FMVSS 126 with torque vectoring must pass (S5.2.1-S5.2.3 at k = 1.5..6.5); without "
+        "it is reported. ISO 3888-2 at 80 km/h with torque vectoring must pass (no cone touched, entry speed "
+        "within 2 km/h, the course finished); without it is reported. The automated driver brakes from the "
+        "entry gate (the standard's driver releases the throttle there) along a speed profile whose line "
+        "uses at most 70 % of the friction, or where no course speed gets there (80 km/h: 72 %) the least "
+        "(`ecas.tools.manoeuvres.course_plan`); the planner is the nominal MPC "
+        "with the dynamic single-track prediction (`ISO_MPC`).",
+    ]
     if failed:
         lines += ["", "## Cases that do not hold", ""]
         for r in failed:
@@ -1010,15 +1367,21 @@ def write_report(out: Path, results: list[Result], wall_s: float, args: argparse
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="ecas check", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        prog="ecas check", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("--out", type=Path, required=True, help="output directory (DIR/reliability.md)")
     ap.add_argument("--quick", action="store_true", help="the CI form: shorter runs, 500 property examples, no Dask")
-    ap.add_argument("--soak-minutes", type=float, default=float(os.environ.get("ECAS_SOAK_MINUTES", 2.0)),
-                    metavar="M", help="simulated minutes of the soak (default 2, or $ECAS_SOAK_MINUTES; the issue's "
-                                      "full length: 30)")
-    ap.add_argument("--only", default=None, metavar="PATTERNS",
-                    help="comma-separated case names or globs (e.g. 'can.*,soak')")
+    ap.add_argument(
+        "--soak-minutes",
+        type=float,
+        default=float(os.environ.get("ECAS_SOAK_MINUTES", 2.0)),
+        metavar="M",
+        help="simulated minutes of the soak (default 2, or $ECAS_SOAK_MINUTES; the issue's full length: 30)",
+    )
+    ap.add_argument(
+        "--only", default=None, metavar="PATTERNS", help="comma-separated case names or globs (e.g. 'can.*,soak')"
+    )
     ap.add_argument("--skip", default=None, metavar="PATTERNS", help="comma-separated case names or globs to leave out")
     ap.add_argument("--workers", type=int, default=2, help="cases run in parallel (default 2)")
     args = ap.parse_args(argv)

@@ -34,9 +34,11 @@ SUBCOMMANDS = {
     "ecu": ("ecas.tools.ecu", "the target-ECU emulator + plant as its own process: `ecas ecu --can BUS`"),
 }
 
-USAGE = "usage: ecas [--debug] <command> [args]\n\ncommands:\n" + "\n".join(
-    f"  {name:<8} {doc}" for name, (_, doc) in SUBCOMMANDS.items()) + \
-    "\n\n`ecas <command> --help` for a command's options."
+USAGE = (
+    "usage: ecas [--debug] <command> [args]\n\ncommands:\n"
+    + "\n".join(f"  {name:<8} {doc}" for name, (_, doc) in SUBCOMMANDS.items())
+    + "\n\n`ecas <command> --help` for a command's options."
+)
 
 
 def main(argv: list[str] | None = None) -> int:

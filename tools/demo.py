@@ -21,13 +21,22 @@ from ecas.tools.progress import Progress
 
 def demo_reference(radius_m: float = 750.0, lane_width_m: float = 5.0) -> Reference:
     k = -1.0 / radius_m  # curving right
-    return Reference.from_curvature([(60.0, 0.0, 0.0), (60.0, 0.0, k), (700.0, k, k)],
-                                    left_width=1.5 * lane_width_m, right_width=0.5 * lane_width_m)
+    return Reference.from_curvature(
+        [(60.0, 0.0, 0.0), (60.0, 0.0, k), (700.0, k, k)], left_width=1.5 * lane_width_m, right_width=0.5 * lane_width_m
+    )
 
 
-def run_demo(out: Path, planner: str = "nominal", solver: str = "osqp", tv: bool = True,
-             speed_kmh: float = 80.0, duration_s: float = 14.0, obstacle_s_m: float = 130.0,
-             plots: bool = True, quiet: bool = False) -> dict:
+def run_demo(
+    out: Path,
+    planner: str = "nominal",
+    solver: str = "osqp",
+    tv: bool = True,
+    speed_kmh: float = 80.0,
+    duration_s: float = 14.0,
+    obstacle_s_m: float = 130.0,
+    plots: bool = True,
+    quiet: bool = False,
+) -> dict:
     ref = demo_reference()
     s0 = 10.0
     d = ref.sample(s0)
@@ -43,8 +52,9 @@ def run_demo(out: Path, planner: str = "nominal", solver: str = "osqp", tv: bool
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="ecas demo", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        prog="ecas demo", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("--out", type=Path, default=Path("runs/demo"), help="output directory (default runs/demo)")
     ap.add_argument("--planner", default="nominal")
     ap.add_argument("--solver", default="osqp", choices=("osqp", "piqp"))
@@ -54,8 +64,7 @@ def main(argv=None) -> int:
     ap.add_argument("--duration", type=float, default=14.0)
     ap.add_argument("--no-plots", action="store_true")
     args = ap.parse_args(argv)
-    s = run_demo(args.out, args.planner, args.solver, args.tv, args.speed_kmh, args.duration,
-                 plots=not args.no_plots)
+    s = run_demo(args.out, args.planner, args.solver, args.tv, args.speed_kmh, args.duration, plots=not args.no_plots)
     print(f"ecas demo: {args.out}/summary.json")
     print(format_summary(s))
     return 0

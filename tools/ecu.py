@@ -25,18 +25,30 @@ from ecas.ego_controller.params import KMH
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="ecas ecu", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--can", default="socketcan:vcan0", metavar="BUS",
-                    help="socketcan:IFACE (default socketcan:vcan0) | udp_multicast[:GROUP][,port=N]")
+    ap = argparse.ArgumentParser(
+        prog="ecas ecu", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    ap.add_argument(
+        "--can",
+        default="socketcan:vcan0",
+        metavar="BUS",
+        help="socketcan:IFACE (default socketcan:vcan0) | udp_multicast[:GROUP][,port=N]",
+    )
     ap.add_argument("--clock", choices=("sync", "wall"), default="sync")
     ap.add_argument("--sessions", type=int, default=1, help="sync: sessions to serve (0: until interrupted)")
-    ap.add_argument("--idle-timeout", type=float, default=None, metavar="S",
-                    help="sync: exit with an error after S seconds without a frame")
-    ap.add_argument("--duration", type=float, default=None, metavar="S", help="wall: seconds to run (default: "
-                                                                              "until interrupted)")
-    ap.add_argument("--start-on-frame", action="store_true",
-                    help="wall: start the 10 ms task with the first command frame")
+    ap.add_argument(
+        "--idle-timeout",
+        type=float,
+        default=None,
+        metavar="S",
+        help="sync: exit with an error after S seconds without a frame",
+    )
+    ap.add_argument(
+        "--duration", type=float, default=None, metavar="S", help="wall: seconds to run (default: until interrupted)"
+    )
+    ap.add_argument(
+        "--start-on-frame", action="store_true", help="wall: start the 10 ms task with the first command frame"
+    )
     ap.add_argument("--speed-kmh", type=float, default=0.0, help="wall: initial speed of the plant")
     ap.add_argument("--friction", type=float, default=1.0, help="wall: road friction coefficient")
     ap.add_argument("--can-log", type=Path, default=None, metavar="FILE", help="log this side's bus (.asc/.blf/.log)")
@@ -44,8 +56,10 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     spec = BusSpec.parse(args.can)
     if spec.kind in ("none", "virtual"):
-        raise ConfigError(f"--can {args.can}: the ECU process needs a bus that reaches other processes "
-                          f"(socketcan:vcan0 or udp_multicast)")
+        raise ConfigError(
+            f"--can {args.can}: the ECU process needs a bus that reaches other processes "
+            f"(socketcan:vcan0 or udp_multicast)"
+        )
     if args.sessions < 0:
         raise ConfigError(f"--sessions: {args.sessions} must be >= 0")
     if not 0.0 < args.friction <= 1.5:
@@ -63,8 +77,11 @@ def main(argv=None) -> int:
         if args.clock == "sync":
             summaries = node.serve(args.sessions or None, args.idle_timeout)
         else:
-            summaries = [node.run_wall_clock(args.duration, vx=args.speed_kmh * KMH, mu=args.friction,
-                                             start_on_frame=args.start_on_frame)]
+            summaries = [
+                node.run_wall_clock(
+                    args.duration, vx=args.speed_kmh * KMH, mu=args.friction, start_on_frame=args.start_on_frame
+                )
+            ]
     finally:
         node.close()
     for s in summaries:

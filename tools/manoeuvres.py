@@ -108,8 +108,9 @@ def steer_profile(t: np.ndarray, amplitude_rad: float) -> tuple[np.ndarray, floa
     return d, t_cos
 
 
-def sine_with_dwell(amplitude_factor: float, tv_enabled: bool = True, mu: float = 1.0,
-                    d03: float | None = None) -> SineWithDwellResult:
+def sine_with_dwell(
+    amplitude_factor: float, tv_enabled: bool = True, mu: float = 1.0, d03: float | None = None
+) -> SineWithDwellResult:
     d03 = delta_03g(mu) if d03 is None else d03
     amp = amplitude_factor * d03
     plant, tv, mus = _stack(tv_enabled, mu)
@@ -134,10 +135,18 @@ def sine_with_dwell(amplitude_factor: float, tv_enabled: bool = True, mu: float 
     r175 = float(np.interp(t_cos + 1.75, t_out, yaw))
     ratio1, ratio175 = abs(r1) / first_peak, abs(r175) / first_peak
     lat107 = abs(float(np.interp(1.07, t_out, lat)))
-    return SineWithDwellResult(amplitude_factor, amp, tv_enabled, first_peak, ratio1, ratio175, lat107,
-                               ratio1 <= 0.35 and ratio175 <= 0.20,
-                               (lat107 >= 1.83) if amplitude_factor >= 5.0 else None,
-                               float(np.max(np.abs(beta))))
+    return SineWithDwellResult(
+        amplitude_factor,
+        amp,
+        tv_enabled,
+        first_peak,
+        ratio1,
+        ratio175,
+        lat107,
+        ratio1 <= 0.35 and ratio175 <= 0.20,
+        (lat107 >= 1.83) if amplitude_factor >= 5.0 else None,
+        float(np.max(np.abs(beta))),
+    )
 
 
 def fmvss126(tv_enabled: bool = True, mu: float = 1.0, factors=None) -> dict:
@@ -145,21 +154,34 @@ def fmvss126(tv_enabled: bool = True, mu: float = 1.0, factors=None) -> dict:
     d03 = delta_03g(mu)
     factors = factors or [1.5 + 0.5 * i for i in range(11)]
     runs = [sine_with_dwell(k, tv_enabled, mu, d03) for k in factors]
-    return {"manoeuvre": "FMVSS 126 sine with dwell", "torque_vectoring": tv_enabled, "mu": mu,
-            "delta_03g_rad": d03, "pass": all(r.passed for r in runs),
-            "runs": [{**r.__dict__, "passed": r.passed} for r in runs]}
+    return {
+        "manoeuvre": "FMVSS 126 sine with dwell",
+        "torque_vectoring": tv_enabled,
+        "mu": mu,
+        "delta_03g_rad": d03,
+        "pass": all(r.passed for r in runs),
+        "runs": [{**r.__dict__, "passed": r.passed} for r in runs],
+    }
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="ecas manoeuvre", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        prog="ecas manoeuvre", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("name", choices=("fmvss126", "iso3888-2"))
     ap.add_argument("--speed-kmh", type=float, default=80.0, help="iso3888-2 entry speed")
-    ap.add_argument("--series", action="store_true",
-                    help="iso3888-2: the test series 40, 45, .. 80 km/h (torque vectoring on, off), the highest passed")
-    ap.add_argument("--out", type=Path, default=None,
-                    help="write DIR/fmvss126.json, or DIR/iso3888_2.json and DIR/iso3888_2.png "
-                         "(with --series: DIR/iso3888_2_series.json)")
+    ap.add_argument(
+        "--series",
+        action="store_true",
+        help="iso3888-2: the test series 40, 45, .. 80 km/h (torque vectoring on, off), the highest passed",
+    )
+    ap.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="write DIR/fmvss126.json, or DIR/iso3888_2.json and DIR/iso3888_2.png "
+        "(with --series: DIR/iso3888_2_series.json)",
+    )
     ap.add_argument("--mu", type=float, default=1.0, help="road friction coefficient (0.05 .. 1.5)")
     args = ap.parse_args(argv)
     if not (math.isfinite(args.mu) and 0.05 <= args.mu <= 1.5):
@@ -169,14 +191,18 @@ def main(argv=None) -> int:
         return _iso_cli(args)
     results = [fmvss126(True, args.mu), fmvss126(False, args.mu)]
     for res in results:
-        print(f"FMVSS 126 sine with dwell, torque vectoring {'on' if res['torque_vectoring'] else 'off'}: "
-              f"{'PASS' if res['pass'] else 'FAIL'} (delta_0.3g = {res['delta_03g_rad']:.4f} rad road wheel)")
+        print(
+            f"FMVSS 126 sine with dwell, torque vectoring {'on' if res['torque_vectoring'] else 'off'}: "
+            f"{'PASS' if res['pass'] else 'FAIL'} (delta_0.3g = {res['delta_03g_rad']:.4f} rad road wheel)"
+        )
         print("     k   A [rad]  yaw@1.0s  yaw@1.75s  lat@1.07s [m]  max|beta| [rad]  result")
         for r in res["runs"]:
             lat = "" if r["passed_lateral"] is None else ("ok" if r["passed_lateral"] else "FAIL")
-            print(f"  {r['amplitude_factor']:4.1f}  {r['amplitude_rad']:.4f}   {r['yaw_ratio_1s'] * 100:5.1f} %   "
-                  f"{r['yaw_ratio_175s'] * 100:5.1f} %    {r['lateral_displacement_107s_m']:6.2f} {lat:<4}   "
-                  f"{r['max_abs_beta_rad']:.3f}        {'pass' if r['passed'] else 'FAIL'}")
+            print(
+                f"  {r['amplitude_factor']:4.1f}  {r['amplitude_rad']:.4f}   {r['yaw_ratio_1s'] * 100:5.1f} %   "
+                f"{r['yaw_ratio_175s'] * 100:5.1f} %    {r['lateral_displacement_107s_m']:6.2f} {lat:<4}   "
+                f"{r['max_abs_beta_rad']:.3f}        {'pass' if r['passed'] else 'FAIL'}"
+            )
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / "fmvss126.json").write_text(json.dumps(results, indent=2))
@@ -198,8 +224,10 @@ def _iso_cli(args) -> int:
             for sp_kmh, r in runs.items():
                 keys = ("pass", "cones_touched", "min_cone_gap_m", "finished_course", "speed_at_entry_kmh")
                 table[f"{'tv_on' if tv else 'tv_off'}/{sp_kmh:.0f}"] = {k: r[k] for k in keys}
-                print(f"  {sp_kmh:4.0f} km/h: {'pass' if r['pass'] else 'FAIL'} ({r['cones_touched']} cones, closest "
-                      f"{_gap(r['min_cone_gap_m'])}{'' if r['finished_course'] else ', course not finished'})")
+                print(
+                    f"  {sp_kmh:4.0f} km/h: {'pass' if r['pass'] else 'FAIL'} ({r['cones_touched']} cones, closest "
+                    f"{_gap(r['min_cone_gap_m'])}{'' if r['finished_course'] else ', course not finished'})"
+                )
             print(f"  highest entry speed passed: {'none' if best is None else f'{best:.0f} km/h'}")
             table[f"{'tv_on' if tv else 'tv_off'}/highest_passed_kmh"] = best
         if args.out:
@@ -208,19 +236,23 @@ def _iso_cli(args) -> int:
         return 0
     results = [iso3888_2(args.speed_kmh, tv, with_path=args.out is not None, mu=args.mu) for tv in (True, False)]
     for res in results:
-        print(f"ISO 3888-2 double lane change at {res['speed_kmh']:.0f} km/h, torque vectoring "
-              f"{'on' if res['torque_vectoring'] else 'off'}: {'PASS' if res['pass'] else 'FAIL'} "
-              f"({res['cones_touched']} of {res['cones']} cones touched, closest {_gap(res['min_cone_gap_m'])}, "
-              f"entry {res['speed_at_entry_kmh']:.1f} km/h, {res['speed_at_section3_kmh']:.1f} km/h at section 3, "
-              f"max |beta| {res['max_abs_beta_rad']:.3f} rad"
-              f"{'' if res['finished_course'] else ', course not finished'})")
+        print(
+            f"ISO 3888-2 double lane change at {res['speed_kmh']:.0f} km/h, torque vectoring "
+            f"{'on' if res['torque_vectoring'] else 'off'}: {'PASS' if res['pass'] else 'FAIL'} "
+            f"({res['cones_touched']} of {res['cones']} cones touched, closest {_gap(res['min_cone_gap_m'])}, "
+            f"entry {res['speed_at_entry_kmh']:.1f} km/h, {res['speed_at_section3_kmh']:.1f} km/h at section 3, "
+            f"max |beta| {res['max_abs_beta_rad']:.3f} rad"
+            f"{'' if res['finished_course'] else ', course not finished'})"
+        )
     r0 = results[0]
     vc = r0["course_speed_target_kmh"]
     profile = f"braking from the gate to {vc:.0f} km/h" if vc < r0["speed_kmh"] - 1e-6 else "the entry speed held"
     print(f"speed profile: {profile}; its line uses {100 * r0['line_friction_use']:.0f} % of the friction at its peak")
-    print(f"best line (zero clearance, small-angle footprint, no side slip) needs "
-          f"~{r0['best_line_lat_accel_mps2']:.2f} m/s^2 at {r0['speed_kmh']:.0f} km/h (an estimate); friction limit "
-          f"mu g = {r0['friction_limit_mps2']:.2f} m/s^2")
+    print(
+        f"best line (zero clearance, small-angle footprint, no side slip) needs "
+        f"~{r0['best_line_lat_accel_mps2']:.2f} m/s^2 at {r0['speed_kmh']:.0f} km/h (an estimate); friction limit "
+        f"mu g = {r0['friction_limit_mps2']:.2f} m/s^2"
+    )
     if args.out:
         from ecas.tools.plots import iso3888_2_plot
 
@@ -282,10 +314,20 @@ def _corridor(course, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return left, right
 
 
-def best_line(course, front_m: float, rear_m: float, half_width_m: float, clearance_m: float = 0.0,
-              step_m: float = 0.25, smooth: float = 1e-2, max_y3_per_m2=None, weight=None,
-              beta_per_kappa=None, end_margin_m: float = 0.0, corner_shift: bool = False
-              ) -> tuple[np.ndarray, np.ndarray, float]:
+def best_line(
+    course,
+    front_m: float,
+    rear_m: float,
+    half_width_m: float,
+    clearance_m: float = 0.0,
+    step_m: float = 0.25,
+    smooth: float = 1e-2,
+    max_y3_per_m2=None,
+    weight=None,
+    beta_per_kappa=None,
+    end_margin_m: float = 0.0,
+    corner_shift: bool = False,
+) -> tuple[np.ndarray, np.ndarray, float]:
     """The CG line y(x) through the course with the smallest peak curvature |y''| whose rigid footprint
     stays `clearance_m` inside every section's lines: a linear programme (HiGHS through
     scipy.optimize.linprog). The footprint's sides are y + l theta +/- half_width, l from -rear to front,
@@ -318,16 +360,21 @@ def best_line(course, front_m: float, rear_m: float, half_width_m: float, cleara
     n = x.size
     d1 = sp.diags([-1.0, 1.0], [0, 1], shape=(n - 1, n)).tocsr() / h
     d1 = sp.vstack([d1, d1[-1:]]).tocsr()
-    d2 = sp.diags([1.0, -2.0, 1.0], [0, 1, 2], shape=(n - 2, n)).tocsr() / h ** 2
+    d2 = sp.diags([1.0, -2.0, 1.0], [0, 1, 2], shape=(n - 2, n)).tocsr() / h**2
     d2c = sp.vstack([d2[:1], d2, d2[-1:]]).tocsr()  # y'' at every grid point (the ends repeated)
-    d3 = sp.diags([-1.0, 3.0, -3.0, 1.0], [0, 1, 2, 3], shape=(n - 3, n)).tocsr() / h ** 3
+    d3 = sp.diags([-1.0, 3.0, -3.0, 1.0], [0, 1, 2, 3], shape=(n - 3, n)).tocsr() / h**3
     nj = n - 3
     b = np.zeros(n) if beta_per_kappa is None else np.asarray(beta_per_kappa(x), dtype=float) * np.ones(n)
     heading = (d1 - sp.diags(b) @ d2c).tocsr()  # theta = y' - b y''
 
     def block(a, t_col=0.0, j_part=None):  # variables [y (n), t (1), j (nj)]
-        return sp.hstack([a, sp.csr_matrix(np.full((a.shape[0], 1), t_col)),
-                          j_part if j_part is not None else sp.csr_matrix((a.shape[0], nj))])
+        return sp.hstack(
+            [
+                a,
+                sp.csr_matrix(np.full((a.shape[0], 1), t_col)),
+                j_part if j_part is not None else sp.csr_matrix((a.shape[0], nj)),
+            ]
+        )
 
     # minimise t + smooth h sum(j) with |y''| <= t, |y'''| <= j
     if callable(max_y3_per_m2):  # per point of the third difference (its centre)
@@ -360,16 +407,25 @@ def best_line(course, front_m: float, rear_m: float, half_width_m: float, cleara
                 hi = np.minimum(front_m, sec.x1_m + end_margin_m - x + shift)
                 idx = np.flatnonzero(lo <= hi)
                 for lon in (lo[idx], hi[idx]):
-                    e = sp.csr_matrix((np.ones(idx.size), (np.arange(idx.size), idx)), shape=(idx.size, n)) \
+                    e = (
+                        sp.csr_matrix((np.ones(idx.size), (np.arange(idx.size), idx)), shape=(idx.size, n))
                         + sp.diags(lon) @ heading[idx]
+                    )
                     if sign > 0:
                         rows.append(block(e))
                         rhs.append(np.full(idx.size, sec.left_m - clearance_m - half_width_m))
                     else:
                         rows.append(block(-e))
                         rhs.append(np.full(idx.size, -(sec.right_m + clearance_m + half_width_m)))
-        res = linprog(cost, A_ub=sp.vstack(rows).tocsr(), b_ub=np.concatenate(rhs), A_eq=a_eq, b_eq=b_eq,
-                      bounds=[(None, None)] * n + [(0.0, None)] + j_bounds, method="highs")
+        res = linprog(
+            cost,
+            A_ub=sp.vstack(rows).tocsr(),
+            b_ub=np.concatenate(rhs),
+            A_eq=a_eq,
+            b_eq=b_eq,
+            bounds=[(None, None)] * n + [(0.0, None)] + j_bounds,
+            method="highs",
+        )
         if res.status != 0:
             raise ValueError(f"no line through the course with {clearance_m} m clearance: {res.message}")
         theta = np.arctan(heading @ res.x[:n])
@@ -379,8 +435,9 @@ def best_line(course, front_m: float, rear_m: float, half_width_m: float, cleara
 _BOUND_CACHE: dict = {}
 
 
-def _best_line_cached(course, front_m: float, rear_m: float, half_width_m: float, clearance_m: float,
-                      smooth: float = 1e-2):
+def _best_line_cached(
+    course, front_m: float, rear_m: float, half_width_m: float, clearance_m: float, smooth: float = 1e-2
+):
     key = (course, front_m, rear_m, half_width_m, clearance_m, smooth)
     if key not in _BOUND_CACHE:
         _BOUND_CACHE[key] = best_line(course, front_m, rear_m, half_width_m, clearance_m, smooth=smooth)
@@ -397,9 +454,20 @@ def _best_line_cached(course, front_m: float, rear_m: float, half_width_m: float
 # 0.03 s fails). The steering bound at 1.5 mu g of kinematic lateral acceleration (the tyres and the
 # yaw-rate cap limit the car; at 1.0 the bound held the plan back while braking, where the tyres need
 # larger slip angles); a firm speed weight (q_v 20) so that the plan brakes along the profile.
-ISO_MPC = dict(q_ey=300.0, q_epsi=100.0, q_v=20.0, r_delta=0.5, r_ddelta=100.0, max_lat_accel_frac=1.5,
-               max_steer_rad=0.3, max_steer_rate_radps=0.6, road_margin_m=0.0, ltv_heading=True,
-               slip_model="dynamic", steer_delay_s=0.08)
+ISO_MPC = dict(
+    q_ey=300.0,
+    q_epsi=100.0,
+    q_v=20.0,
+    r_delta=0.5,
+    r_ddelta=100.0,
+    max_lat_accel_frac=1.5,
+    max_steer_rad=0.3,
+    max_steer_rate_radps=0.6,
+    road_margin_m=0.0,
+    ltv_heading=True,
+    slip_model="dynamic",
+    steer_delay_s=0.08,
+)
 RUN_UP_M = 60.0  # m of straight before section 1 where the closed loop starts
 ENTRY_TOL_KMH = 2.0  # entry speed at section 1 within this of nominal (the P speed loop settles ~1.3 % low: drag)
 ISO_CLEARANCE_M = 0.02  # best_line's clearance to the track limits for the planner's reference (margin for tracking)
@@ -437,17 +505,18 @@ class SpeedProfile:
     def speed(self, x):
         d = np.maximum(np.asarray(x, dtype=float) - self.gate_x_m, 0.0)
         d1 = np.minimum(d, self.hard_m)
-        v2 = self.v0_mps ** 2 - 2.0 * self.hard_mps2 * d1 - 2.0 * self.brake_mps2 * (d - d1)
-        return np.sqrt(np.maximum(v2, self.v_course_mps ** 2))
+        v2 = self.v0_mps**2 - 2.0 * self.hard_mps2 * d1 - 2.0 * self.brake_mps2 * (d - d1)
+        return np.sqrt(np.maximum(v2, self.v_course_mps**2))
 
     def lateral_capacity(self, x):
         """Lateral acceleration [m/s^2] the friction circle leaves at x (less while braking)."""
         a = np.where(self.speed(x) > self.v_course_mps + 1e-9, self._decel(x), 0.0)
-        return np.sqrt(np.maximum(self.mu_g_mps2 ** 2 - a * a, 1e-6))
+        return np.sqrt(np.maximum(self.mu_g_mps2**2 - a * a, 1e-6))
 
 
-def course_line(course, vehicle, prof: SpeedProfile, stiffness_per_load: float = 12.15
-                ) -> tuple[np.ndarray, np.ndarray, float]:
+def course_line(
+    course, vehicle, prof: SpeedProfile, stiffness_per_load: float = 12.15
+) -> tuple[np.ndarray, np.ndarray, float]:
     """The planner's line for a speed profile: `best_line` at ISO_CLEARANCE_M minimising the peak share of
     the friction its lateral acceleration v(x)^2 y'' uses (weight v^2 / lateral capacity), its curvature
     rate bounded by ISO_LINE_STEER_RATE_RADPS / (L v(x)), the footprint turned by the steady-state side slip
@@ -467,15 +536,23 @@ def course_line(course, vehicle, prof: SpeedProfile, stiffness_per_load: float =
     key = (course, vehicle, prof, stiffness_per_load)
     if key not in _BOUND_CACHE:
         _BOUND_CACHE[key] = best_line(
-            course, front, rear, hw, ISO_CLEARANCE_M,
+            course,
+            front,
+            rear,
+            hw,
+            ISO_CLEARANCE_M,
             max_y3_per_m2=lambda x: ISO_LINE_STEER_RATE_RADPS / (L * np.maximum(prof.speed(x), 1.0)),
-            weight=lambda x: prof.speed(x) ** 2 / prof.lateral_capacity(x), beta_per_kappa=beta_per_kappa,
-            end_margin_m=CONE_BASE_RADIUS_M, corner_shift=True)
+            weight=lambda x: prof.speed(x) ** 2 / prof.lateral_capacity(x),
+            beta_per_kappa=beta_per_kappa,
+            end_margin_m=CONE_BASE_RADIUS_M,
+            corner_shift=True,
+        )
     return _BOUND_CACHE[key]
 
 
-def course_plan(course, vehicle, entry_mps: float, mu: float, brake: bool = True, stiffness_per_load: float = 12.15
-                ) -> tuple[SpeedProfile, np.ndarray, np.ndarray, float]:
+def course_plan(
+    course, vehicle, entry_mps: float, mu: float, brake: bool = True, stiffness_per_load: float = 12.15
+) -> tuple[SpeedProfile, np.ndarray, np.ndarray, float]:
     """(speed profile, line x, y, the line's peak share of friction). Without `brake` the profile holds the
     entry speed; with it, the course speed is the highest of the entry speed and 5 km/h steps below it
     (down to ISO_MIN_COURSE_KMH) whose line uses at most ISO_FRICTION_USE of the friction, braking from the
@@ -485,15 +562,25 @@ def course_plan(course, vehicle, entry_mps: float, mu: float, brake: bool = True
 
     def plan(v_course):
         slower = v_course < entry_mps
-        prof = SpeedProfile(entry_mps, v_course, course[0].x0_m, ISO_HARD_BRAKE_G * mu_g if slower else 0.0,
-                            ISO_HARD_BRAKE_M, ISO_BRAKE_G * mu_g if slower else 0.0, mu_g)
+        prof = SpeedProfile(
+            entry_mps,
+            v_course,
+            course[0].x0_m,
+            ISO_HARD_BRAKE_G * mu_g if slower else 0.0,
+            ISO_HARD_BRAKE_M,
+            ISO_BRAKE_G * mu_g if slower else 0.0,
+            mu_g,
+        )
         try:
             return (prof, *course_line(course, vehicle, prof, stiffness_per_load))
         except ValueError:  # no line at this clearance and curvature rate
             return None
 
-    cands = [entry_mps] + ([v * KMH for v in np.arange(math.ceil(entry_mps / KMH / 5.0) * 5.0 - 5.0,
-                                                          ISO_MIN_COURSE_KMH - 1e-9, -5.0)] if brake else [])
+    cands = [entry_mps] + (
+        [v * KMH for v in np.arange(math.ceil(entry_mps / KMH / 5.0) * 5.0 - 5.0, ISO_MIN_COURSE_KMH - 1e-9, -5.0)]
+        if brake
+        else []
+    )
     tried = []
     for vc in cands:
         res = plan(vc)
@@ -502,8 +589,9 @@ def course_plan(course, vehicle, entry_mps: float, mu: float, brake: bool = True
         if res is not None:
             tried.append(res)
     if not tried:
-        raise ValueError(f"no line through the course with {ISO_CLEARANCE_M} m clearance at "
-                         f"{entry_mps / KMH:.0f} km/h entry")
+        raise ValueError(
+            f"no line through the course with {ISO_CLEARANCE_M} m clearance at {entry_mps / KMH:.0f} km/h entry"
+        )
     return min(tried, key=lambda r: r[3])
 
 
@@ -543,9 +631,18 @@ def _cone_gap(fp: np.ndarray, cx: float, cy: float, radius_m: float) -> float:
     return math.hypot(max(u, 0.0), max(w, 0.0)) + min(max(u, w), 0.0) - radius_m
 
 
-def iso3888_2(speed_kmh: float = 80.0, tv_enabled: bool = True, planner: str = "nominal", solver: str = "osqp",
-              cone_radius_m: float = CONE_BASE_RADIUS_M, mpc=None, with_path: bool = False, mu: float = 1.0,
-              brake_in_course: bool = True, tv=None) -> dict:
+def iso3888_2(
+    speed_kmh: float = 80.0,
+    tv_enabled: bool = True,
+    planner: str = "nominal",
+    solver: str = "osqp",
+    cone_radius_m: float = CONE_BASE_RADIUS_M,
+    mpc=None,
+    with_path: bool = False,
+    mu: float = 1.0,
+    brake_in_course: bool = True,
+    tv=None,
+) -> dict:
     """The double lane change as a closed loop: the planner's reference is `course_line` through the course
     (ISO_CLEARANCE_M inside the limits, for the speed profile of `course_plan`), its road the free space
     around it (`_corridor`, 1 m wider on each side: the line keeps the footprint inside, the road rows are
@@ -567,8 +664,9 @@ def iso3888_2(speed_kmh: float = 80.0, tv_enabled: bool = True, planner: str = "
 
     if mpc is None:  # the model's yaw loop is the torque vectoring's, when it is on
         mpc = MPCParams(**ISO_MPC, yaw_control_tau_s=YAW_RATE_TAU_S if tv_enabled else 0.0)
-    cfg = StackConfig(planner=planner, solver=solver, torque_vectoring=tv_enabled, mpc=mpc,
-                      tv=tv if tv is not None else TVParams())
+    cfg = StackConfig(
+        planner=planner, solver=solver, torque_vectoring=tv_enabled, mpc=mpc, tv=tv if tv is not None else TVParams()
+    )
     v = cfg.vehicle
     course = iso3888_2_course(v.width_m)
     front, rear, hw = v.cg_to_front_bumper_m, v.length_m - v.cg_to_front_bumper_m, 0.5 * v.width_m
@@ -577,8 +675,9 @@ def iso3888_2(speed_kmh: float = 80.0, tv_enabled: bool = True, planner: str = "
     v_course = prof.v_course_mps
     kappa0 = _best_line_cached(course, front, rear, hw, 0.0, smooth=0.0)[2]
     left, right = _corridor(course, x)
-    ref = Reference.from_polyline(np.column_stack([x, y]), left - y + 1.0, y - right + 1.0, friction=mu, ds_m=0.5,
-                                  smooth_m=0.0)
+    ref = Reference.from_polyline(
+        np.column_stack([x, y]), left - y + 1.0, y - right + 1.0, friction=mu, ds_m=0.5, smooth_m=0.0
+    )
     s0 = (course[0].x0_m - RUN_UP_M) - x[0]
     assert s0 >= 0.0, "best_line's grid must start before the run-up"
     d = ref.sample(s0)
@@ -610,24 +709,41 @@ def iso3888_2(speed_kmh: float = 80.0, tv_enabled: bool = True, planner: str = "
     if with_path:
         on = (cx >= course[0].x0_m - 15.0) & (cx <= course[-1].x1_m + 15.0)
         keep = (x >= course[0].x0_m - 15.0) & (x <= course[-1].x1_m + 15.0)
-        extra = {"path": {"x": cx[on].tolist(), "y": cy[on].tolist(), "psi": cpsi[on].tolist()},
-                 "line": {"x": x[keep].tolist(), "y": y[keep].tolist()}, "cone_xy": cone_list,
-                 "touched": sorted(hit), "cone_radius_m": cone_radius_m, "course": [sec.__dict__ for sec in course],
-                 "vehicle": {"length_m": v.length_m, "width_m": v.width_m, "centre_offset_m": co}}
+        extra = {
+            "path": {"x": cx[on].tolist(), "y": cy[on].tolist(), "psi": cpsi[on].tolist()},
+            "line": {"x": x[keep].tolist(), "y": y[keep].tolist()},
+            "cone_xy": cone_list,
+            "touched": sorted(hit),
+            "cone_radius_m": cone_radius_m,
+            "course": [sec.__dict__ for sec in course],
+            "vehicle": {"length_m": v.length_m, "width_m": v.width_m, "centre_offset_m": co},
+        }
     finished = bool(np.max(cx) - rear >= course[-1].x1_m)
     entry = float(np.interp(course[0].x0_m, cx, cvx)) / KMH if np.max(cx) >= course[0].x0_m else math.nan
     entry_ok = abs(entry - speed_kmh) <= ENTRY_TOL_KMH
-    return {"manoeuvre": "ISO 3888-2 double lane change", "speed_kmh": speed_kmh, "torque_vectoring": tv_enabled,
-            "planner": planner, "mu": mu, "cones": len(cone_list), "cones_touched": len(hit),
-            "min_cone_gap_m": None if not math.isfinite(min_gap) else float(min_gap),
-            "pass": not hit and finished and entry_ok, "finished_course": finished,
-            "speed_at_entry_kmh": entry, "road_departure": s["road_departure"],
-            "brake_in_course": bool(brake_in_course), "course_speed_target_kmh": v_course / KMH,
-            "line_friction_use": use,
-            "speed_at_section3_kmh": float(np.interp(course[1].x0_m, cx, cvx)) / KMH,
-            "best_line_lat_accel_mps2": kappa0 * (speed_kmh * KMH) ** 2,
-            "friction_limit_mps2": float(np.min(ref.friction)) * G_MPS2,
-            "max_abs_beta_rad": s["max_abs_beta_rad"], "qp_failures": s["qp_failures"], **extra}
+    return {
+        "manoeuvre": "ISO 3888-2 double lane change",
+        "speed_kmh": speed_kmh,
+        "torque_vectoring": tv_enabled,
+        "planner": planner,
+        "mu": mu,
+        "cones": len(cone_list),
+        "cones_touched": len(hit),
+        "min_cone_gap_m": None if not math.isfinite(min_gap) else float(min_gap),
+        "pass": not hit and finished and entry_ok,
+        "finished_course": finished,
+        "speed_at_entry_kmh": entry,
+        "road_departure": s["road_departure"],
+        "brake_in_course": bool(brake_in_course),
+        "course_speed_target_kmh": v_course / KMH,
+        "line_friction_use": use,
+        "speed_at_section3_kmh": float(np.interp(course[1].x0_m, cx, cvx)) / KMH,
+        "best_line_lat_accel_mps2": kappa0 * (speed_kmh * KMH) ** 2,
+        "friction_limit_mps2": float(np.min(ref.friction)) * G_MPS2,
+        "max_abs_beta_rad": s["max_abs_beta_rad"],
+        "qp_failures": s["qp_failures"],
+        **extra,
+    }
 
 
 SERIES_KMH = (40.0, 45.0, 50.0, 55.0, 60.0, 65.0, 70.0, 75.0, 80.0)  # `--series`: raised until cones fall

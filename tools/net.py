@@ -8,8 +8,10 @@ import sys
 def main(argv=None) -> int:
     argv = list(argv or [])
     if not argv or argv[0] in ("-h", "--help"):
-        print("usage: ecas net build SPEC [SPEC ...] -o DIR\n\nBuild SUMO networks from road specs (TOML) with "
-              "netconvert; see sumo_nets/README.md for the spec format.")
+        print(
+            "usage: ecas net build SPEC [SPEC ...] -o DIR\n\nBuild SUMO networks from road specs (TOML) with "
+            "netconvert; see sumo_nets/README.md for the spec format."
+        )
         return 0 if argv else 2
     if argv[0] != "build":
         print(f"error: unknown net command {argv[0]!r}; allowed: build", file=sys.stderr)

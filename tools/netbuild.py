@@ -97,8 +97,10 @@ SIDE_PRIORITY = 1
 NETCONVERT_OPTIONS = (
     "--no-turnarounds",  # no U-turn connections at the carriageway's joints
     "--offset.disable-normalization",  # coordinates stay as in the spec (no shift to origin)
-    "--junctions.corner-detail", "0",  # polygonal junction shapes at side-road junctions
-    "--precision", "6",  # micrometre coordinates: with 2 m point spacing the 2-decimal default
+    "--junctions.corner-detail",
+    "0",  # polygonal junction shapes at side-road junctions
+    "--precision",
+    "6",  # micrometre coordinates: with 2 m point spacing the 2-decimal default
     #                      leaves a 3-point curvature estimate of a R = 750 m lane 40 % noisy
     "--no-warnings",
 )
@@ -202,11 +204,22 @@ class RoadSpec:
 
 # ---------------------------------------------------------------------------------- spec parsing
 
-_TOP_KEYS = ("name", "lanes", "lane_width_m", "speed_limit_kmh", "friction", "start", "heading_deg",
-             "max_edge_length_m", "closed", "description", "segment", "side_road")
+_TOP_KEYS = (
+    "name",
+    "lanes",
+    "lane_width_m",
+    "speed_limit_kmh",
+    "friction",
+    "start",
+    "heading_deg",
+    "max_edge_length_m",
+    "closed",
+    "description",
+    "segment",
+    "side_road",
+)
 _SEGMENT_KEYS = ("kind", "length_m", "radius_m", "direction", "friction", "friction_by_lane")
-_SIDE_KEYS = ("at_s_m", "side", "flow", "angle_deg", "length_m", "lanes", "lane_width_m",
-              "speed_limit_kmh", "friction")
+_SIDE_KEYS = ("at_s_m", "side", "flow", "angle_deg", "length_m", "lanes", "lane_width_m", "speed_limit_kmh", "friction")
 
 
 class _Reader:
@@ -228,17 +241,27 @@ class _Reader:
     def has(self, key: str) -> bool:
         return key in self.table
 
-    def number(self, key: str, default: float | None = None, *, lo: float | None = None,
-               hi: float | None = None, lo_open: bool = False, hi_open: bool = False,
-               unit: str = "", required: bool = False) -> float | None:
+    def number(
+        self,
+        key: str,
+        default: float | None = None,
+        *,
+        lo: float | None = None,
+        hi: float | None = None,
+        lo_open: bool = False,
+        hi_open: bool = False,
+        unit: str = "",
+        required: bool = False,
+    ) -> float | None:
         if key not in self.table:
             if required:
                 raise self.error(key, f"missing (a number{_range(lo, hi, lo_open, hi_open, unit)})")
             return default
         v = self.table[key]
         if isinstance(v, bool) or not isinstance(v, (int, float)):
-            raise self.error(key, f"expected a number{_range(lo, hi, lo_open, hi_open, unit)}, "
-                                  f"got {type(v).__name__} {v!r}")
+            raise self.error(
+                key, f"expected a number{_range(lo, hi, lo_open, hi_open, unit)}, got {type(v).__name__} {v!r}"
+            )
         return self._check(key, float(v), lo, hi, lo_open, hi_open, unit)
 
     def _check(self, key, v, lo, hi, lo_open, hi_open, unit):
@@ -246,12 +269,14 @@ class _Reader:
         bad |= lo is not None and (v <= lo if lo_open else v < lo)
         bad |= hi is not None and (v >= hi if hi_open else v > hi)
         if bad:
-            raise self.error(key, f"{v:g}{' ' + unit if unit else ''} is out of range; allowed "
-                                  f"{_interval(lo, hi, lo_open, hi_open)}{' ' + unit if unit else ''}")
+            raise self.error(
+                key,
+                f"{v:g}{' ' + unit if unit else ''} is out of range; allowed "
+                f"{_interval(lo, hi, lo_open, hi_open)}{' ' + unit if unit else ''}",
+            )
         return v
 
-    def integer(self, key: str, default: int | None = None, *, lo: int, hi: int,
-                required: bool = False) -> int | None:
+    def integer(self, key: str, default: int | None = None, *, lo: int, hi: int, required: bool = False) -> int | None:
         if key not in self.table:
             if required:
                 raise self.error(key, f"missing (an integer in [{lo}, {hi}])")
@@ -263,8 +288,9 @@ class _Reader:
             raise self.error(key, f"{v} is out of range; allowed [{lo}, {hi}]")
         return v
 
-    def choice(self, key: str, options: tuple[str, ...], default: str | None = None,
-               required: bool = False) -> str | None:
+    def choice(
+        self, key: str, options: tuple[str, ...], default: str | None = None, required: bool = False
+    ) -> str | None:
         if key not in self.table:
             if required:
                 raise self.error(key, f"missing (one of {', '.join(options)})")
@@ -349,10 +375,21 @@ def parse_spec(data: dict, source: str = "<spec>") -> RoadSpec:
         raise top.error("side_road", "expected an array of [[side_road]] tables")
     sides = tuple(_parse_side(source, k, t) for k, t in enumerate(raw_sides))
 
-    spec = RoadSpec(name=name, lanes=lanes, lane_width_m=lane_width, speed_limit_kmh=speed,
-                    segments=segments, friction=friction, start=start, heading_deg=heading,
-                    max_edge_length_m=max_edge, closed=closed, side_roads=sides,
-                    description=description, source=source)
+    spec = RoadSpec(
+        name=name,
+        lanes=lanes,
+        lane_width_m=lane_width,
+        speed_limit_kmh=speed,
+        segments=segments,
+        friction=friction,
+        start=start,
+        heading_deg=heading,
+        max_edge_length_m=max_edge,
+        closed=closed,
+        side_roads=sides,
+        description=description,
+        source=source,
+    )
     _check_layout(spec)
     return spec
 
@@ -376,8 +413,9 @@ def _parse_segment(source: str, i: int, table: Any, lanes: int) -> Segment:
     by_lane = r.numbers("friction_by_lane", lanes, lo=FRICTION_RANGE[0], hi=FRICTION_RANGE[1], lo_open=True)
     if mu is not None and by_lane is not None:
         raise r.error("friction_by_lane", "give either friction or friction_by_lane, not both")
-    return Segment(kind=kind, length_m=length, radius_m=radius, direction=direction, friction=mu,
-                   friction_by_lane=by_lane)
+    return Segment(
+        kind=kind, length_m=length, radius_m=radius, direction=direction, friction=mu, friction_by_lane=by_lane
+    )
 
 
 def _parse_side(source: str, k: int, table: Any) -> SideRoad:
@@ -402,22 +440,28 @@ def _check_layout(spec: RoadSpec) -> None:
     for k, side in enumerate(spec.side_roads):
         where = f"{spec.source}: side_road[{k}].at_s_m"
         if not MIN_PIECE_M <= side.at_s_m <= total - MIN_PIECE_M:
-            raise ConfigError(f"{where}: {side.at_s_m:g} m is out of range; allowed "
-                              f"[{MIN_PIECE_M:g}, {total - MIN_PIECE_M:g}] m (the road is {total:g} m long)")
+            raise ConfigError(
+                f"{where}: {side.at_s_m:g} m is out of range; allowed "
+                f"[{MIN_PIECE_M:g}, {total - MIN_PIECE_M:g}] m (the road is {total:g} m long)"
+            )
         gap = np.abs(joints - side.at_s_m)
         j = int(np.argmin(gap))
         if 1e-6 < gap[j] < MIN_PIECE_M:
-            raise ConfigError(f"{where}: {side.at_s_m:g} m is {gap[j]:.3g} m from the segment joint at "
-                              f"{joints[j]:g} m; put it on the joint or >= {MIN_PIECE_M:g} m away")
+            raise ConfigError(
+                f"{where}: {side.at_s_m:g} m is {gap[j]:.3g} m from the segment joint at "
+                f"{joints[j]:g} m; put it on the joint or >= {MIN_PIECE_M:g} m away"
+            )
     if spec.closed:
         line = centre_line(spec)
         dist = math.hypot(line.x[-1] - line.x[0], line.y[-1] - line.y[0])
         dpsi = (line.psi[-1] - line.psi[0] + math.pi) % (2 * math.pi) - math.pi
         if dist > CLOSE_TOL_M or abs(dpsi) > CLOSE_TOL_RAD:
-            raise ConfigError(f"{spec.source}: closed: the road ends {dist:.3f} m from its start with a "
-                              f"heading difference of {math.degrees(dpsi):.3f} deg; a closed road must end "
-                              f"within {CLOSE_TOL_M} m and {math.degrees(CLOSE_TOL_RAD):.3f} deg of its "
-                              f"start (adjust the segment lengths)")
+            raise ConfigError(
+                f"{spec.source}: closed: the road ends {dist:.3f} m from its start with a "
+                f"heading difference of {math.degrees(dpsi):.3f} deg; a closed road must end "
+                f"within {CLOSE_TOL_M} m and {math.degrees(CLOSE_TOL_RAD):.3f} deg of its "
+                f"start (adjust the segment lengths)"
+            )
 
 
 def load_spec(path: str | os.PathLike) -> RoadSpec:
@@ -596,8 +640,10 @@ def plan_edges(spec: RoadSpec) -> tuple[tuple[NodePlan, ...], tuple[EdgePlan, ..
         if through:  # a joint: a thin quadrilateral from s - gap to s + gap
             tx, ty, nx, ny = math.cos(psi), math.sin(psi), -math.sin(psi), math.cos(psi)
             g = JOINT_GAP_M
-            shape = tuple((x + a * g * tx + b * half * nx, y + a * g * ty + b * half * ny)
-                          for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1)))
+            shape = tuple(
+                (x + a * g * tx + b * half * nx, y + a * g * ty + b * half * ny)
+                for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))
+            )
         nodes.append(NodePlan(f"n{k}", x, y, shape))
         node_at_s[s_k] = f"n{k}"
     speed = spec.speed_limit_kmh / 3.6
@@ -613,10 +659,22 @@ def plan_edges(spec: RoadSpec) -> tuple[tuple[NodePlan, ...], tuple[EdgePlan, ..
         for lane in range(spec.lanes):
             x, y = line.offset(spec.lane_offset_m(lane))
             lane_shapes.append(tuple(zip(x[lidx].tolist(), y[lidx].tolist(), strict=True)))
-        edges.append(EdgePlan(id=f"e{k}", from_node=f"n{k}", to_node=to_node, shape=tuple(shape),
-                              lanes=spec.lanes, lane_width_m=spec.lane_width_m, speed_mps=speed,
-                              friction_by_lane=spec.lane_frictions(seg), priority=MAIN_PRIORITY,
-                              s0=a, s1=b, lane_shapes=tuple(lane_shapes)))
+        edges.append(
+            EdgePlan(
+                id=f"e{k}",
+                from_node=f"n{k}",
+                to_node=to_node,
+                shape=tuple(shape),
+                lanes=spec.lanes,
+                lane_width_m=spec.lane_width_m,
+                speed_mps=speed,
+                friction_by_lane=spec.lane_frictions(seg),
+                priority=MAIN_PRIORITY,
+                s0=a,
+                s1=b,
+                lane_shapes=tuple(lane_shapes),
+            )
+        )
     for k, side in enumerate(spec.side_roads):
         joint = min(node_at_s, key=lambda v, side=side: abs(v - side.at_s_m))
         jx, jy = next((n.x, n.y) for n in nodes if n.id == node_at_s[joint])
@@ -626,8 +684,10 @@ def plan_edges(spec: RoadSpec) -> tuple[tuple[NodePlan, ...], tuple[EdgePlan, ..
         far = (jx + side.length_m * math.cos(d), jy + side.length_m * math.sin(d))
         n = max(1, math.ceil(side.length_m / spec.max_edge_length_m - 1e-9))
         start, end = (far, (jx, jy)) if side.flow == "in" else ((jx, jy), far)
-        pts = [(start[0] + (end[0] - start[0]) * t, start[1] + (end[1] - start[1]) * t)
-               for t in np.linspace(0.0, 1.0, n + 1)]
+        pts = [
+            (start[0] + (end[0] - start[0]) * t, start[1] + (end[1] - start[1]) * t)
+            for t in np.linspace(0.0, 1.0, n + 1)
+        ]
         pts[0], pts[-1] = start, end
         ids = [f"s{k}n{m}" for m in range(n)]
         ids = ids + [node_at_s[joint]] if side.flow == "in" else [node_at_s[joint]] + ids
@@ -638,11 +698,21 @@ def plan_edges(spec: RoadSpec) -> tuple[tuple[NodePlan, ...], tuple[EdgePlan, ..
         sp = (side.speed_limit_kmh or spec.speed_limit_kmh) / 3.6
         mu = spec.friction if side.friction is None else side.friction
         for m in range(n):
-            edges.append(EdgePlan(id=f"s{k}e{m}", from_node=ids[m], to_node=ids[m + 1],
-                                  shape=(pts[m], pts[m + 1]), lanes=side.lanes, lane_width_m=width,
-                                  speed_mps=sp, friction_by_lane=(mu,) * side.lanes,
-                                  priority=SIDE_PRIORITY, s0=side.length_m * m / n,
-                                  s1=side.length_m * (m + 1) / n))
+            edges.append(
+                EdgePlan(
+                    id=f"s{k}e{m}",
+                    from_node=ids[m],
+                    to_node=ids[m + 1],
+                    shape=(pts[m], pts[m + 1]),
+                    lanes=side.lanes,
+                    lane_width_m=width,
+                    speed_mps=sp,
+                    friction_by_lane=(mu,) * side.lanes,
+                    priority=SIDE_PRIORITY,
+                    s0=side.length_m * m / n,
+                    s1=side.length_m * (m + 1) / n,
+                )
+            )
     return tuple(nodes), tuple(edges)
 
 
@@ -660,8 +730,9 @@ def _fmt(v: float) -> str:
 
 def _write_xml(root: ET.Element, path: Path) -> None:
     ET.indent(root, space="    ")
-    path.write_text('<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n",
-                    encoding="utf-8")
+    path.write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(root, encoding="unicode") + "\n", encoding="utf-8"
+    )
 
 
 def write_plain_xml(spec: RoadSpec, out_dir: str | os.PathLike) -> tuple[Path, Path]:
@@ -678,9 +749,17 @@ def write_plain_xml(spec: RoadSpec, out_dir: str | os.PathLike) -> tuple[Path, P
     edg = ET.Element("edges")
     edg.append(ET.Comment(" shapes: centre of the carriageway (spreadType center) "))
     for e in edges:
-        el = ET.SubElement(edg, "edge", id=e.id, attrib={"from": e.from_node, "to": e.to_node},
-                           priority=str(e.priority), numLanes=str(e.lanes), speed=_fmt(e.speed_mps),
-                           spreadType="center", shape=" ".join(f"{_fmt(x)},{_fmt(y)}" for x, y in e.shape))
+        el = ET.SubElement(
+            edg,
+            "edge",
+            id=e.id,
+            attrib={"from": e.from_node, "to": e.to_node},
+            priority=str(e.priority),
+            numLanes=str(e.lanes),
+            speed=_fmt(e.speed_mps),
+            spreadType="center",
+            shape=" ".join(f"{_fmt(x)},{_fmt(y)}" for x, y in e.shape),
+        )
         for i, mu in enumerate(e.friction_by_lane):
             lane = ET.SubElement(el, "lane", index=str(i), width=_fmt(e.lane_width_m), friction=_fmt(mu))
             if e.lane_shapes is not None:
@@ -732,8 +811,16 @@ def build_network(spec_or_path: RoadSpec | str | os.PathLike, out_dir: str | os.
     out = Path(out_dir)
     nod_path, edg_path = write_plain_xml(spec, out)
     net_path = out / f"{spec.name}.net.xml"
-    cmd = [netconvert_binary(), "--node-files", nod_path.name, "--edge-files", edg_path.name,
-           "--output-file", net_path.name, *NETCONVERT_OPTIONS]
+    cmd = [
+        netconvert_binary(),
+        "--node-files",
+        nod_path.name,
+        "--edge-files",
+        edg_path.name,
+        "--output-file",
+        net_path.name,
+        *NETCONVERT_OPTIONS,
+    ]
     try:
         proc = subprocess.run(cmd, cwd=out, env=_sumo_env(), capture_output=True, text=True, timeout=300)
     except (OSError, subprocess.TimeoutExpired) as e:
@@ -743,8 +830,7 @@ def build_network(spec_or_path: RoadSpec | str | os.PathLike, out_dir: str | os.
         raise EcasError(f"{spec.source}: netconvert failed with exit code {proc.returncode}:\n{detail}")
     # the header comment carries a timestamp: drop it so a rebuild is byte-identical
     text = net_path.read_text(encoding="utf-8")
-    net_path.write_text(re.sub(r"<!-- generated on \S+ by", "<!-- generated by", text, count=1),
-                        encoding="utf-8")
+    net_path.write_text(re.sub(r"<!-- generated on \S+ by", "<!-- generated by", text, count=1), encoding="utf-8")
     root = validate_net(net_path)
     frictions = _lane_frictions(root)
     _check_frictions(spec, frictions, net_path)
@@ -764,8 +850,7 @@ def _check_frictions(spec: RoadSpec, frictions: dict[str, float], net_path: Path
         for i, mu in enumerate(e.friction_by_lane):
             got = frictions.get(f"{e.id}_{i}")
             if got is None or abs(got - mu) > 1e-6:
-                raise EcasError(f"{net_path}: lane {e.id}_{i}: expected friction {mu:g}, "
-                                f"netconvert wrote {got}")
+                raise EcasError(f"{net_path}: lane {e.id}_{i}: expected friction {mu:g}, netconvert wrote {got}")
 
 
 def written_paths(spec: RoadSpec, out_dir: str | os.PathLike) -> tuple[Path, ...]:
@@ -805,11 +890,11 @@ def validate_net(path: str | os.PathLike) -> ET.Element:
 def main_net_build(argv: list[str] | None = None) -> int:
     """`ecas net build SPEC [SPEC ...] -o DIR`: build each spec, print the written paths.
     Errors propagate as EcasError (the ecas CLI prints `error: ...`, exit code 2)."""
-    parser = argparse.ArgumentParser(prog="ecas net build",
-                                     description="Build SUMO networks from road spec TOML files.")
+    parser = argparse.ArgumentParser(
+        prog="ecas net build", description="Build SUMO networks from road spec TOML files."
+    )
     parser.add_argument("spec", nargs="+", help="road spec TOML file(s)")
-    parser.add_argument("-o", "--out-dir", default=None,
-                        help="output directory (default: the directory of each spec)")
+    parser.add_argument("-o", "--out-dir", default=None, help="output directory (default: the directory of each spec)")
     args = parser.parse_args(argv)
     for spec_path in args.spec:
         spec = load_spec(spec_path)

@@ -65,10 +65,14 @@ def format_summary(s: dict) -> str:
         v = s.get(key)
         lines.append(f"  {label:<22} {'n/a' if v is None else fmt.format(v)}")
     pm = s.get("planner_ms", {})
-    lines.append(f"  {'planner step [ms]':<22} median {pm.get('median', 0):.3f}  p99 {pm.get('p99', 0):.3f}  "
-                 f"max {pm.get('max', 0):.3f}")
+    lines.append(
+        f"  {'planner step [ms]':<22} median {pm.get('median', 0):.3f}  p99 {pm.get('p99', 0):.3f}  "
+        f"max {pm.get('max', 0):.3f}"
+    )
     if s.get("realtime_factor") is not None:
-        lines.append(f"  {'real-time factor':<22} {s['realtime_factor']:.1f}x  ({s['sim_time_s']:.1f} s simulated "
-                     f"in {s['wall_time_s']:.2f} s)")
+        lines.append(
+            f"  {'real-time factor':<22} {s['realtime_factor']:.1f}x  ({s['sim_time_s']:.1f} s simulated "
+            f"in {s['wall_time_s']:.2f} s)"
+        )
     lines.append(f"  {'QP failures/fallbacks':<22} {s.get('qp_failures', 0)} / {s.get('fallbacks', 0)}")
     return "\n".join(lines)

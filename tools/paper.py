@@ -61,8 +61,13 @@ def _cases(experiment: str, planners, speeds, radii) -> list[Case]:
         for pl in planners:
             for r in radii:
                 for tv in (True, False):
-                    ov = {"controller.planner": pl, "sumo.net": f"../curve_r{r}.net.xml", "road.friction": 0.4,
-                          "ego.speed_kmh": 75.0, "controller.torque_vectoring": tv}
+                    ov = {
+                        "controller.planner": pl,
+                        "sumo.net": f"../curve_r{r}.net.xml",
+                        "road.friction": 0.4,
+                        "ego.speed_kmh": 75.0,
+                        "controller.torque_vectoring": tv,
+                    }
                     cases.append(Case(f"radius-{pl}-{r}-{'tv' if tv else 'notv'}", ov))
     return cases
 
@@ -92,24 +97,42 @@ def write_tables(out: Path, planners, speeds, radii, s_speed: dict, s_radius: di
         for v in speeds:
             s = s_speed.get(f"speed-{pl}-{int(v)}", {})
             pp = paper_speed.get((pl, v), {})
-            rows_s.append({"planner": pl, "speed_kmh": v, "iaca_delta_rad": s.get("iaca_delta_rad"),
-                           "iaca_ax_mps2": s.get("iaca_ax_mps2"), "max_abs_ey_m": s.get("max_abs_ey_m"),
-                           "max_abs_plan_ey_m": s.get("max_abs_plan_ey_m"),
-                           "min_gap_m": s.get("min_gap_m"), "collision": s.get("collision"),
-                           "paper_iaca_delta_rad": pp.get("iaca_delta_rad"),
-                           "paper_iaca_ax_mps2": pp.get("iaca_ax_mps2")})
+            rows_s.append(
+                {
+                    "planner": pl,
+                    "speed_kmh": v,
+                    "iaca_delta_rad": s.get("iaca_delta_rad"),
+                    "iaca_ax_mps2": s.get("iaca_ax_mps2"),
+                    "max_abs_ey_m": s.get("max_abs_ey_m"),
+                    "max_abs_plan_ey_m": s.get("max_abs_plan_ey_m"),
+                    "min_gap_m": s.get("min_gap_m"),
+                    "collision": s.get("collision"),
+                    "paper_iaca_delta_rad": pp.get("iaca_delta_rad"),
+                    "paper_iaca_ax_mps2": pp.get("iaca_ax_mps2"),
+                }
+            )
     rows_r = []
     for pl in planners:
         for r in radii:
             for tv in (True, False):
                 s = s_radius.get(f"radius-{pl}-{r}-{'tv' if tv else 'notv'}", {})
                 pp = paper_radius.get((pl, r), {}) if tv else {}
-                rows_r.append({"planner": pl, "radius_m": r, "torque_vectoring": tv, "iaca_mz_nm": s.get("iaca_mz_nm"),
-                               "ey_max_m": s.get("max_abs_plan_ey_m"), "epsi_max_rad": s.get("max_abs_plan_epsi_rad"),
-                               "ey_max_whole_run_m": s.get("max_abs_ey_m"),
-                               "max_abs_beta_rad": s.get("max_abs_beta_rad"), "collision": s.get("collision"),
-                               "paper_iaca_mz_nm": pp.get("iaca_mz_nm"), "paper_ey_max_m": pp.get("ey_max_m"),
-                               "paper_epsi_max_rad": pp.get("epsi_max_rad")})
+                rows_r.append(
+                    {
+                        "planner": pl,
+                        "radius_m": r,
+                        "torque_vectoring": tv,
+                        "iaca_mz_nm": s.get("iaca_mz_nm"),
+                        "ey_max_m": s.get("max_abs_plan_ey_m"),
+                        "epsi_max_rad": s.get("max_abs_plan_epsi_rad"),
+                        "ey_max_whole_run_m": s.get("max_abs_ey_m"),
+                        "max_abs_beta_rad": s.get("max_abs_beta_rad"),
+                        "collision": s.get("collision"),
+                        "paper_iaca_mz_nm": pp.get("iaca_mz_nm"),
+                        "paper_ey_max_m": pp.get("ey_max_m"),
+                        "paper_epsi_max_rad": pp.get("epsi_max_rad"),
+                    }
+                )
     for name, rows in (("table_speed.csv", rows_s), ("table_radius.csv", rows_r)):
         with (out / name).open("w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -133,6 +156,7 @@ def _verdict(ok: bool | None) -> str:
 
 def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dict]:
     """claims.md: C1..C9 of sumo_nets/paper/paper_claims.md, the paper's figure, ours, and the verdict."""
+
     def sp(pl, key):
         return [(r["speed_kmh"], _num(r[key])) for r in rows_s if r["planner"] == pl]
 
@@ -147,9 +171,15 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
     have = set(planners)
     # C1: all avoid at 60..80 km/h
     coll = [r["collision"] for r in rows_s]
-    claims.append(("C1", "all planners avoid the lead vehicle at 60..80 km/h, R = 750 m, high friction",
-                   "no collision", f"collisions: {sum(1 for c in coll if c is True)} of {len(coll)} runs",
-                   ok_all([c is False for c in coll])))
+    claims.append(
+        (
+            "C1",
+            "all planners avoid the lead vehicle at 60..80 km/h, R = 750 m, high friction",
+            "no collision",
+            f"collisions: {sum(1 for c in coll if c is True)} of {len(coll)} runs",
+            ok_all([c is False for c in coll]),
+        )
+    )
     # C2: IACA_delta does not rise with speed
     c2 = []
     txt = []
@@ -158,8 +188,15 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
         if None not in v and len(v) > 1:
             c2.append(v[-1] <= v[0] * 1.05)
             txt.append(f"{pl}: {v[0]:.4f} -> {v[-1]:.4f} rad")
-    claims.append(("C2", "IACA_delta falls (does not rise) as speed rises, every planner",
-                   "nominal 0.1207 -> 0.0918 rad (60 -> 80 km/h)", "; ".join(txt), ok_all(c2)))
+    claims.append(
+        (
+            "C2",
+            "IACA_delta falls (does not rise) as speed rises, every planner",
+            "nominal 0.1207 -> 0.0918 rad (60 -> 80 km/h)",
+            "; ".join(txt),
+            ok_all(c2),
+        )
+    )
     # C3: robust least longitudinal effort (~40 % below)
     if {"robust", "nominal"} <= have:
         rob = dict(sp("robust", "iaca_ax_mps2"))
@@ -167,22 +204,48 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
         off = dict(sp("offset_free", "iaca_ax_mps2")) if "offset_free" in have else {}
         res = [rob[v] < nom[v] and (v not in off or rob[v] < off[v]) for v in rob if rob[v] and nom.get(v)]
         txt = ", ".join(f"{int(v)}: {rob[v]:.3f} vs {nom[v]:.3f}" for v in rob if rob[v] and nom.get(v))
-        claims.append(("C3", "robust MPC needs the least longitudinal effort (IACA_ax ~40 % below the others)",
-                       "robust 1.31 vs nominal 1.67 m/s^2 at 80 km/h", f"robust vs nominal: {txt}", ok_all(res)))
+        claims.append(
+            (
+                "C3",
+                "robust MPC needs the least longitudinal effort (IACA_ax ~40 % below the others)",
+                "robust 1.31 vs nominal 1.67 m/s^2 at 80 km/h",
+                f"robust vs nominal: {txt}",
+                ok_all(res),
+            )
+        )
     else:
-        claims.append(("C3", "robust MPC needs the least longitudinal effort", "robust 1.31 vs nominal 1.67 m/s^2",
-                       "robust planner not run", None))
+        claims.append(
+            (
+                "C3",
+                "robust MPC needs the least longitudinal effort",
+                "robust 1.31 vs nominal 1.67 m/s^2",
+                "robust planner not run",
+                None,
+            )
+        )
     # C4: offset-free smallest max e_y (at 80 km/h)
     if "offset_free" in have:
         at80 = {pl: dict(sp(pl, "max_abs_plan_ey_m")).get(max(speeds)) for pl in planners}
         best = min((v, pl) for pl, v in at80.items() if v is not None)[1] if any(at80.values()) else None
-        claims.append(("C4", "offset-free MPC tracks best (smallest max lateral error)",
-                       "80 km/h: nominal 0.34, offset-free 0.18, robust 0.28 m",
-                       ", ".join(f"{pl} {v:.3f} m" for pl, v in at80.items() if v is not None),
-                       None if best is None else best == "offset_free"))
+        claims.append(
+            (
+                "C4",
+                "offset-free MPC tracks best (smallest max lateral error)",
+                "80 km/h: nominal 0.34, offset-free 0.18, robust 0.28 m",
+                ", ".join(f"{pl} {v:.3f} m" for pl, v in at80.items() if v is not None),
+                None if best is None else best == "offset_free",
+            )
+        )
     else:
-        claims.append(("C4", "offset-free MPC tracks best", "nominal 0.34, offset-free 0.18, robust 0.28 m",
-                       "offset-free planner not run", None))
+        claims.append(
+            (
+                "C4",
+                "offset-free MPC tracks best",
+                "nominal 0.34, offset-free 0.18, robust 0.28 m",
+                "offset-free planner not run",
+                None,
+            )
+        )
     # C5: max e_y grows with speed
     c5, txt = [], []
     for pl in planners:
@@ -190,35 +253,60 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
         if None not in v and len(v) > 1:
             c5.append(v[-1] >= v[0])
             txt.append(f"{pl}: {v[0]:.3f} -> {v[-1]:.3f} m")
-    claims.append(("C5", "max lateral error grows with speed (60 -> 80 km/h)", "grows for every planner",
-                   "; ".join(txt), ok_all(c5)))
+    claims.append(
+        (
+            "C5",
+            "max lateral error grows with speed (60 -> 80 km/h)",
+            "grows for every planner",
+            "; ".join(txt),
+            ok_all(c5),
+        )
+    )
     # C6: robust keeps the largest margin
     gaps = {pl: [x for _, x in sp(pl, "min_gap_m") if x is not None] for pl in planners}
     if "robust" in have and all(gaps.values()):
         mean_gap = {pl: float(np.mean(g)) for pl, g in gaps.items()}
-        claims.append(("C6", "robust MPC keeps the largest safety margin to the lead vehicle",
-                       "qualitative (trajectory figure)", ", ".join(f"{pl} {g:.2f} m" for pl, g in mean_gap.items()),
-                       max(mean_gap, key=mean_gap.get) == "robust"))
+        claims.append(
+            (
+                "C6",
+                "robust MPC keeps the largest safety margin to the lead vehicle",
+                "qualitative (trajectory figure)",
+                ", ".join(f"{pl} {g:.2f} m" for pl, g in mean_gap.items()),
+                max(mean_gap, key=mean_gap.get) == "robust",
+            )
+        )
     else:
-        claims.append(("C6", "robust MPC keeps the largest safety margin", "qualitative",
-                       "robust planner not run", None))
+        claims.append(
+            ("C6", "robust MPC keeps the largest safety margin", "qualitative", "robust planner not run", None)
+        )
+
     # C7: R = 500, mu 0.4: without TV e_y > 1 m (unstable), with TV in lane
     def unstable(pl, tv):
-        r = next((x for x in rows_r if x["planner"] == pl and x["torque_vectoring"] == tv
-                  and x["radius_m"] == min(radii)), None)
+        r = next(
+            (x for x in rows_r if x["planner"] == pl and x["torque_vectoring"] == tv and x["radius_m"] == min(radii)),
+            None,
+        )
         if r is None or r["collision"] is None:
             return None
         ey, beta = _num(r["ey_max_m"]), _num(r["max_abs_beta_rad"])
         return bool(r["collision"] or ey is None or ey > 1.0 or (beta is not None and beta > 0.15))
 
-    res = [None if unstable(pl, False) is None else (unstable(pl, False) and not unstable(pl, True))
-           for pl in planners]
-    claims.append(("C7", f"R = {min(radii)} m, mu = 0.4, 75 km/h: without TV the vehicle loses stability "
-                   "(e_y > 1 m); with TV every planner stays in its lane",
-                   "without TV > 1 m; with TV nominal 0.37, offset-free 0.27, robust 0.48 m",
-                   "; ".join(f"{pl}: lost stability without TV {unstable(pl, False)}, with TV {unstable(pl, True)}"
-                             for pl in planners) + " (lost = collision, lateral error to the plan > 1 m, "
-                   "or |beta| > 0.15 rad)", ok_all(res)))
+    res = [None if unstable(pl, False) is None else (unstable(pl, False) and not unstable(pl, True)) for pl in planners]
+    claims.append(
+        (
+            "C7",
+            f"R = {min(radii)} m, mu = 0.4, 75 km/h: without TV the vehicle loses stability "
+            "(e_y > 1 m); with TV every planner stays in its lane",
+            "without TV > 1 m; with TV nominal 0.37, offset-free 0.27, robust 0.48 m",
+            "; ".join(
+                f"{pl}: lost stability without TV {unstable(pl, False)}, with TV {unstable(pl, True)}"
+                for pl in planners
+            )
+            + " (lost = collision, lateral error to the plan > 1 m, "
+            "or |beta| > 0.15 rad)",
+            ok_all(res),
+        )
+    )
     # C8: with TV, max errors grow as the radius shrinks
     c8, txt = [], []
     for pl in planners:
@@ -226,34 +314,60 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
         if e.get(min(radii)) is not None and e.get(max(radii)) is not None:
             c8.append(e[min(radii)] >= e[max(radii)])
             txt.append(f"{pl}: e_y {e[max(radii)]:.3f} (R {max(radii)}) -> {e[min(radii)]:.3f} m (R {min(radii)})")
-    claims.append(("C8", "with TV, max lateral and heading errors grow as the radius shrinks (750 -> 500 m)",
-                   "nominal 0.214 -> 0.3745 m", "; ".join(txt), ok_all(c8)))
+    claims.append(
+        (
+            "C8",
+            "with TV, max lateral and heading errors grow as the radius shrinks (750 -> 500 m)",
+            "nominal 0.214 -> 0.3745 m",
+            "; ".join(txt),
+            ok_all(c8),
+        )
+    )
     # C9: robust least IACA_Mz at every radius
     if "robust" in have:
         mz = {pl: dict(rd(pl, "iaca_mz_nm")) for pl in planners}
-        res = [mz["robust"][r] == min(mz[pl][r] for pl in planners) for r in radii
-               if all(mz[pl].get(r) is not None for pl in planners)]
-        claims.append(("C9", "robust MPC needs the least torque-vectoring yaw moment at every radius",
-                       "robust 287-327 N m vs nominal 506-568 N m",
-                       "; ".join(f"R {r}: " + ", ".join(f"{pl} {mz[pl].get(r, float('nan')):.0f}" for pl in planners)
-                                 for r in radii), ok_all(res)))
+        res = [
+            mz["robust"][r] == min(mz[pl][r] for pl in planners)
+            for r in radii
+            if all(mz[pl].get(r) is not None for pl in planners)
+        ]
+        claims.append(
+            (
+                "C9",
+                "robust MPC needs the least torque-vectoring yaw moment at every radius",
+                "robust 287-327 N m vs nominal 506-568 N m",
+                "; ".join(
+                    f"R {r}: " + ", ".join(f"{pl} {mz[pl].get(r, float('nan')):.0f}" for pl in planners) for r in radii
+                ),
+                ok_all(res),
+            )
+        )
     else:
-        claims.append(("C9", "robust MPC needs the least yaw moment", "robust 287-327 N m", "robust planner not run",
-                       None))
-    lines = ["# The paper's claims against our runs", "",
-             "Our plant is ECAS's two-track model with Pacejka tyres, not IPG CarMaker, and our weights are one "
-             "documented set (ego_controller/params.py) for every run: the paper's numbers are not expected to be "
-             "matched, the direction of each claim is what is checked.", "",
-             "| claim | statement | paper | ours | verdict |", "|---|---|---|---|---|"]
+        claims.append(
+            ("C9", "robust MPC needs the least yaw moment", "robust 287-327 N m", "robust planner not run", None)
+        )
+    lines = [
+        "# The paper's claims against our runs",
+        "",
+        "Our plant is ECAS's two-track model with Pacejka tyres, not IPG CarMaker, and our weights are one "
+        "documented set (ego_controller/params.py) for every run: the paper's numbers are not expected to be "
+        "matched, the direction of each claim is what is checked.",
+        "",
+        "| claim | statement | paper | ours | verdict |",
+        "|---|---|---|---|---|",
+    ]
     out_claims = []
     for cid, stmt, paper, ours, ok in claims:
         lines.append(f"| {cid} | {stmt} | {paper} | {ours} | {_verdict(ok)} |")
         out_claims.append({"claim": cid, "holds": ok, "ours": ours})
-    lines += ["", "Where a claim does not hold, the likely reasons: our plant is neutral-steer (one tyre set on "
-              "both axles) where CarMaker's car understeers; our planner weights and time gap (t_gap 1.8 s) are "
-              "chosen for this plant, not the paper's (unpublished) ones; the steering values of the paper "
-              "(IACA_delta ~0.1 rad at 80 km/h) are far above what a 2.64 m wheelbase car can use at 80 km/h "
-              "(0.05 rad already gives ~9 m/s^2), so they are likely steering-wheel angles."]
+    lines += [
+        "",
+        "Where a claim does not hold, the likely reasons: our plant is neutral-steer (one tyre set on "
+        "both axles) where CarMaker's car understeers; our planner weights and time gap (t_gap 1.8 s) are "
+        "chosen for this plant, not the paper's (unpublished) ones; the steering values of the paper "
+        "(IACA_delta ~0.1 rad at 80 km/h) are far above what a 2.64 m wheelbase car can use at 80 km/h "
+        "(0.05 rad already gives ~9 m/s^2), so they are likely steering-wheel angles.",
+    ]
     (out / "claims.md").write_text("\n".join(lines) + "\n")
     return out_claims
 
@@ -304,13 +418,23 @@ def write_figures(out: Path, planners, speeds, radii, rows_s, rows_r, run_speed:
     for pl in planners:
         for tv, ls in ((True, "-"), (False, "--")):
             rr = [r for r in rows_r if r["planner"] == pl and r["torque_vectoring"] == tv]
-            axes[0].plot([r["radius_m"] for r in rr], [_num(r["ey_max_m"]) for r in rr], ls, color=colours.get(pl),
-                         label=f"{pl} TV {'on' if tv else 'off'}")
+            axes[0].plot(
+                [r["radius_m"] for r in rr],
+                [_num(r["ey_max_m"]) for r in rr],
+                ls,
+                color=colours.get(pl),
+                label=f"{pl} TV {'on' if tv else 'off'}",
+            )
             axes[1].plot([r["radius_m"] for r in rr], [_num(r["epsi_max_rad"]) for r in rr], ls, color=colours.get(pl))
     for j, pl in enumerate(planners):
         rr = [r for r in rows_r if r["planner"] == pl and r["torque_vectoring"]]
-        axes[2].bar(np.arange(len(radii)) + j * w, [_num(r["iaca_mz_nm"]) or 0.0 for r in rr], w,
-                    color=colours.get(pl), label=pl)
+        axes[2].bar(
+            np.arange(len(radii)) + j * w,
+            [_num(r["iaca_mz_nm"]) or 0.0 for r in rr],
+            w,
+            color=colours.get(pl),
+            label=pl,
+        )
     axes[2].set_xticks(np.arange(len(radii)) + w * (len(planners) - 1) / 2, [str(r) for r in radii])
     for a, lab in zip(axes, ("max |e_y| [m]", "max |e_psi| [rad]", "IACA_Mz [N m] (TV on)"), strict=True):
         a.set_xlabel("radius [m]")
@@ -353,28 +477,38 @@ def run_paper(out: Path, quick: bool = False, workers: int | None = None, planne
     c_radius = _cases("radius", planners, speeds, radii)
     run_speed, run_radius = out / "runs" / "speed", out / "runs" / "radius"
     st1 = run_sweep(Sweep(base_speed, base_speed, {}, tuple(c_speed), 600.0), run_speed, workers, progress=progress)
-    st2 = run_sweep(Sweep(base_radius, base_radius, {}, tuple(c_radius), 600.0), run_radius, workers,
-                    progress=progress)
-    rows_s, rows_r = write_tables(out, planners, speeds, radii, _summaries(run_speed, c_speed),
-                                  _summaries(run_radius, c_radius))
+    st2 = run_sweep(Sweep(base_radius, base_radius, {}, tuple(c_radius), 600.0), run_radius, workers, progress=progress)
+    rows_s, rows_r = write_tables(
+        out, planners, speeds, radii, _summaries(run_speed, c_speed), _summaries(run_radius, c_radius)
+    )
     claims = write_claims(out, planners, speeds, radii, rows_s, rows_r)
     figs = write_figures(out, planners, speeds, radii, rows_s, rows_r, run_speed, run_radius)
     wall = time.perf_counter() - t0
     n = len(c_speed) + len(c_radius)
-    return {"runs": n, "failed": st1["failed"] + st2["failed"], "wall_s": wall, "per_run_s": wall / max(n, 1),
-            "planners": planners, "claims": claims, "figures": [str(f) for f in figs]}
+    return {
+        "runs": n,
+        "failed": st1["failed"] + st2["failed"],
+        "wall_s": wall,
+        "per_run_s": wall / max(n, 1),
+        "planners": planners,
+        "claims": claims,
+        "figures": [str(f) for f in figs],
+    }
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="ecas paper", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        prog="ecas paper", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("--out", type=Path, default=Path("runs/paper"))
     ap.add_argument("--quick", action="store_true", help="reduced grid (60/80 km/h; R = 500/750 m)")
     ap.add_argument("--workers", type=int, default=None)
     args = ap.parse_args(argv)
     res = run_paper(args.out, args.quick, args.workers)
-    print(f"ecas paper: {res['runs']} runs ({res['failed']} failed) with planners {', '.join(res['planners'])} in "
-          f"{res['wall_s']:.1f} s ({res['per_run_s']:.2f} s per run, wall / runs) -> {args.out}")
+    print(
+        f"ecas paper: {res['runs']} runs ({res['failed']} failed) with planners {', '.join(res['planners'])} in "
+        f"{res['wall_s']:.1f} s ({res['per_run_s']:.2f} s per run, wall / runs) -> {args.out}"
+    )
     for c in res["claims"]:
         print(f"  {c['claim']}: {_verdict(c['holds'])}")
     return 0

@@ -130,8 +130,10 @@ def timeseries_plot(path: Path, result, title: str = "") -> Path:
 
 def run_plots(out: Path, result, ref, title: str = "") -> dict:
     out.mkdir(parents=True, exist_ok=True)
-    return {"trajectory": trajectory_plot(out / "trajectory.png", result, ref, title),
-            "timeseries": timeseries_plot(out / "timeseries.png", result, title)}
+    return {
+        "trajectory": trajectory_plot(out / "trajectory.png", result, ref, title),
+        "timeseries": timeseries_plot(out / "timeseries.png", result, title),
+    }
 
 
 def iso3888_2_plot(path: Path, runs: list[dict]) -> Path:
@@ -154,16 +156,23 @@ def iso3888_2_plot(path: Path, runs: list[dict]) -> Path:
         for i in range(0, px.size, 20):
             fp = footprint(px[i], py[i], ppsi[i], veh["length_m"], veh["width_m"], veh["centre_offset_m"])
             ax.add_patch(Polygon(fp, closed=True, fill=False, ec="tab:blue", lw=0.4, alpha=0.6))
-        verdict = "PASS" if r["pass"] else f"FAIL, {r['cones_touched']} cones touched" + (
-            "" if r["finished_course"] else ", course not finished")
-        ax.set_title(f"ISO 3888-2 at {r['speed_kmh']:.0f} km/h, torque vectoring "
-                     f"{'on' if r['torque_vectoring'] else 'off'}: {verdict} (closest "
-                     f"{'n/a' if r['min_cone_gap_m'] is None else format(r['min_cone_gap_m'], '+.2f')} m)",
-                     fontsize=9)
+        verdict = (
+            "PASS"
+            if r["pass"]
+            else f"FAIL, {r['cones_touched']} cones touched" + ("" if r["finished_course"] else ", course not finished")
+        )
+        ax.set_title(
+            f"ISO 3888-2 at {r['speed_kmh']:.0f} km/h, torque vectoring "
+            f"{'on' if r['torque_vectoring'] else 'off'}: {verdict} (closest "
+            f"{'n/a' if r['min_cone_gap_m'] is None else format(r['min_cone_gap_m'], '+.2f')} m)",
+            fontsize=9,
+        )
         ax.set_xlim(-15.0, 76.0)
         seen = py[(px >= -15.0) & (px <= 76.0)]
-        ax.set_ylim(min(-3.0, float(seen.min()) - 1.5) if seen.size else -3.0,
-                    max(7.5, float(seen.max()) + 1.5) if seen.size else 7.5)
+        ax.set_ylim(
+            min(-3.0, float(seen.min()) - 1.5) if seen.size else -3.0,
+            max(7.5, float(seen.max()) + 1.5) if seen.size else 7.5,
+        )
         ax.set_aspect("equal")
         ax.set_ylabel("y [m]")
         ax.legend(loc="upper right", fontsize=7)

@@ -28,8 +28,9 @@ class Progress:
         bar = "#" * int(frac * width) + "-" * (width - int(frac * width))
         el = now - self.t0
         eta = el / frac - el if frac > 0 else 0.0
-        self.stream.write(f"\r{self.label} [{bar}] {done:7.1f}/{self.total:.1f} {self.unit}  "
-                          f"{el:5.1f}s elapsed, {eta:5.1f}s left ")
+        self.stream.write(
+            f"\r{self.label} [{bar}] {done:7.1f}/{self.total:.1f} {self.unit}  {el:5.1f}s elapsed, {eta:5.1f}s left "
+        )
         self.stream.flush()
 
     def close(self) -> None:

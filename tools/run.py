@@ -35,24 +35,39 @@ def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
     return ConfigError(msg if msg.startswith(str(src)) else f"{src}: {msg}")
 
 
-def run_scenario(sc: Scenario, out: Path, plots: bool = True, progress: bool | None = None,
-                 quiet: bool = False, can: str | None = None, can_log: Path | None = None,
-                 can_fault: str | None = None, realtime: bool = False, ecu: str = "local", gui: bool = False,
-                 screenshot: Path | None = None, screenshot_at_s: float = 10.0) -> dict:
+def run_scenario(
+    sc: Scenario,
+    out: Path,
+    plots: bool = True,
+    progress: bool | None = None,
+    quiet: bool = False,
+    can: str | None = None,
+    can_log: Path | None = None,
+    can_fault: str | None = None,
+    realtime: bool = False,
+    ecu: str = "local",
+    gui: bool = False,
+    screenshot: Path | None = None,
+    screenshot_at_s: float = 10.0,
+) -> dict:
     """One scenario. `can`: None or "none" -> the plant is called directly (bit-identical to the loop
     without CAN); else a bus spec (bridge/can/bus.py) and the command goes through the ECU emulator."""
-    cfg = StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring,
-                      mpc=sc.mpc_params())
+    cfg = StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring, mpc=sc.mpc_params())
     if screenshot is not None and not gui:
         raise ConfigError("--screenshot: needs --gui")
     if gui or sc.config is not None or len(sc.egos) > 1 or sc.egos[0].take_over:
         if realtime or can_log or can_fault or ecu != "local":
-            raise ConfigError(f"{sc.path}: --realtime, --can-log, --can-fault and --ecu remote work with one "
-                              f"ego inserted by ECAS; this scenario uses sumo.config, ego.id take-over or [[ego]]")
+            raise ConfigError(
+                f"{sc.path}: --realtime, --can-log, --can-fault and --ecu remote work with one "
+                f"ego inserted by ECAS; this scenario uses sumo.config, ego.id take-over or [[ego]]"
+            )
         if any(e.remove_at_s is not None for e in sc.egos) or any(
-                o.appear_at_s is not None or o.remove_at_s is not None for o in sc.obstacles):
-            raise ConfigError(f"{sc.path}: appear_at_s / remove_at_s (fault injection) work with one ego inserted "
-                              f"by ECAS; this scenario uses sumo.config, ego.id take-over, [[ego]] or --gui")
+            o.appear_at_s is not None or o.remove_at_s is not None for o in sc.obstacles
+        ):
+            raise ConfigError(
+                f"{sc.path}: appear_at_s / remove_at_s (fault injection) work with one ego inserted "
+                f"by ECAS; this scenario uses sumo.config, ego.id take-over, [[ego]] or --gui"
+            )
         return _run_plugins(sc, cfg, out, plots, progress, quiet, can, gui, screenshot, screenshot_at_s)
     v = cfg.vehicle
     channel = None
@@ -61,8 +76,15 @@ def run_scenario(sc: Scenario, out: Path, plots: bool = True, progress: bool | N
 
         # before SUMO starts, so that a bad --can/--can-fault/--can-log is refused at once;
         # None for `none` without --realtime: the direct call
-        channel = make_channel(can or "none", cfg.plant, faults=can_fault, log_path=can_log, realtime=realtime,
-                               planner_name=sc.planner, remote=ecu == "remote")
+        channel = make_channel(
+            can or "none",
+            cfg.plant,
+            faults=can_fault,
+            log_path=can_log,
+            realtime=realtime,
+            planner_name=sc.planner,
+            remote=ecu == "remote",
+        )
     try:
         sw = SumoWorld(sc.net, sc.routes, step_length_s=cfg.mpc.ts_s, extra_options=sc.sumo_options, seed=sc.seed)
     except ConfigError as exc:
@@ -73,10 +95,27 @@ def run_scenario(sc: Scenario, out: Path, plots: bool = True, progress: bool | N
         try:
             for i, ob in enumerate(sc.obstacles):
                 if ob.appear_at_s is None:  # else inserted later (fault injection, below)
-                    sw.add_obstacle(f"obstacle{i}", ob.edge, ob.lane, ob.pos, ob.speed_kmh * KMH, ob.length,
-                                    ob.width, ob.brake_at_s, ob.brake_decel_mps2, index=i)
-            sw.add_ego(sc.ego_id, list(sc.ego_route), sc.ego_lane, sc.ego_depart_pos, sc.ego_speed_kmh * KMH,
-                       v.length_m, v.width_m)
+                    sw.add_obstacle(
+                        f"obstacle{i}",
+                        ob.edge,
+                        ob.lane,
+                        ob.pos,
+                        ob.speed_kmh * KMH,
+                        ob.length,
+                        ob.width,
+                        ob.brake_at_s,
+                        ob.brake_decel_mps2,
+                        index=i,
+                    )
+            sw.add_ego(
+                sc.ego_id,
+                list(sc.ego_route),
+                sc.ego_lane,
+                sc.ego_depart_pos,
+                sc.ego_speed_kmh * KMH,
+                v.length_m,
+                v.width_m,
+            )
             geo = sw.ego_reference(list(sc.ego_route), sc.ego_lane)
         except ConfigError as exc:
             raise _prefixed(sc.path, exc) from None
@@ -89,8 +128,19 @@ def run_scenario(sc: Scenario, out: Path, plots: bool = True, progress: bool | N
         try:  # fault injection: vehicles appearing or removed at a time (bridge/world.py)
             for i, ob in enumerate(sc.obstacles):
                 if ob.appear_at_s is not None:
-                    world.schedule_insert(ob.appear_at_s, f"obstacle{i}", ob.edge, ob.lane, ob.pos, ob.speed_kmh * KMH,
-                                          ob.length, ob.width, ob.brake_at_s, ob.brake_decel_mps2, index=i)
+                    world.schedule_insert(
+                        ob.appear_at_s,
+                        f"obstacle{i}",
+                        ob.edge,
+                        ob.lane,
+                        ob.pos,
+                        ob.speed_kmh * KMH,
+                        ob.length,
+                        ob.width,
+                        ob.brake_at_s,
+                        ob.brake_decel_mps2,
+                        index=i,
+                    )
                 if ob.remove_at_s is not None:
                     world.schedule_remove(ob.remove_at_s, f"obstacle{i}")
             if sc.egos[0].remove_at_s is not None:
@@ -100,8 +150,9 @@ def run_scenario(sc: Scenario, out: Path, plots: bool = True, progress: bool | N
         world.push_ego(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
         world.step()
         if ecu == "remote":  # the vehicle side starts its session at the same pose and speed
-            plant = RemotePlant(channel, channel.connect(float(d["x"]), float(d["y"]), float(d["psi"]),
-                                                         sc.ego_speed_kmh * KMH))
+            plant = RemotePlant(
+                channel, channel.connect(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
+            )
         sim = CoSim(world, ref, planner, tv, plant, v, cfg.plant, friction_override=sc.friction, channel=channel)
         bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
         result = sim.run(sc.duration_s, progress=bar)
@@ -119,9 +170,18 @@ def run_scenario(sc: Scenario, out: Path, plots: bool = True, progress: bool | N
     return s
 
 
-def _run_plugins(sc: Scenario, cfg: StackConfig, out: Path, plots: bool, progress, quiet: bool,
-                 can: str | None, gui: bool = False, screenshot: Path | None = None,
-                 screenshot_at_s: float = 10.0) -> dict:
+def _run_plugins(
+    sc: Scenario,
+    cfg: StackConfig,
+    out: Path,
+    plots: bool,
+    progress,
+    quiet: bool,
+    can: str | None,
+    gui: bool = False,
+    screenshot: Path | None = None,
+    screenshot_at_s: float = 10.0,
+) -> dict:
     """A user's study (sumo.config), egos taken over by id, or several egos: ECAS steps SUMO itself and
     each ego runs as an EgoPlugin (the same path as a user's own loop). One ego: DIR/summary.json etc.;
     several: DIR/<ego id>/... and DIR/summary.json with every ego's summary under "egos"."""
@@ -129,8 +189,15 @@ def _run_plugins(sc: Scenario, cfg: StackConfig, out: Path, plots: bool, progres
 
     v = cfg.vehicle
     try:
-        sw = SumoWorld(sc.net, sc.routes, step_length_s=cfg.mpc.ts_s, extra_options=sc.sumo_options, seed=sc.seed,
-                       config_file=sc.config, gui=gui)
+        sw = SumoWorld(
+            sc.net,
+            sc.routes,
+            step_length_s=cfg.mpc.ts_s,
+            extra_options=sc.sumo_options,
+            seed=sc.seed,
+            config_file=sc.config,
+            gui=gui,
+        )
     except ConfigError as exc:
         raise _prefixed(sc.path, exc) from None
     multi = len(sc.egos) > 1
@@ -138,19 +205,42 @@ def _run_plugins(sc: Scenario, cfg: StackConfig, out: Path, plots: bool, progres
     try:
         try:
             for i, ob in enumerate(sc.obstacles):
-                sw.add_obstacle(f"obstacle{i}", ob.edge, ob.lane, ob.pos, ob.speed_kmh * KMH, ob.length, ob.width,
-                                ob.brake_at_s, ob.brake_decel_mps2, index=i)
+                sw.add_obstacle(
+                    f"obstacle{i}",
+                    ob.edge,
+                    ob.lane,
+                    ob.pos,
+                    ob.speed_kmh * KMH,
+                    ob.length,
+                    ob.width,
+                    ob.brake_at_s,
+                    ob.brake_decel_mps2,
+                    index=i,
+                )
             for e in sc.egos:
                 if not e.take_over:
                     sw.add_ego(e.id, list(e.route), e.lane, e.depart_pos, e.speed_kmh * KMH, v.length_m, v.width_m)
                 bus = can
                 if bus is not None and bus.startswith("virtual") and multi:
                     bus = f"virtual:ecas_{sc.path.stem}_{e.id}"  # each ego its own channel
-                plugins.append(EgoPlugin(sw.api, e.id, sc.planner, sc.solver, sc.torque_vectoring, bus or "none",
-                                         out=(out / e.id) if multi else out, friction=sc.friction,
-                                         perception_range_m=sc.perception_range_m, mpc=cfg.mpc, vehicle=v,
-                                         plots=plots, gui=gui,
-                                         speed_kmh=None if e.take_over else e.speed_kmh))
+                plugins.append(
+                    EgoPlugin(
+                        sw.api,
+                        e.id,
+                        sc.planner,
+                        sc.solver,
+                        sc.torque_vectoring,
+                        bus or "none",
+                        out=(out / e.id) if multi else out,
+                        friction=sc.friction,
+                        perception_range_m=sc.perception_range_m,
+                        mpc=cfg.mpc,
+                        vehicle=v,
+                        plots=plots,
+                        gui=gui,
+                        speed_kmh=None if e.take_over else e.speed_kmh,
+                    )
+                )
         except ConfigError as exc:
             raise _prefixed(sc.path, exc) from None
         bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
@@ -199,10 +289,16 @@ def _run_plugins(sc: Scenario, cfg: StackConfig, out: Path, plots: bool, progres
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="ecas run", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("scenario", nargs="?", type=Path, default=None,
-                    help=f"scenario TOML (default: {DEFAULT_SCENARIO.relative_to(DEFAULT_SCENARIO.parents[2])})")
+    ap = argparse.ArgumentParser(
+        prog="ecas run", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    ap.add_argument(
+        "scenario",
+        nargs="?",
+        type=Path,
+        default=None,
+        help=f"scenario TOML (default: {DEFAULT_SCENARIO.relative_to(DEFAULT_SCENARIO.parents[2])})",
+    )
     ap.add_argument("--out", type=Path, default=None, help="output directory (default runs/<scenario name>)")
     ap.add_argument("--planner", choices=("nominal", "offset_free", "robust"))
     ap.add_argument("--solver", choices=("osqp", "piqp"))
@@ -210,17 +306,32 @@ def main(argv=None) -> int:
     ap.add_argument("--no-tv", dest="tv", action="store_const", const=False, help="torque vectoring off")
     ap.add_argument("--duration", type=float, help="simulated seconds (overrides run.duration)")
     ap.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
-    ap.add_argument("--gui", action="store_true",
-                    help="watch it in sumo-gui (through TraCI): the ego followed, its planned path drawn")
+    ap.add_argument(
+        "--gui",
+        action="store_true",
+        help="watch it in sumo-gui (through TraCI): the ego followed, its planned path drawn",
+    )
     ap.add_argument("--screenshot", type=Path, default=None, metavar="PNG", help="with --gui: save a screenshot")
     ap.add_argument("--screenshot-at", type=float, default=10.0, metavar="S", help="when (default 10 s)")
-    ap.add_argument("--can", default="virtual", metavar="BUS",
-                    help="virtual[:NAME] (default) | socketcan:IFACE | udp_multicast[:GROUP][,port=N] | none")
-    ap.add_argument("--ecu", choices=("local", "remote"), default="local",
-                    help="remote: the target ECU and plant run in `ecas ecu --can BUS` (another process)")
+    ap.add_argument(
+        "--can",
+        default="virtual",
+        metavar="BUS",
+        help="virtual[:NAME] (default) | socketcan:IFACE | udp_multicast[:GROUP][,port=N] | none",
+    )
+    ap.add_argument(
+        "--ecu",
+        choices=("local", "remote"),
+        default="local",
+        help="remote: the target ECU and plant run in `ecas ecu --can BUS` (another process)",
+    )
     ap.add_argument("--can-log", type=Path, default=None, metavar="FILE", help="log the bus (.asc, .blf or .log)")
-    ap.add_argument("--can-fault", default=None, metavar="SPEC",
-                    help="fault injection, e.g. drop=0.05,corrupt=0.01,delay_ms=20,repeat=0.01,seed=1")
+    ap.add_argument(
+        "--can-fault",
+        default=None,
+        metavar="SPEC",
+        help="fault injection, e.g. drop=0.05,corrupt=0.01,delay_ms=20,repeat=0.01,seed=1",
+    )
     ap.add_argument("--realtime", action="store_true", help="pace simulation time to the wall clock (1x)")
     args = ap.parse_args(argv)
     path = args.scenario or DEFAULT_SCENARIO
@@ -235,9 +346,19 @@ def main(argv=None) -> int:
         overrides["run.duration"] = args.duration
     sc = load_scenario(path, overrides)
     out = args.out or Path("runs") / sc.path.stem
-    s = run_scenario(sc, out, plots=not args.no_plots, can=args.can, can_log=args.can_log, can_fault=args.can_fault,
-                     realtime=args.realtime, ecu=args.ecu, gui=args.gui, screenshot=args.screenshot,
-                     screenshot_at_s=args.screenshot_at)
+    s = run_scenario(
+        sc,
+        out,
+        plots=not args.no_plots,
+        can=args.can,
+        can_log=args.can_log,
+        can_fault=args.can_fault,
+        realtime=args.realtime,
+        ecu=args.ecu,
+        gui=args.gui,
+        screenshot=args.screenshot,
+        screenshot_at_s=args.screenshot_at,
+    )
     print(f"ecas run: {sc.path.name} -> {out}/summary.json ({s['end_reason']})")
     if "egos" in s:
         for ego_id, es in s["egos"].items():
@@ -248,14 +369,18 @@ def main(argv=None) -> int:
     c = s.get("can")
     if c and c.get("mode") != "none":
         inj = c["injected"]
-        print(f"  {'CAN ' + c['interface']:<22} {c['frames_sent']} frames sent, crc/counter errors "
-              f"{c['crc_errors']}/{c['counter_errors']}, timeouts {c['timeouts']}, safe-state entries "
-              f"{c['safe_state_entries']}; injected drop {inj['drop']} corrupt {inj['corrupt']} "
-              f"delay {inj['delay']} repeat {inj['repeat']}")
+        print(
+            f"  {'CAN ' + c['interface']:<22} {c['frames_sent']} frames sent, crc/counter errors "
+            f"{c['crc_errors']}/{c['counter_errors']}, timeouts {c['timeouts']}, safe-state entries "
+            f"{c['safe_state_entries']}; injected drop {inj['drop']} corrupt {inj['corrupt']} "
+            f"delay {inj['delay']} repeat {inj['repeat']}"
+        )
     if s.get("realtime"):
         r = s["realtime"]
-        print(f"  {'real time':<22} {r['cycles']} cycles, {r['deadline_misses']} deadline misses, "
-              f"jitter p99 {r['jitter_ms_p99']:.3f} ms")
+        print(
+            f"  {'real time':<22} {r['cycles']} cycles, {r['deadline_misses']} deadline misses, "
+            f"jitter p99 {r['jitter_ms_p99']:.3f} ms"
+        )
     if s.get("sumo_collisions"):
         print(f"  SUMO reported {s['sumo_collisions']} collision(s)", file=sys.stderr)
     return 0

@@ -92,6 +92,7 @@ def _num(lo=None, hi=None, lo_open=False, unit=""):
         if hi is not None and v > hi:
             return f"{v}{unit} is out of range: must be <= {hi}{unit}"
         return None
+
     return check
 
 
@@ -104,6 +105,7 @@ def _int(lo=None, hi=None):
         if hi is not None and v > hi:
             return f"{v} is out of range: must be <= {hi}"
         return None
+
     return check
 
 
@@ -114,6 +116,7 @@ def _str(choices=None):
         if choices and v not in choices:
             return f"{v!r} is not one of: {', '.join(choices)}{nearest(v, choices)}"
         return None
+
     return check
 
 
@@ -130,17 +133,42 @@ def _str_list(v):
 
 
 SCHEMA: dict[str, dict[str, Any]] = {
-    "sumo": {"net": _str(), "routes": _str_list, "options": _str_list, "seed": _int(0),
-             "perception_range_m": _num(0, 5000, lo_open=True, unit=" m"), "config": _str()},
-    "ego": {"id": _str(), "route": _str_list, "lane": _int(0), "depart_pos": _num(0, unit=" m"),
-            "speed_kmh": _num(0, 250, unit=" km/h"), "remove_at_s": _num(0, unit=" s")},
-    "obstacle": {"edge": _str(), "lane": _int(0), "pos": _num(0, unit=" m"), "speed_kmh": _num(0, 250, unit=" km/h"),
-                 "length": _num(0.5, 30, unit=" m"), "width": _num(0.3, 5, unit=" m"),
-                 "brake_at_s": _num(0, unit=" s"), "brake_decel_mps2": _num(0, 15, lo_open=True, unit=" m/s^2"),
-                 "appear_at_s": _num(0, unit=" s"), "remove_at_s": _num(0, unit=" s")},
+    "sumo": {
+        "net": _str(),
+        "routes": _str_list,
+        "options": _str_list,
+        "seed": _int(0),
+        "perception_range_m": _num(0, 5000, lo_open=True, unit=" m"),
+        "config": _str(),
+    },
+    "ego": {
+        "id": _str(),
+        "route": _str_list,
+        "lane": _int(0),
+        "depart_pos": _num(0, unit=" m"),
+        "speed_kmh": _num(0, 250, unit=" km/h"),
+        "remove_at_s": _num(0, unit=" s"),
+    },
+    "obstacle": {
+        "edge": _str(),
+        "lane": _int(0),
+        "pos": _num(0, unit=" m"),
+        "speed_kmh": _num(0, 250, unit=" km/h"),
+        "length": _num(0.5, 30, unit=" m"),
+        "width": _num(0.3, 5, unit=" m"),
+        "brake_at_s": _num(0, unit=" s"),
+        "brake_decel_mps2": _num(0, 15, lo_open=True, unit=" m/s^2"),
+        "appear_at_s": _num(0, unit=" s"),
+        "remove_at_s": _num(0, unit=" s"),
+    },
     "road": {"friction": _num(0, 1.5, lo_open=True)},
-    "controller": {"planner": _str(("nominal", "offset_free", "robust")), "solver": _str(("osqp", "piqp")),
-                   "torque_vectoring": _bool, "horizon": _int(2, 100), "t_gap_s": _num(0, 5, unit=" s")},
+    "controller": {
+        "planner": _str(("nominal", "offset_free", "robust")),
+        "solver": _str(("osqp", "piqp")),
+        "torque_vectoring": _bool,
+        "horizon": _int(2, 100),
+        "t_gap_s": _num(0, 5, unit=" s"),
+    },
     "run": {"duration": _num(0, 86400, lo_open=True, unit=" s")},
     "mpc": {},  # any MPCParams field, checked by MPCParams.from_dict
 }
@@ -205,11 +233,20 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
         route = et.get("route")
         route = [route] if isinstance(route, str) else (route or [])
         if not route and "id" not in et:
-            raise ConfigError(f"{src}: {name}.route: missing or empty (the edges the ego drives, in order), or "
-                              f"give {name}.id to take over a vehicle of the user's routes")
-        egos.append(EgoSpec(et.get("id", "ego" if not multi else f"ego{i}"), tuple(route), et.get("lane", 0),
-                            float(et.get("depart_pos", 20.0)), float(et.get("speed_kmh", 80.0)),
-                            et.get("remove_at_s")))
+            raise ConfigError(
+                f"{src}: {name}.route: missing or empty (the edges the ego drives, in order), or "
+                f"give {name}.id to take over a vehicle of the user's routes"
+            )
+        egos.append(
+            EgoSpec(
+                et.get("id", "ego" if not multi else f"ego{i}"),
+                tuple(route),
+                et.get("lane", 0),
+                float(et.get("depart_pos", 20.0)),
+                float(et.get("speed_kmh", 80.0)),
+                et.get("remove_at_s"),
+            )
+        )
     ids = [e.id for e in egos]
     if len(set(ids)) != len(ids):
         raise ConfigError(f"{src}: ego: two egos have the same id ({', '.join(ids)})")
@@ -242,8 +279,9 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
     if "config" in sumo and ("net" in sumo or "routes" in sumo):
         raise ConfigError(f"{src}: sumo.config: give either a .sumocfg (config) or net/routes, not both")
     if "config" not in sumo and "net" not in sumo:
-        raise ConfigError(f"{src}: sumo.net: missing (the SUMO network file, relative to the scenario, "
-                          f"or sumo.config: a .sumocfg)")
+        raise ConfigError(
+            f"{src}: sumo.net: missing (the SUMO network file, relative to the scenario, or sumo.config: a .sumocfg)"
+        )
     config = _resolve(base, src, "sumo.config", sumo["config"]) if "config" in sumo else None
     net = _resolve(base, src, "sumo.net", sumo["net"]) if "net" in sumo else None
     routes = sumo.get("routes", [])
@@ -256,15 +294,26 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
     e0 = egos[0]
     opts = sumo.get("options", [])
     return Scenario(
-        path=path.resolve(), net=net, routes=route_paths, config=config, egos=tuple(egos),
-        sumo_options=tuple([opts] if isinstance(opts, str) else opts), seed=sumo.get("seed", 42),
+        path=path.resolve(),
+        net=net,
+        routes=route_paths,
+        config=config,
+        egos=tuple(egos),
+        sumo_options=tuple([opts] if isinstance(opts, str) else opts),
+        seed=sumo.get("seed", 42),
         perception_range_m=float(sumo.get("perception_range_m", 200.0)),
-        ego_id=e0.id, ego_route=e0.route, ego_lane=e0.lane, ego_depart_pos=e0.depart_pos,
+        ego_id=e0.id,
+        ego_route=e0.route,
+        ego_lane=e0.lane,
+        ego_depart_pos=e0.depart_pos,
         ego_speed_kmh=e0.speed_kmh,
-        obstacles=tuple(obstacles), friction=road.get("friction"),
-        planner=ctrl.get("planner", "nominal"), solver=ctrl.get("solver", "osqp"),
+        obstacles=tuple(obstacles),
+        friction=road.get("friction"),
+        planner=ctrl.get("planner", "nominal"),
+        solver=ctrl.get("solver", "osqp"),
         torque_vectoring=ctrl.get("torque_vectoring", True),
         horizon=ctrl.get("horizon", mpc.horizon if mpc is not None else 14),
         t_gap_s=ctrl.get("t_gap_s"),
-        duration_s=float(run.get("duration", 20.0)), mpc=mpc,
+        duration_s=float(run.get("duration", 20.0)),
+        mpc=mpc,
     )

@@ -32,9 +32,18 @@ def compute(robust: RobustParams, mpc: MPCParams, vehicle: VehicleParams, v_mps:
     rows = []
     for b in bands:
         t = tube_sets(TubeKey(float(b), vehicle, mpc, robust))
-        rows.append({"v_c_mps": float(b), "lpv_mps": [float(t.speeds[0]), float(t.speeds[-1])], "alpha": t.Z.alpha,
-                     "s": t.Z.s, "z_y_m": float(t.z_hi[1]), "z_psi_rad": float(t.z_hi[3]),
-                     "delta_max_rad": float(t.u_hi[0]), "delta_bar_max_rad": float(t.ubar_hi[0])})
+        rows.append(
+            {
+                "v_c_mps": float(b),
+                "lpv_mps": [float(t.speeds[0]), float(t.speeds[-1])],
+                "alpha": t.Z.alpha,
+                "s": t.Z.s,
+                "z_y_m": float(t.z_hi[1]),
+                "z_psi_rad": float(t.z_hi[3]),
+                "delta_max_rad": float(t.u_hi[0]),
+                "delta_bar_max_rad": float(t.ubar_hi[0]),
+            }
+        )
     return {"band": tube_sets(TubeKey(vc, vehicle, mpc, robust)), "bands": rows}
 
 
@@ -63,14 +72,22 @@ def plot(out: Path, ts) -> list[Path]:
 
     out.mkdir(parents=True, exist_ok=True)
     paths = []
-    label = (f"band v_c = {ts.key.v_c_mps:.2f} m/s (LPV {ts.speeds[0]:.2f} .. {ts.speeds[-1]:.2f} m/s, "
-             f"J = {ts.speeds.size})")
+    label = (
+        f"band v_c = {ts.key.v_c_mps:.2f} m/s (LPV {ts.speeds[0]:.2f} .. {ts.speeds[-1]:.2f} m/s, J = {ts.speeds.size})"
+    )
     pairs = [(0, 1), (1, 3), (2, 3)]
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
     for ax, (i, j) in zip(axes, pairs, strict=True):
         _box(ax, ts.x_lo[[i, j]], ts.x_hi[[i, j]], fill=False, ec="tab:blue", lw=2, label="X")
-        _box(ax, ts.xbar_lo[[i, j]], ts.xbar_hi[[i, j]], fc="tab:orange", alpha=0.35, ec="tab:orange",
-             label="X_bar = X (-) Z")
+        _box(
+            ax,
+            ts.xbar_lo[[i, j]],
+            ts.xbar_hi[[i, j]],
+            fc="tab:orange",
+            alpha=0.35,
+            ec="tab:orange",
+            label="X_bar = X (-) Z",
+        )
         zv = ts.Z.vertices[:, [i, j]] + ts.xbar_hi[[i, j]]  # Z at X_bar's corner: it fills the gap to X
         _poly(ax, zv, fc="tab:green", alpha=0.5, ec="tab:green", label="Z (at X_bar's corner)")
         ax.set_xlabel(f"{STATE_NAMES[i]} [{STATE_UNITS[i]}]")
@@ -107,8 +124,14 @@ def plot(out: Path, ts) -> list[Path]:
     paths.append(p)
 
     fig, ax = plt.subplots(figsize=(6.5, 5))
-    _poly(ax, ts.Z.vertices[:, [1, 3]], fc="tab:green", alpha=0.4, ec="tab:green",
-          label=f"Z (alpha = {ts.Z.alpha:.4f}, s = {ts.Z.s})")
+    _poly(
+        ax,
+        ts.Z.vertices[:, [1, 3]],
+        fc="tab:green",
+        alpha=0.4,
+        ec="tab:green",
+        label=f"Z (alpha = {ts.Z.alpha:.4f}, s = {ts.Z.s})",
+    )
     _poly(ax, ts.W[:, [1, 3]], fc="tab:red", alpha=0.6, ec="tab:red", label="W")
     az = ts.Z.vertices @ ts.A_K.T
     w_pts = (az[:, None, [1, 3]] + ts.W[None, :, [1, 3]]).reshape(-1, 2)
@@ -127,8 +150,9 @@ def plot(out: Path, ts) -> list[Path]:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="ecas sets", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        prog="ecas sets", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("--out", type=Path, default=Path("runs/sets"), help="output directory (default runs/sets)")
     ap.add_argument("--speed-kmh", type=float, default=None, help="speed whose band is plotted (default 80 km/h)")
     ap.add_argument("--spread", type=float, default=None, help="LPV speed spread (default RobustParams: 0.2)")
@@ -141,16 +165,25 @@ def main(argv=None) -> int:
     res = compute(rp, MPCParams(), VehicleParams(), None if args.speed_kmh is None else args.speed_kmh * KMH)
     ts = res["band"]
     paths = plot(args.out, ts)
-    data = {"robust_params": {k: getattr(rp, k) for k in rp.__dataclass_fields__}, "band": ts.summary(),
-            "bands": res["bands"]}
+    data = {
+        "robust_params": {k: getattr(rp, k) for k in rp.__dataclass_fields__},
+        "band": ts.summary(),
+        "bands": res["bands"],
+    }
     (args.out / "sets.json").write_text(json.dumps(data, indent=2) + "\n")
     s = ts.summary()
     print(f"ecas sets: {args.out}/sets.json, " + ", ".join(p.name for p in paths))
-    print(f"  band v_c = {s['v_c_mps']:.2f} m/s, LPV speeds {', '.join(f'{v:.2f}' for v in s['lpv_speeds_mps'])} m/s; "
-          f"alpha = {s['alpha']:.4f}, s = {s['s']}, rho(A_K) = {s['rho_A_K']:.3f}")
-    print(f"  W box: y +-{s['W_box']['hi'][1]:.4f} m, psi +-{s['W_box']['hi'][3]:.5f} rad; "
-          f"Z: y +-{s['Z_support']['+e_i'][1]:.3f} m, psi +-{s['Z_support']['+e_i'][3]:.4f} rad; "
-          f"K Z: delta +-{s['KZ_support']['+e_j'][0]:.4f} rad")
-    print(f"  U_bar: |delta| <= {s['U_bar']['hi'][0]:.4f} rad (U: {s['U']['hi'][0]:.4f}); X_bar: |e_y| <= "
-          f"{s['X_bar']['hi'][1]:.3f} m, |e_psi| <= {s['X_bar']['hi'][3]:.4f} rad")
+    print(
+        f"  band v_c = {s['v_c_mps']:.2f} m/s, LPV speeds {', '.join(f'{v:.2f}' for v in s['lpv_speeds_mps'])} m/s; "
+        f"alpha = {s['alpha']:.4f}, s = {s['s']}, rho(A_K) = {s['rho_A_K']:.3f}"
+    )
+    print(
+        f"  W box: y +-{s['W_box']['hi'][1]:.4f} m, psi +-{s['W_box']['hi'][3]:.5f} rad; "
+        f"Z: y +-{s['Z_support']['+e_i'][1]:.3f} m, psi +-{s['Z_support']['+e_i'][3]:.4f} rad; "
+        f"K Z: delta +-{s['KZ_support']['+e_j'][0]:.4f} rad"
+    )
+    print(
+        f"  U_bar: |delta| <= {s['U_bar']['hi'][0]:.4f} rad (U: {s['U']['hi'][0]:.4f}); X_bar: |e_y| <= "
+        f"{s['X_bar']['hi'][1]:.3f} m, |e_psi| <= {s['X_bar']['hi'][3]:.4f} rad"
+    )
     return 0

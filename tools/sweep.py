@@ -157,8 +157,9 @@ def _forked_target(conn, fn, args) -> None:
     conn.close()
 
 
-def call_forked(fn: Callable, args: tuple, timeout_s: float, daemon: bool = True, join_s: float = 5.0
-                ) -> tuple[Any | None, str]:
+def call_forked(
+    fn: Callable, args: tuple, timeout_s: float, daemon: bool = True, join_s: float = 5.0
+) -> tuple[Any | None, str]:
     """fn(*args) in a forked child process (its own libsumo), killed after timeout_s. Returns (its
     JSON-able result, "") or (None, why: "timeout after ..." / "worker died (exit code ...)")."""
     ctx = mp.get_context("fork")
@@ -193,8 +194,13 @@ def run_case_subprocess(base: str, overrides: dict, out_dir: str, plots: bool, t
     """run_case in a fresh Python subprocess (for Dask workers, which may not fork children)."""
     payload = json.dumps({"base": base, "overrides": overrides, "out_dir": out_dir, "plots": plots})
     try:
-        r = subprocess.run([sys.executable, "-m", "ecas.tools.sweep", "--worker"], input=payload, capture_output=True,
-                           text=True, timeout=timeout_s)
+        r = subprocess.run(
+            [sys.executable, "-m", "ecas.tools.sweep", "--worker"],
+            input=payload,
+            capture_output=True,
+            text=True,
+            timeout=timeout_s,
+        )
     except subprocess.TimeoutExpired:
         return {"status": "error", "error": f"timeout after {timeout_s:g} s", "summary": {}}
     lines = [ln for ln in r.stdout.splitlines() if ln.startswith("{")]
@@ -270,8 +276,9 @@ def _local_executor(workers: int):
     pool = ThreadPoolExecutor(max_workers=workers)  # threads only wait on the forked children
 
     def submit(case: Case, sweep: Sweep, out: Path):
-        return pool.submit(run_case_forked, str(sweep.base), case.overrides, str(out / "cases" / case.id),
-                           sweep.plots, sweep.timeout_s)
+        return pool.submit(
+            run_case_forked, str(sweep.base), case.overrides, str(out / "cases" / case.id), sweep.plots, sweep.timeout_s
+        )
 
     return submit, pool.shutdown
 
@@ -292,8 +299,16 @@ def _dask_executor(address: str, workers: int):
             raise ConfigError(f"--dask: cannot reach the scheduler at {address!r} ({exc})") from None
 
     def submit(case: Case, sweep: Sweep, out: Path):
-        return client.submit(run_case_subprocess, str(sweep.base), case.overrides, str(out / "cases" / case.id),
-                             sweep.plots, sweep.timeout_s, key=f"ecas-{case.id}-{time.time_ns()}", pure=False)
+        return client.submit(
+            run_case_subprocess,
+            str(sweep.base),
+            case.overrides,
+            str(out / "cases" / case.id),
+            sweep.plots,
+            sweep.timeout_s,
+            key=f"ecas-{case.id}-{time.time_ns()}",
+            pure=False,
+        )
 
     def close(wait=True):
         client.close()
@@ -303,8 +318,14 @@ def _dask_executor(address: str, workers: int):
     return submit, close
 
 
-def run_sweep(sweep: Sweep, out: Path, workers: int | None = None, dask: str | None = None,
-              progress: bool | None = None, on_result: Callable[[Case, dict], None] | None = None) -> dict:
+def run_sweep(
+    sweep: Sweep,
+    out: Path,
+    workers: int | None = None,
+    dask: str | None = None,
+    progress: bool | None = None,
+    on_result: Callable[[Case, dict], None] | None = None,
+) -> dict:
     """Run every case not finished yet; returns {"cases", "ran", "skipped", "ok", "failed", "wall_s"}."""
     from concurrent.futures import as_completed
 
@@ -345,8 +366,14 @@ def run_sweep(sweep: Sweep, out: Path, workers: int | None = None, dask: str | N
             close(wait=True)
     bar.close()
     _write_results(res_path, rows, order)
-    return {"cases": len(sweep.cases), "ran": len(todo), "skipped": len(sweep.cases) - len(todo), "ok": ok,
-            "failed": len(todo) - ok, "wall_s": time.perf_counter() - t0}
+    return {
+        "cases": len(sweep.cases),
+        "ran": len(todo),
+        "skipped": len(sweep.cases) - len(todo),
+        "ok": ok,
+        "failed": len(todo) - ok,
+        "wall_s": time.perf_counter() - t0,
+    }
 
 
 def _worker_main() -> int:
@@ -360,20 +387,27 @@ def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv[:1] == ["--worker"]:
         return _worker_main()
-    ap = argparse.ArgumentParser(prog="ecas sweep", description=__doc__,
-                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap = argparse.ArgumentParser(
+        prog="ecas sweep", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     ap.add_argument("sweep", type=Path, help="sweep TOML")
     ap.add_argument("--out", type=Path, required=True, help="output directory (results.csv, cases/)")
     ap.add_argument("--workers", type=int, default=None, help="parallel cases (default: the number of cores)")
-    ap.add_argument("--dask", metavar="ADDRESS", default=None,
-                    help="run on a Dask scheduler at ADDRESS (tcp://host:8786), or 'local' for a LocalCluster")
+    ap.add_argument(
+        "--dask",
+        metavar="ADDRESS",
+        default=None,
+        help="run on a Dask scheduler at ADDRESS (tcp://host:8786), or 'local' for a LocalCluster",
+    )
     args = ap.parse_args(argv)
     if args.workers is not None and args.workers < 1:
         raise ConfigError(f"--workers: {args.workers} must be >= 1")
     sweep = load_sweep(args.sweep)
     stats = run_sweep(sweep, args.out, args.workers, args.dask)
-    print(f"ecas sweep: {stats['cases']} cases ({stats['skipped']} already done), ran {stats['ran']}: "
-          f"{stats['ok']} ok, {stats['failed']} failed, in {stats['wall_s']:.1f} s -> {args.out / RESULT_FILE}")
+    print(
+        f"ecas sweep: {stats['cases']} cases ({stats['skipped']} already done), ran {stats['ran']}: "
+        f"{stats['ok']} ok, {stats['failed']} failed, in {stats['wall_s']:.1f} s -> {args.out / RESULT_FILE}"
+    )
     return 0
 
 

@@ -42,11 +42,20 @@ class Frame(can.Message):
     __slots__ = ()
 
     def __deepcopy__(self, memo):
-        return can.Message(timestamp=self.timestamp, arbitration_id=self.arbitration_id,
-                           is_extended_id=self.is_extended_id, is_remote_frame=self.is_remote_frame,
-                           is_error_frame=self.is_error_frame, channel=self.channel, dlc=self.dlc,
-                           data=bytearray(self.data), is_fd=self.is_fd, is_rx=self.is_rx,
-                           bitrate_switch=self.bitrate_switch, error_state_indicator=self.error_state_indicator)
+        return can.Message(
+            timestamp=self.timestamp,
+            arbitration_id=self.arbitration_id,
+            is_extended_id=self.is_extended_id,
+            is_remote_frame=self.is_remote_frame,
+            is_error_frame=self.is_error_frame,
+            channel=self.channel,
+            dlc=self.dlc,
+            data=bytearray(self.data),
+            is_fd=self.is_fd,
+            is_rx=self.is_rx,
+            bitrate_switch=self.bitrate_switch,
+            error_state_indicator=self.error_state_indicator,
+        )
 
 
 def vcan_available(iface: str = "vcan0") -> bool:
@@ -74,8 +83,10 @@ class BusSpec:
         kind, _, opts0 = kind.partition(",")
         parts = [s for s in ((rest.split(",") if rest else []) + ([opts0] if opts0 else [])) if s]
         if kind not in KINDS:
-            raise ConfigError(f"{where}: unknown bus {kind!r}{nearest(kind, KINDS)}; allowed: none, virtual[:NAME], "
-                              f"socketcan:IFACE, udp_multicast[:GROUP][,port=N]")
+            raise ConfigError(
+                f"{where}: unknown bus {kind!r}{nearest(kind, KINDS)}; allowed: none, virtual[:NAME], "
+                f"socketcan:IFACE, udp_multicast[:GROUP][,port=N]"
+            )
         channel = None
         options: dict = {}
         for part in parts:
@@ -120,30 +131,47 @@ class BusSpec:
 
     def check_available(self) -> None:
         if self.kind == "socketcan" and not vcan_available(self.channel or ""):
-            raise ConfigError(f"--can {self}: network interface {self.channel!r} not found; a virtual one is "
-                              f"created with: {VCAN_HELP}")
+            raise ConfigError(
+                f"--can {self}: network interface {self.channel!r} not found; a virtual one is "
+                f"created with: {VCAN_HELP}"
+            )
         if self.kind == "udp_multicast" and not msgpack_available():
-            raise ConfigError(f"--can {self}: the udp_multicast interface needs msgpack: "
-                              f"pip install 'python-can[multicast]'")
+            raise ConfigError(
+                f"--can {self}: the udp_multicast interface needs msgpack: pip install 'python-can[multicast]'"
+            )
 
     def open(self, receive_ids=None) -> can.BusABC:
         """A python-can bus on this spec that receives only `receive_ids` (standard 11-bit IDs)."""
         if self.kind == "none":
             raise ConfigError("--can none: there is no bus to open")
         self.check_available()
-        filters = None if receive_ids is None else [
-            {"can_id": int(i), "can_mask": 0x7FF, "extended": False} for i in receive_ids]
+        filters = (
+            None
+            if receive_ids is None
+            else [{"can_id": int(i), "can_mask": 0x7FF, "extended": False} for i in receive_ids]
+        )
         try:
             if self.kind == "virtual":
                 # the in-process channel has exactly one bus per side: filtering would only cost time
-                return can.Bus(interface="virtual", channel=self.channel, receive_own_messages=False,
-                               preserve_timestamps=True, rx_queue_size=VIRTUAL_RX_QUEUE)
+                return can.Bus(
+                    interface="virtual",
+                    channel=self.channel,
+                    receive_own_messages=False,
+                    preserve_timestamps=True,
+                    rx_queue_size=VIRTUAL_RX_QUEUE,
+                )
             if self.kind == "socketcan":
-                return can.Bus(interface="socketcan", channel=self.channel, receive_own_messages=False,
-                               can_filters=filters)
+                return can.Bus(
+                    interface="socketcan", channel=self.channel, receive_own_messages=False, can_filters=filters
+                )
             # udp_multicast delivers a process's own datagrams back to it (multicast loop): the
             # filters keep each side to the other side's frames
-            return can.Bus(interface="udp_multicast", channel=self.channel, port=self.options["port"], fd=False,
-                           can_filters=filters)
+            return can.Bus(
+                interface="udp_multicast",
+                channel=self.channel,
+                port=self.options["port"],
+                fd=False,
+                can_filters=filters,
+            )
         except (OSError, can.CanError) as exc:
             raise ConfigError(f"--can {self}: cannot open the bus: {exc}") from None

@@ -63,15 +63,19 @@ class CanLog:
         self.path = Path(path)
         writer = LOG_WRITERS.get(self.path.suffix.lower())
         if writer is None:
-            raise ConfigError(f"--can-log {self.path}: unknown log format {self.path.suffix!r}; "
-                              f"allowed: {', '.join(LOG_WRITERS)}")
+            raise ConfigError(
+                f"--can-log {self.path}: unknown log format {self.path.suffix!r}; allowed: {', '.join(LOG_WRITERS)}"
+            )
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._w = writer(str(self.path))
         self.frames = 0
 
     def write(self, t: float, frame_id: int, data, is_rx: bool) -> None:
-        self._w.on_message_received(can.Message(timestamp=t, arbitration_id=frame_id, data=bytes(data),
-                                                is_extended_id=False, is_rx=is_rx, channel=0))
+        self._w.on_message_received(
+            can.Message(
+                timestamp=t, arbitration_id=frame_id, data=bytes(data), is_extended_id=False, is_rx=is_rx, channel=0
+            )
+        )
         self.frames += 1
 
     def close(self) -> None:
@@ -95,8 +99,9 @@ class CommandSender:
     last angle sent, zero wheel torque) and counted in `replaced`. No frame leaves outside the DBC's
     ranges or the limits (tests/unit/test_limits.py, property-based)."""
 
-    def __init__(self, codec: Codec, planner_name: str = "nominal", cycle_s: float = CYCLE_S,
-                 limits: EcuParams | None = None):
+    def __init__(
+        self, codec: Codec, planner_name: str = "nominal", cycle_s: float = CYCLE_S, limits: EcuParams | None = None
+    ):
         self.steer_c, self.torque_c, self.status_c = codec[M.STEER_CMD], codec[M.TORQUE_CMD], codec[M.PLANNER_STATUS]
         self.e2e = {c.frame_id: E2ESender(c.frame_id) for c in (self.steer_c, self.torque_c, self.status_c)}
         self.planner_name = planner_name
@@ -105,8 +110,9 @@ class CommandSender:
         self.limits = limits
         self._lsb = self.steer_c.resolution("SteerCmd_Angle")
         if limits is not None:  # whole signal steps: the largest angle and angle change the limits allow
-            self._max_q = math.floor(min(limits.max_steer_rad, self.steer_c.ranges["SteerCmd_Angle"][1])
-                                     / self._lsb + 1e-9)
+            self._max_q = math.floor(
+                min(limits.max_steer_rad, self.steer_c.ranges["SteerCmd_Angle"][1]) / self._lsb + 1e-9
+            )
             self._step_q = math.floor(limits.max_steer_rate_radps * cycle_s / self._lsb + 1e-9)
         self.last_angle = 0.0
         self.replaced = 0
@@ -119,13 +125,19 @@ class CommandSender:
         if math.isfinite(steer):
             lsb = self._lsb
             last_q = round(self.last_angle / lsb)
-            q = min(max(round(min(max(steer, -1e3), 1e3) / lsb), last_q - self._step_q, -self._max_q),
-                    last_q + self._step_q, self._max_q)
+            q = min(
+                max(round(min(max(steer, -1e3), 1e3) / lsb), last_q - self._step_q, -self._max_q),
+                last_q + self._step_q,
+                self._max_q,
+            )
             out = q * lsb
         lo, hi = -lim.max_brake_torque_nm, lim.max_drive_torque_nm
         tq = tuple(lo if t < lo else hi if t > hi else t for t in torques)  # NaN passes (refused below)
-        if math.isfinite(out) and all(math.isfinite(t) for t in tq) and (
-                abs(out - steer) > 0.5 * self._lsb or tq != tuple(torques)):
+        if (
+            math.isfinite(out)
+            and all(math.isfinite(t) for t in tq)
+            and (abs(out - steer) > 0.5 * self._lsb or tq != tuple(torques))
+        ):
             self.limited += 1
         return out, tq
 
@@ -145,21 +157,33 @@ class CommandSender:
         sc, tc = self.steer_c, self.torque_c
         s_ctr, t_ctr = self.e2e[sc.frame_id].counter, self.e2e[tc.frame_id].counter
         try:
-            out = [(sc.frame_id, self._protected(sc, M.steer_cmd, steer, rate, True)),
-                   (tc.frame_id, self._protected(tc, M.torque_cmd, torques))]
+            out = [
+                (sc.frame_id, self._protected(sc, M.steer_cmd, steer, rate, True)),
+                (tc.frame_id, self._protected(tc, M.torque_cmd, torques)),
+            ]
         except EncodeRefused:
             self.replaced += 1
             self.e2e[sc.frame_id].counter, self.e2e[tc.frame_id].counter = s_ctr, t_ctr
             steer = self.last_angle
-            out = [(sc.frame_id, self._protected(sc, M.steer_cmd, steer, 0.0, True)),
-                   (tc.frame_id, self._protected(tc, M.torque_cmd, (0.0, 0.0, 0.0, 0.0)))]
+            out = [
+                (sc.frame_id, self._protected(sc, M.steer_cmd, steer, 0.0, True)),
+                (tc.frame_id, self._protected(tc, M.torque_cmd, (0.0, 0.0, 0.0, 0.0))),
+            ]
         self.last_angle = steer
         return out
 
     def status_frame(self, plan, plan_time_s: float) -> tuple[int, bytearray] | None:
         try:
-            data = self._protected(self.status_c, M.planner_status, self.planner_name, plan.status, plan.fallback,
-                                   bool(plan.info.get("engaged", False)), plan_time_s * 1e3, plan.iterations)
+            data = self._protected(
+                self.status_c,
+                M.planner_status,
+                self.planner_name,
+                plan.status,
+                plan.fallback,
+                bool(plan.info.get("engaged", False)),
+                plan_time_s * 1e3,
+                plan.iterations,
+            )
         except EncodeRefused:
             self.status_refused += 1
             return None
@@ -174,9 +198,10 @@ class FeedbackSender:
         self.sim = [codec[n] for n in M.SIM_FEEDBACK] if sim else []
 
     def frames(self, meas: VehicleMeasurement, out: EcuOutput, diag: dict | None = None) -> list[tuple[int, bytearray]]:
-        fr = [(self.ws.frame_id, self.ws.encode_saturated(M.wheel_speeds(meas.omega))),
-              (self.vd.frame_id, self.vd.encode_saturated(M.vehicle_dynamics(meas, out.state, out.fault,
-                                                                             out.e2e_error)))]
+        fr = [
+            (self.ws.frame_id, self.ws.encode_saturated(M.wheel_speeds(meas.omega))),
+            (self.vd.frame_id, self.vd.encode_saturated(M.vehicle_dynamics(meas, out.state, out.fault, out.e2e_error))),
+        ]
         if diag is not None:
             fr.append(self.diag_frame(diag))
         for codec, values in zip(self.sim, M.sim_feedback(meas) if self.sim else (), strict=False):
@@ -185,9 +210,9 @@ class FeedbackSender:
 
     def diag_frame(self, counters: dict) -> tuple[int, bytearray]:
         c = counters
-        return self.dg.frame_id, self.dg.encode_saturated(M.diag(c["crc_errors"], c["counter_errors"],
-                                                                 c["rejected_commands"], c["safe_state_entries"],
-                                                                 c["timeouts"]))
+        return self.dg.frame_id, self.dg.encode_saturated(
+            M.diag(c["crc_errors"], c["counter_errors"], c["rejected_commands"], c["safe_state_entries"], c["timeouts"])
+        )
 
 
 def _stats_ms(samples_s) -> dict:
@@ -266,9 +291,18 @@ class CanChannel:
 
     mode = "in_process"
 
-    def __init__(self, bus: BusSpec, plant: PlantParams | None = None, *, ecu: EcuParams | None = None,
-                 faults: FaultSpec | None = None, log_path: str | Path | None = None, realtime: bool = False,
-                 planner_name: str = "nominal", codec: Codec | None = None):
+    def __init__(
+        self,
+        bus: BusSpec,
+        plant: PlantParams | None = None,
+        *,
+        ecu: EcuParams | None = None,
+        faults: FaultSpec | None = None,
+        log_path: str | Path | None = None,
+        realtime: bool = False,
+        planner_name: str = "nominal",
+        codec: Codec | None = None,
+    ):
         if bus.kind == "none":
             raise ConfigError("--can none has no bus: use DirectChannel (or channel=None)")
         self.spec = bus
@@ -350,11 +384,25 @@ class CanChannel:
         if got < n or "VehDyn_YawRate" not in fb:
             self.feedback_missing += 1
         self.fault_cycles_seen += int(fb.get("VehDyn_Fault", 0) >= 0.5)
-        out = meas if "VehDyn_YawRate" not in fb else VehicleMeasurement(
-            X=meas.X, Y=meas.Y, psi=meas.psi, vx=meas.vx, vy=meas.vy, r=fb["VehDyn_YawRate"],
-            ax=fb["VehDyn_AccelX"], ay=fb["VehDyn_AccelY"], delta=fb["VehDyn_SteerAngle"],
-            omega=(fb["WheelSpd_FL"], fb["WheelSpd_FR"], fb["WheelSpd_RL"], fb["WheelSpd_RR"]),
-            fx=meas.fx, fy=meas.fy, fz=meas.fz)
+        out = (
+            meas
+            if "VehDyn_YawRate" not in fb
+            else VehicleMeasurement(
+                X=meas.X,
+                Y=meas.Y,
+                psi=meas.psi,
+                vx=meas.vx,
+                vy=meas.vy,
+                r=fb["VehDyn_YawRate"],
+                ax=fb["VehDyn_AccelX"],
+                ay=fb["VehDyn_AccelY"],
+                delta=fb["VehDyn_SteerAngle"],
+                omega=(fb["WheelSpd_FL"], fb["WheelSpd_FR"], fb["WheelSpd_RL"], fb["WheelSpd_RR"]),
+                fx=meas.fx,
+                fy=meas.fy,
+                fz=meas.fz,
+            )
+        )
         self.cost_s.append(self._tick_cost + time.perf_counter() - c0)  # the CAN layer only, not the plant
         return out
 
@@ -367,21 +415,33 @@ class CanChannel:
         inj = dict(self.injector.injected) if self.injector else {"drop": 0, "corrupt": 0, "delay": 0, "repeat": 0}
         return {
             **self._hardening_counts(e),
-            "interface": str(self.spec), "mode": self.mode, "cycles": self.cycle,
-            "frames_sent": self.ctrl.sent, "frames_received": e.get("frames_received"),
-            "feedback_sent": self.veh.sent if self.veh else None, "feedback_received": self.ctrl.received,
-            "crc_errors": e.get("crc_errors"), "counter_errors": e.get("counter_errors"),
-            "timeouts": e.get("timeouts"), "rejected_commands": e.get("rejected_commands"),
-            "safe_state_entries": e.get("safe_state_entries"), "limited_commands": e.get("limited_commands"),
+            "interface": str(self.spec),
+            "mode": self.mode,
+            "cycles": self.cycle,
+            "frames_sent": self.ctrl.sent,
+            "frames_received": e.get("frames_received"),
+            "feedback_sent": self.veh.sent if self.veh else None,
+            "feedback_received": self.ctrl.received,
+            "crc_errors": e.get("crc_errors"),
+            "counter_errors": e.get("counter_errors"),
+            "timeouts": e.get("timeouts"),
+            "rejected_commands": e.get("rejected_commands"),
+            "safe_state_entries": e.get("safe_state_entries"),
+            "limited_commands": e.get("limited_commands"),
             "steer_rate_limited_cycles": e.get("steer_rate_limited_cycles"),
             "safe_state_cycles": e.get("safe_state_cycles"),
-            "counter": {"repeated": e.get("counter_repeated"), "wrong_sequence": e.get("counter_wrong_sequence"),
-                        "stale": e.get("counter_stale"), "lost": e.get("frames_lost")},
+            "counter": {
+                "repeated": e.get("counter_repeated"),
+                "wrong_sequence": e.get("counter_wrong_sequence"),
+                "stale": e.get("counter_stale"),
+                "lost": e.get("frames_lost"),
+            },
             "commands_replaced": self.sender.replaced,
             "commands_limited": self.sender.limited,
             "send_errors": self.ctrl.send_errors + (self.veh.send_errors if self.veh else 0),
             "rx_shortfalls": self.ctrl.rx_shortfalls + (self.veh.rx_shortfalls if self.veh else 0),
-            "fault_cycles_seen": self.fault_cycles_seen, "feedback_missing": self.feedback_missing,
+            "fault_cycles_seen": self.fault_cycles_seen,
+            "feedback_missing": self.feedback_missing,
             "injected": inj,
             "faults": None if self.faults is None else {k: getattr(self.faults, k) for k in FAULT_KEYS},
             "cost_ms_per_cycle": _stats_ms(self.cost_s),
@@ -400,8 +460,11 @@ class CanChannel:
             for k in self.injector.stall_starts:
                 after = [c for c in entries if c >= k]
                 lat.append(after[0] - k + 1 if after else None)
-        return {"wrong_data_id": e.get("wrong_data_id"), "late_frames": e.get("late_frames"),
-                "safe_state_latency_cycles": lat}
+        return {
+            "wrong_data_id": e.get("wrong_data_id"),
+            "late_frames": e.get("late_frames"),
+            "safe_state_latency_cycles": lat,
+        }
 
     def finish(self, sim_time_s: float) -> tuple[dict, dict | None]:
         """Close the bus and the log; (summary["can"], summary["realtime"] or None)."""
@@ -449,7 +512,8 @@ class DirectChannel:
 
     def finish(self, sim_time_s: float):
         return {"interface": "none", "mode": self.mode, "cycles": self.cycle}, (
-            self.pacer.summary() if self.pacer else None)
+            self.pacer.summary() if self.pacer else None
+        )
 
     def close(self) -> None:
         pass
@@ -503,8 +567,10 @@ class RemoteCanChannel(CanChannel):
         while True:
             remaining = deadline - time.perf_counter()
             if remaining <= 0:
-                raise EcasError(f"--can {self.spec}: the vehicle side did not answer cycle {cycle} within "
-                                f"{timeout_s:g} s (is `ecas ecu --can {self.spec}` running?)")
+                raise EcasError(
+                    f"--can {self.spec}: the vehicle side did not answer cycle {cycle} within "
+                    f"{timeout_s:g} s (is `ecas ecu --can {self.spec}` running?)"
+                )
             msg = bus.recv(min(remaining, 0.1))
             if msg is None:
                 continue
@@ -551,9 +617,14 @@ class RemoteCanChannel(CanChannel):
 
     def _ecu_counts(self) -> dict:
         d = self._diag or {}
-        return {"frames_received": None, "crc_errors": d.get("Diag_CrcErrors"),
-                "counter_errors": d.get("Diag_CounterErrors"), "rejected_commands": d.get("Diag_Rejected"),
-                "safe_state_entries": d.get("Diag_SafeStateEntries"), "timeouts": d.get("Diag_Timeouts")}
+        return {
+            "frames_received": None,
+            "crc_errors": d.get("Diag_CrcErrors"),
+            "counter_errors": d.get("Diag_CounterErrors"),
+            "rejected_commands": d.get("Diag_Rejected"),
+            "safe_state_entries": d.get("Diag_SafeStateEntries"),
+            "timeouts": d.get("Diag_Timeouts"),
+        }
 
     def finish(self, sim_time_s: float) -> tuple[dict, dict | None]:
         try:
@@ -587,8 +658,16 @@ class RemotePlant:
         return self._meas
 
 
-def make_channel(bus: str | BusSpec, plant: PlantParams | None = None, *, faults: str | FaultSpec | None = None,
-                 log_path=None, realtime: bool = False, planner_name: str = "nominal", remote: bool = False):
+def make_channel(
+    bus: str | BusSpec,
+    plant: PlantParams | None = None,
+    *,
+    faults: str | FaultSpec | None = None,
+    log_path=None,
+    realtime: bool = False,
+    planner_name: str = "nominal",
+    remote: bool = False,
+):
     """The channel for `ecas run --can SPEC [--can-fault F] [--can-log FILE] [--realtime] [--ecu remote]`,
     or None for `--can none` without real-time pacing (the loop's direct call, bit-identical)."""
     spec = bus if isinstance(bus, BusSpec) else BusSpec.parse(bus)
@@ -603,8 +682,9 @@ def make_channel(bus: str | BusSpec, plant: PlantParams | None = None, *, faults
         return DirectChannel(realtime) if realtime else None
     if remote:
         if spec.kind == "virtual":
-            raise ConfigError(f"--ecu remote: the virtual bus ({spec}) exists only inside one process; use "
-                              f"socketcan:vcan0 or udp_multicast")
-        return RemoteCanChannel(spec, plant, faults=fs, log_path=log_path, realtime=realtime,
-                                planner_name=planner_name)
+            raise ConfigError(
+                f"--ecu remote: the virtual bus ({spec}) exists only inside one process; use "
+                f"socketcan:vcan0 or udp_multicast"
+            )
+        return RemoteCanChannel(spec, plant, faults=fs, log_path=log_path, realtime=realtime, planner_name=planner_name)
     return CanChannel(spec, plant, faults=fs, log_path=log_path, realtime=realtime, planner_name=planner_name)

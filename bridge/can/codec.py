@@ -56,23 +56,54 @@ class Layout:
 
     def __init__(self, msg):
         self.length = msg.length
-        self.fields = tuple((s.name, s.start, s.length, (1 << s.length) - 1, s.is_signed, s.scale, s.offset,
-                             float(s.minimum), float(s.maximum)) for s in msg.signals)
+        self.fields = tuple(
+            (
+                s.name,
+                s.start,
+                s.length,
+                (1 << s.length) - 1,
+                s.is_signed,
+                s.scale,
+                s.offset,
+                float(s.minimum),
+                float(s.maximum),
+            )
+            for s in msg.signals
+        )
         self.names = tuple(f[0] for f in self.fields)
         # strict encoding: the range with cantools' tolerance, the raw range the bit field holds, the value
         # table's raw values (their range test is skipped, as in cantools)
         self.strict_fields = tuple(
-            (s.name, s.start, (1 << s.length) - 1, s.scale, s.offset,
-             float(s.minimum) - abs(s.scale) * 1e-6, float(s.maximum) + abs(s.scale) * 1e-6,
-             -(1 << (s.length - 1)) if s.is_signed else 0, (1 << (s.length - 1)) - 1 if s.is_signed else
-             (1 << s.length) - 1, frozenset(s.conversion.choices or ()))
-            for s in msg.signals)
+            (
+                s.name,
+                s.start,
+                (1 << s.length) - 1,
+                s.scale,
+                s.offset,
+                float(s.minimum) - abs(s.scale) * 1e-6,
+                float(s.maximum) + abs(s.scale) * 1e-6,
+                -(1 << (s.length - 1)) if s.is_signed else 0,
+                (1 << (s.length - 1)) - 1 if s.is_signed else (1 << s.length) - 1,
+                frozenset(s.conversion.choices or ()),
+            )
+            for s in msg.signals
+        )
 
     @staticmethod
     def supports(msg) -> bool:
-        return (not msg.is_multiplexed() and msg.length <= 8 and not msg.is_container
-                and all(s.byte_order == "little_endian" and not s.is_float and s.scale != 0
-                        and s.minimum is not None and s.maximum is not None for s in msg.signals))
+        return (
+            not msg.is_multiplexed()
+            and msg.length <= 8
+            and not msg.is_container
+            and all(
+                s.byte_order == "little_endian"
+                and not s.is_float
+                and s.scale != 0
+                and s.minimum is not None
+                and s.maximum is not None
+                for s in msg.signals
+            )
+        )
 
     def decode(self, data) -> dict[str, float]:
         x = int.from_bytes(data, "little")
@@ -122,16 +153,16 @@ class MessageCodec:
         self.cycle_time_ms: int | None = msg.cycle_time
         self.names = tuple(s.name for s in msg.signals)
         self.ranges = {s.name: (float(s.minimum), float(s.maximum)) for s in msg.signals}
-        self.protected = any(n.endswith("_CRC") for n in self.names) and any(n.endswith("_Counter")
-                                                                             for n in self.names)
+        self.protected = any(n.endswith("_CRC") for n in self.names) and any(n.endswith("_Counter") for n in self.names)
         self.layout = Layout(msg) if Layout.supports(msg) else None
 
     def encode(self, values: dict[str, float]) -> bytearray:
         """Finiteness check, then strict encoding (the layout's, else cantools'). Raises EncodeRefused."""
         for k, v in values.items():
             if not math.isfinite(v):  # cantools would raise ValueError/OverflowError here
-                raise EncodeRefused(f'Expected signal "{k}" value to be finite in message "{self.name}", '
-                                    f"but got {v!r}.")
+                raise EncodeRefused(
+                    f'Expected signal "{k}" value to be finite in message "{self.name}", but got {v!r}.'
+                )
         if self.layout is not None:
             out = self.layout.encode_strict(values)
             if out is not None:
@@ -145,8 +176,9 @@ class MessageCodec:
         """Clamp every value into its signal range (a saturating sensor), then encode. NaN is refused."""
         for k, v in values.items():
             if v != v:  # NaN
-                raise EncodeRefused(f'Expected signal "{k}" value to be a number in message "{self.name}", but '
-                                    f"got nan.")
+                raise EncodeRefused(
+                    f'Expected signal "{k}" value to be a number in message "{self.name}", but got nan.'
+                )
         if self.layout is not None:
             return self.layout.encode_saturated(values)
         out = {}

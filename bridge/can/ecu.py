@@ -60,10 +60,16 @@ class EcuParams(Validated):
     cycle_s: float = p(0.01, 0.001, 1.0, "s", "ECU task period (the command frames' cycle time)")
     timeout_cycles: int = p(3, 1, 100, "cycles", "no valid command for this many cycles -> safe state (issue #4)")
     recovery_cycles: int = p(2, 1, 100, "cycles", "consecutive valid cycles to leave the safe state")
-    max_delta_counter: int = p(3, 1, 14, "-", "E2E Profile 1 MaxDeltaCounter: up to two lost frames are new "
-                               "data (three lost frames are a timeout anyway)")
-    safe_torque_ramp_nmps: float = p(4000.0, 1.0, 1e6, "N m/s", "safe state: wheel torques ramp to zero "
-                                     "at this rate (1000 N m in 0.25 s)")
+    max_delta_counter: int = p(
+        3,
+        1,
+        14,
+        "-",
+        "E2E Profile 1 MaxDeltaCounter: up to two lost frames are new data (three lost frames are a timeout anyway)",
+    )
+    safe_torque_ramp_nmps: float = p(
+        4000.0, 1.0, 1e6, "N m/s", "safe state: wheel torques ramp to zero at this rate (1000 N m in 0.25 s)"
+    )
     max_steer_rad: float = p(0.5, 0.01, 1.2, "rad", "road-wheel angle limit (PlantParams.max_steer_rad)")
     max_steer_rate_radps: float = p(0.6, 0.01, 10.0, "rad/s", "steering slew limit (PlantParams)")
     max_drive_torque_nm: float = p(1200.0, 0.0, 1e5, "N m", "per wheel (PlantParams)")
@@ -71,9 +77,13 @@ class EcuParams(Validated):
 
     @classmethod
     def from_plant(cls, plant: PlantParams, **changes) -> EcuParams:
-        return cls(max_steer_rad=plant.max_steer_rad, max_steer_rate_radps=plant.max_steer_rate_radps,
-                   max_drive_torque_nm=plant.max_drive_torque_nm, max_brake_torque_nm=plant.max_brake_torque_nm,
-                   **changes)
+        return cls(
+            max_steer_rad=plant.max_steer_rad,
+            max_steer_rate_radps=plant.max_steer_rate_radps,
+            max_drive_torque_nm=plant.max_drive_torque_nm,
+            max_brake_torque_nm=plant.max_brake_torque_nm,
+            **changes,
+        )
 
 
 @dataclass(frozen=True)
@@ -85,10 +95,24 @@ class EcuOutput:
     e2e_error: bool  # an E2E check failed in this cycle
 
 
-COUNTER_KEYS = ("frames_received", "crc_errors", "counter_errors", "counter_repeated", "counter_wrong_sequence",
-                "frames_lost", "rejected_commands", "timeouts", "safe_state_entries", "limited_commands",
-                "steer_rate_limited_cycles", "safe_state_cycles", "unknown_frames", "counter_stale",
-                "wrong_data_id", "late_frames")
+COUNTER_KEYS = (
+    "frames_received",
+    "crc_errors",
+    "counter_errors",
+    "counter_repeated",
+    "counter_wrong_sequence",
+    "frames_lost",
+    "rejected_commands",
+    "timeouts",
+    "safe_state_entries",
+    "limited_commands",
+    "steer_rate_limited_cycles",
+    "safe_state_cycles",
+    "unknown_frames",
+    "counter_stale",
+    "wrong_data_id",
+    "late_frames",
+)
 
 
 class TargetEcu:
@@ -121,8 +145,10 @@ class TargetEcu:
         self.cycles = 0  # ECU cycles run; frames received before cycle() belong to cycle number `cycles`
         # time slots: a message sent every n cycles (its DBC cycle time) with counter c belongs to cycle
         # n c + base (mod 15 n); base learned from its first frame
-        self._period = {fid: max(int(round((c.cycle_time_ms or 10) / (1000.0 * self.p.cycle_s))), 1)
-                        for fid, c in self._codecs.items()}
+        self._period = {
+            fid: max(int(round((c.cycle_time_ms or 10) / (1000.0 * self.p.cycle_s))), 1)
+            for fid, c in self._codecs.items()
+        }
         self._base: dict[int, int | None] = dict.fromkeys(self._codecs, None)
         self._late_prev = dict.fromkeys(self._codecs, 0)
         self.safe_entry_cycles: list[int] = []
@@ -249,8 +275,7 @@ class TargetEcu:
         elif self.state == M.ECU_SAFE:
             c["safe_state_cycles"] += 1
             step = p.safe_torque_ramp_nmps * p.cycle_s  # steering held; torques ramp to zero
-            self.torques = tuple(0.0 if abs(t) <= step else t - step if t > 0 else t + step
-                                 for t in self.torques)  # type: ignore[assignment]
+            self.torques = tuple(0.0 if abs(t) <= step else t - step if t > 0 else t + step for t in self.torques)  # type: ignore[assignment]
         else:  # INIT: no valid command yet: steering held, no torque
             self.torques = (0.0, 0.0, 0.0, 0.0)
         err = self._e2e_error

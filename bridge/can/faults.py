@@ -36,8 +36,20 @@ from dataclasses import dataclass
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import Validated, nearest, p
 
-KEYS = ("drop", "corrupt", "delay_ms", "delay", "repeat", "reorder", "masquerade", "silence", "silence_ms",
-        "start_s", "stop_s", "seed")
+KEYS = (
+    "drop",
+    "corrupt",
+    "delay_ms",
+    "delay",
+    "repeat",
+    "reorder",
+    "masquerade",
+    "silence",
+    "silence_ms",
+    "start_s",
+    "stop_s",
+    "seed",
+)
 INJECTED_KEYS = ("drop", "corrupt", "delay", "repeat", "reorder", "masquerade", "silence")
 
 
@@ -80,8 +92,18 @@ class FaultSpec(Validated):
 
     @property
     def active(self) -> bool:
-        return bool(self.drop or self.corrupt or (self.delay_ms and self.delay) or self.repeat or self.reorder
-                    or self.masquerade or self.silence) and self.start_s < self.stop_s
+        return (
+            bool(
+                self.drop
+                or self.corrupt
+                or (self.delay_ms and self.delay)
+                or self.repeat
+                or self.reorder
+                or self.masquerade
+                or self.silence
+            )
+            and self.start_s < self.stop_s
+        )
 
 
 class FaultInjector:
@@ -163,7 +185,7 @@ class FaultInjector:
                 for _ in range(copies):
                     self._pending.append((cycle + self.delay_cycles, fid, data, corrupted))
                 continue
-            elif (r_reorder < s.reorder and not corrupted and copies == 1 and fid not in self._held):
+            elif r_reorder < s.reorder and not corrupted and copies == 1 and fid not in self._held:
                 self._held[fid] = data  # goes out after the next frame of this message
                 continue
             inj["repeat"] += copies - 1

@@ -42,9 +42,17 @@ ECU_INIT, ECU_ACTIVE, ECU_SAFE = 0, 1, 2
 ECU_STATE_NAMES = {ECU_INIT: "init", ECU_ACTIVE: "active", ECU_SAFE: "safe_state"}
 
 PLANNER_CODES = {"nominal": 0, "offset_free": 1, "robust": 2}
-QP_STATUS_CODES = {"solved": 0, "solved_inaccurate": 1, "infeasible": 2, "unbounded": 3, "max_iter": 4,
-                   "bad_state": 5, "nonfinite_solution": 6, "solver_error": 7,
-                   "mrm": 8}  # mrm: the engine's minimal-risk manoeuvre (bridge/cosim.py), no planner step
+QP_STATUS_CODES = {
+    "solved": 0,
+    "solved_inaccurate": 1,
+    "infeasible": 2,
+    "unbounded": 3,
+    "max_iter": 4,
+    "bad_state": 5,
+    "nonfinite_solution": 6,
+    "solver_error": 7,
+    "mrm": 8,
+}  # mrm: the engine's minimal-risk manoeuvre (bridge/cosim.py), no planner step
 FALLBACK_CODES = {None: 0, "shifted": 1, "brake": 2}
 WHEELS = ("FL", "FR", "RL", "RR")
 
@@ -71,22 +79,40 @@ def qp_status_code(status: str) -> int:
 
 # ------------------------------------------------------------------ controller -> ECU
 def steer_cmd(angle_rad: float, rate_radps: float, request: bool, counter: int) -> dict:
-    return {"SteerCmd_CRC": 0, "SteerCmd_Counter": counter, "SteerCmd_Req": int(request),
-            "SteerCmd_Angle": angle_rad, "SteerCmd_Rate": rate_radps}
+    return {
+        "SteerCmd_CRC": 0,
+        "SteerCmd_Counter": counter,
+        "SteerCmd_Req": int(request),
+        "SteerCmd_Angle": angle_rad,
+        "SteerCmd_Rate": rate_radps,
+    }
 
 
 def torque_cmd(torques_nm, counter: int) -> dict:
     fl, fr, rl, rr = torques_nm
-    return {"TorqueCmd_CRC": 0, "TorqueCmd_Counter": counter, "TorqueCmd_FL": fl, "TorqueCmd_FR": fr,
-            "TorqueCmd_RL": rl, "TorqueCmd_RR": rr}
+    return {
+        "TorqueCmd_CRC": 0,
+        "TorqueCmd_Counter": counter,
+        "TorqueCmd_FL": fl,
+        "TorqueCmd_FR": fr,
+        "TorqueCmd_RL": rl,
+        "TorqueCmd_RR": rr,
+    }
 
 
-def planner_status(planner: str, status: str, fallback: str | None, engaged: bool, solve_time_ms: float,
-                   iterations: int, counter: int) -> dict:
-    return {"PlannerSt_CRC": 0, "PlannerSt_Counter": counter, "PlannerSt_Planner": PLANNER_CODES.get(planner, 15),
-            "PlannerSt_QPStatus": qp_status_code(status), "PlannerSt_Fallback": FALLBACK_CODES.get(fallback, 0),
-            "PlannerSt_Engaged": int(bool(engaged)), "PlannerSt_SolveTime": min(max(solve_time_ms, 0.0), 655.35),
-            "PlannerSt_Iterations": min(max(int(iterations), 0), 65535)}
+def planner_status(
+    planner: str, status: str, fallback: str | None, engaged: bool, solve_time_ms: float, iterations: int, counter: int
+) -> dict:
+    return {
+        "PlannerSt_CRC": 0,
+        "PlannerSt_Counter": counter,
+        "PlannerSt_Planner": PLANNER_CODES.get(planner, 15),
+        "PlannerSt_QPStatus": qp_status_code(status),
+        "PlannerSt_Fallback": FALLBACK_CODES.get(fallback, 0),
+        "PlannerSt_Engaged": int(bool(engaged)),
+        "PlannerSt_SolveTime": min(max(solve_time_ms, 0.0), 655.35),
+        "PlannerSt_Iterations": min(max(int(iterations), 0), 65535),
+    }
 
 
 # ------------------------------------------------------------------ ECU -> controller
@@ -96,15 +122,25 @@ def wheel_speeds(omega) -> dict:
 
 
 def vehicle_dynamics(meas: VehicleMeasurement, ecu_state: int, fault: bool, e2e_error: bool) -> dict:
-    return {"VehDyn_YawRate": meas.r, "VehDyn_AccelX": meas.ax, "VehDyn_AccelY": meas.ay,
-            "VehDyn_SteerAngle": meas.delta, "VehDyn_EcuState": ecu_state, "VehDyn_Fault": int(fault),
-            "VehDyn_E2EError": int(e2e_error)}
+    return {
+        "VehDyn_YawRate": meas.r,
+        "VehDyn_AccelX": meas.ax,
+        "VehDyn_AccelY": meas.ay,
+        "VehDyn_SteerAngle": meas.delta,
+        "VehDyn_EcuState": ecu_state,
+        "VehDyn_Fault": int(fault),
+        "VehDyn_E2EError": int(e2e_error),
+    }
 
 
 def diag(crc_errors: int, counter_errors: int, rejected: int, safe_state_entries: int, timeouts: int) -> dict:
-    return {"Diag_CrcErrors": min(crc_errors, 65535), "Diag_CounterErrors": min(counter_errors, 65535),
-            "Diag_Rejected": min(rejected, 65535), "Diag_SafeStateEntries": min(safe_state_entries, 255),
-            "Diag_Timeouts": min(timeouts, 255)}
+    return {
+        "Diag_CrcErrors": min(crc_errors, 65535),
+        "Diag_CounterErrors": min(counter_errors, 65535),
+        "Diag_Rejected": min(rejected, 65535),
+        "Diag_SafeStateEntries": min(safe_state_entries, 255),
+        "Diag_Timeouts": min(timeouts, 255),
+    }
 
 
 # ------------------------------------------------------------------ co-simulation frames
@@ -122,11 +158,13 @@ def sim_ack(command: int, cycle: int) -> dict:
 
 def sim_feedback(meas: VehicleMeasurement) -> tuple[dict, dict, dict, dict, dict]:
     fx, fy, fz = meas.fx, meas.fy, meas.fz
-    return ({"Ego_X": meas.X, "Ego_Y": meas.Y},
-            {"Ego_Psi": meas.psi, "Ego_Vx": meas.vx, "Ego_Vy": meas.vy},
-            {f"TyreFx_{w}": fx[i] for i, w in enumerate(WHEELS)},
-            {f"TyreFy_{w}": fy[i] for i, w in enumerate(WHEELS)},
-            {f"TyreFz_{w}": fz[i] for i, w in enumerate(WHEELS)})
+    return (
+        {"Ego_X": meas.X, "Ego_Y": meas.Y},
+        {"Ego_Psi": meas.psi, "Ego_Vx": meas.vx, "Ego_Vy": meas.vy},
+        {f"TyreFx_{w}": fx[i] for i, w in enumerate(WHEELS)},
+        {f"TyreFy_{w}": fy[i] for i, w in enumerate(WHEELS)},
+        {f"TyreFz_{w}": fz[i] for i, w in enumerate(WHEELS)},
+    )
 
 
 def measurement_from(signals: dict[str, float]) -> VehicleMeasurement:
@@ -134,9 +172,17 @@ def measurement_from(signals: dict[str, float]) -> VehicleMeasurement:
     SIM_* feedback frames (merged into one dict)."""
     s = signals
     return VehicleMeasurement(
-        X=s["Ego_X"], Y=s["Ego_Y"], psi=s["Ego_Psi"], vx=s["Ego_Vx"], vy=s["Ego_Vy"], r=s["VehDyn_YawRate"],
-        ax=s["VehDyn_AccelX"], ay=s["VehDyn_AccelY"], delta=s["VehDyn_SteerAngle"],
+        X=s["Ego_X"],
+        Y=s["Ego_Y"],
+        psi=s["Ego_Psi"],
+        vx=s["Ego_Vx"],
+        vy=s["Ego_Vy"],
+        r=s["VehDyn_YawRate"],
+        ax=s["VehDyn_AccelX"],
+        ay=s["VehDyn_AccelY"],
+        delta=s["VehDyn_SteerAngle"],
         omega=tuple(s[f"WheelSpd_{w}"] for w in WHEELS),  # type: ignore[arg-type]
         fx=tuple(s[f"TyreFx_{w}"] for w in WHEELS),  # type: ignore[arg-type]
         fy=tuple(s[f"TyreFy_{w}"] for w in WHEELS),  # type: ignore[arg-type]
-        fz=tuple(s[f"TyreFz_{w}"] for w in WHEELS))  # type: ignore[arg-type]
+        fz=tuple(s[f"TyreFz_{w}"] for w in WHEELS),
+    )  # type: ignore[arg-type]

@@ -44,7 +44,11 @@ class Pacer:
 
     def summary(self) -> dict:
         a = np.asarray(self.late_s) * 1e3 if self.late_s else np.zeros(1)
-        return {"cycles": len(self.late_s), "period_ms": self.period_s * 1e3,
-                "deadline_misses": int(np.sum(a >= self.period_s * 1e3)),
-                "jitter_ms_p99": float(np.percentile(a, 99)), "jitter_ms_median": float(np.median(a)),
-                "jitter_ms_max": float(a.max())}
+        return {
+            "cycles": len(self.late_s),
+            "period_ms": self.period_s * 1e3,
+            "deadline_misses": int(np.sum(a >= self.period_s * 1e3)),
+            "jitter_ms_p99": float(np.percentile(a, 99)),
+            "jitter_ms_median": float(np.median(a)),
+            "jitter_ms_max": float(a.max()),
+        }

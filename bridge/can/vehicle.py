@@ -30,14 +30,22 @@ from .ecu import EcuParams, TargetEcu
 
 
 class VehicleNode:
-    def __init__(self, spec: BusSpec, plant_params: PlantParams | None = None, *, log: CanLog | None = None,
-                 codec: Codec | None = None, plant_factory: Callable[..., Plant] | None = None):
+    def __init__(
+        self,
+        spec: BusSpec,
+        plant_params: PlantParams | None = None,
+        *,
+        log: CanLog | None = None,
+        codec: Codec | None = None,
+        plant_factory: Callable[..., Plant] | None = None,
+    ):
         self.spec = spec
         self.codec = codec or default_codec()
         self.plant_params = plant_params or PlantParams()
         self.ecu_params = EcuParams.from_plant(self.plant_params)
-        self.plant_factory = plant_factory or (lambda x, y, psi, vx: Plant(params=self.plant_params, x=x, y=y,
-                                                                              psi=psi, vx=vx))
+        self.plant_factory = plant_factory or (
+            lambda x, y, psi, vx: Plant(params=self.plant_params, x=x, y=y, psi=psi, vx=vx)
+        )
         self.log = log
         self.bus = spec.open(M.ids(M.PROTECTED + M.SIM_FROM_CONTROLLER))
         self.fb = FeedbackSender(self.codec, sim=True)
@@ -55,8 +63,9 @@ class VehicleNode:
     def _send(self, frames, t: float) -> None:
         for fid, data in frames:
             try:
-                self.bus.send(Frame(timestamp=t, arbitration_id=fid, data=data, is_extended_id=False, check=True),
-                              timeout=0.05)
+                self.bus.send(
+                    Frame(timestamp=t, arbitration_id=fid, data=data, is_extended_id=False, check=True), timeout=0.05
+                )
             except Exception:
                 self.send_errors += 1
                 continue
@@ -109,8 +118,9 @@ class VehicleNode:
                 if cmd == M.SYNC_INIT:
                     if init_pos is None or init_motion is None:
                         continue  # an init without its pose frames (e.g. joined mid-way): ignore
-                    self.plant = self.plant_factory(init_pos["Init_X"], init_pos["Init_Y"], init_motion["Init_Psi"],
-                                                    init_motion["Init_Vx"])
+                    self.plant = self.plant_factory(
+                        init_pos["Init_X"], init_pos["Init_Y"], init_motion["Init_Psi"], init_motion["Init_Vx"]
+                    )
                     self.ecu = TargetEcu(self.ecu_params, codec)
                     cycles, t = 0, 0.0
                     out = self.ecu.output()
@@ -133,8 +143,16 @@ class VehicleNode:
         return self.sessions
 
     # ------------------------------------------------------------------ own wall clock
-    def run_wall_clock(self, duration_s: float | None, x: float = 0.0, y: float = 0.0, psi: float = 0.0,
-                       vx: float = 0.0, mu: float = 1.0, start_on_frame: bool = False) -> dict:
+    def run_wall_clock(
+        self,
+        duration_s: float | None,
+        x: float = 0.0,
+        y: float = 0.0,
+        psi: float = 0.0,
+        vx: float = 0.0,
+        mu: float = 1.0,
+        start_on_frame: bool = False,
+    ) -> dict:
         """The ECU's 10 ms task on the wall clock for `duration_s` (None: until interrupted);
         start_on_frame: the task starts with the first command frame (a replay, a late controller)."""
         self.plant = self.plant_factory(x, y, psi, vx)

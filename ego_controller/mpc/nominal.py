@@ -124,9 +124,16 @@ class NominalMPC:
     # MPCParams.ltv_heading, slip_model and steer_delay_s are available (the others build on the kinematic LTI model)
     MODEL_OPTIONS = True
 
-    def __init__(self, solver: str = "osqp", vehicle: VehicleParams | None = None, mpc: MPCParams | None = None,
-                 lead: LeadVehicleParams | None = None, v_ref_mps: float | None = None,
-                 solver_settings: dict | None = None, backup_solver: str | None = "auto"):
+    def __init__(
+        self,
+        solver: str = "osqp",
+        vehicle: VehicleParams | None = None,
+        mpc: MPCParams | None = None,
+        lead: LeadVehicleParams | None = None,
+        v_ref_mps: float | None = None,
+        solver_settings: dict | None = None,
+        backup_solver: str | None = "auto",
+    ):
         """backup_solver: the solver asked when `solver` does not return "solved" ("auto": PIQP behind OSQP,
         none behind PIQP; None: none); its calls and rescues are counted (qp_backup_solves, _rescues)."""
         self.vehicle = vehicle or VehicleParams()
@@ -138,8 +145,10 @@ class NominalMPC:
         if not self.MODEL_OPTIONS:
             for key, plain in (("ltv_heading", False), ("slip_model", "kinematic"), ("steer_delay_s", 0.0)):
                 if getattr(self.p, key) != plain:
-                    raise ConfigError(f"mpc.{key}: {getattr(self.p, key)!r} needs the nominal planner (the "
-                                      f"{self.name} planner's sets and observer are built on the kinematic LTI model)")
+                    raise ConfigError(
+                        f"mpc.{key}: {getattr(self.p, key)!r} needs the nominal planner (the "
+                        f"{self.name} planner's sets and observer are built on the kinematic LTI model)"
+                    )
         if backup_solver == "auto":
             backup_solver = "piqp" if solver == "osqp" else None
         if backup_solver is not None and backup_solver not in SOLVERS:
@@ -148,9 +157,17 @@ class NominalMPC:
         if backup_solver is not None and solver == "osqp":
             settings.setdefault("max_iter", OSQP_MAX_ITER_WITH_BACKUP)
         self._dynamic = self.p.slip_model == "dynamic"
-        self.qp = TrackingQP(self.horizon, self.rows_per_step, solver, state_rows=self.STATE_ROWS,
-                             backup=backup_solver, ltv=self.p.ltv_heading or self._dynamic,
-                             steer_delay=self.p.steer_delay_s > 0.0, nx=6 if self._dynamic else 4, **settings)
+        self.qp = TrackingQP(
+            self.horizon,
+            self.rows_per_step,
+            solver,
+            state_rows=self.STATE_ROWS,
+            backup=backup_solver,
+            ltv=self.p.ltv_heading or self._dynamic,
+            steer_delay=self.p.steer_delay_s > 0.0,
+            nx=6 if self._dynamic else 4,
+            **settings,
+        )
         self.v_ref_fixed = v_ref_mps
         self.reset()
         v = self.vehicle
@@ -160,9 +177,17 @@ class NominalMPC:
         self._weights = np.ones(self.horizon)
         self._tk = self.p.ts_s * np.arange(1, self.horizon + 1)  # s, prediction times of steps 1..N
         self._terminal_cache: dict[float, tuple[float, float, float, float]] = {}
-        self._qw = dict(q_ey=self.p.q_ey, q_x=self.p.q_x, q_v=self.p.q_v, q_epsi=self.p.q_epsi,
-                        r_delta=self.p.r_delta, r_ax=self.p.r_ax, r_ddelta=self.p.r_ddelta, r_dax=self.p.r_dax,
-                        slack_weight=self.p.slack_weight)
+        self._qw = dict(
+            q_ey=self.p.q_ey,
+            q_x=self.p.q_x,
+            q_v=self.p.q_v,
+            q_epsi=self.p.q_epsi,
+            r_delta=self.p.r_delta,
+            r_ax=self.p.r_ax,
+            r_ddelta=self.p.r_ddelta,
+            r_dax=self.p.r_dax,
+            slack_weight=self.p.slack_weight,
+        )
 
     def reset(self) -> None:
         self._prev: Plan | None = None
@@ -176,8 +201,14 @@ class NominalMPC:
         # a speed target per predicted step 1..N [m/s] in place of v_ref (set by a driver model each step, e.g.
         # ecas.tools.manoeuvres' speed profile along the course); None: v_ref at every step
         self.v_ref_steps: np.ndarray | None = None
-        self.counters = {"steps": 0, "qp_failures": 0, "fallback_shifted": 0, "fallback_brake": 0,
-                         "qp_backup_solves": 0, "qp_backup_rescues": 0}
+        self.counters = {
+            "steps": 0,
+            "qp_failures": 0,
+            "fallback_shifted": 0,
+            "fallback_brake": 0,
+            "qp_backup_solves": 0,
+            "qp_backup_rescues": 0,
+        }
 
     # ------------------------------------------------------------------ public
     def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle]) -> Plan:
@@ -210,8 +241,9 @@ class NominalMPC:
         key = round(v_nom * 2.0) / 2.0
         if key not in self._terminal_cache:
             p = self.p
-            w = terminal_lqr_weights(max(key, p.v_min_model_mps), p.ts_s, p.q_ey, p.q_epsi, p.q_v, p.r_delta,
-                                     p.r_ax, self.vehicle)
+            w = terminal_lqr_weights(
+                max(key, p.v_min_model_mps), p.ts_s, p.q_ey, p.q_epsi, p.q_v, p.r_delta, p.r_ax, self.vehicle
+            )
             self._terminal_cache[key] = tuple(p.p_terminal_scale * x for x in w)  # type: ignore[assignment]
         return self._terminal_cache[key]
 
@@ -220,7 +252,7 @@ class NominalMPC:
         over the horizon and the frame's origin can come from one lookup before the frame exists)."""
         N = self.horizon
         if self._prev is not None and self._prev_age == 0:
-            v = self._prev.states[1:N + 1, 2].copy()  # state k of the shifted plan is the previous plan's k + 1
+            v = self._prev.states[1 : N + 1, 2].copy()  # state k of the shifted plan is the previous plan's k + 1
             v[0] = ego.vx  # state 0 is xi0
             return v
         return np.full(N, max(ego.vx, 0.0))
@@ -246,18 +278,20 @@ class NominalMPC:
             return out
         k = np.arange(N + 1)
         v = max(xi0[2], 0.0)
-        return np.column_stack([xi0[0] + v * ts * k, np.full(N + 1, xi0[1]), np.full(N + 1, v),
-                                np.zeros(N + 1)])
+        return np.column_stack([xi0[0] + v * ts * k, np.full(N + 1, xi0[1]), np.full(N + 1, v), np.zeros(N + 1)])
 
-    def _obstacle_rows(self, frame, ref, s0, ey0, pred, s_pred, rx, ry, rpsi, xi0, obstacles, hp, active,
-                       horizon_m):
+    def _obstacle_rows(self, frame, ref, s0, ey0, pred, s_pred, rx, ry, rpsi, xi0, obstacles, hp, active, horizon_m):
         """Fill the obstacle rows of hp/active. Returns (obstacles with rows, engaged): engaged while an
         obstacle is being passed or stayed behind of (FCC/RCC or behind mode, not yet R past it):
         the manoeuvre window of the IACA indicators."""
         p = self.p
         vx = float(xi0[2])
-        prs = [ref.project(ob.x, ob.y, ob.psi, s_hint=s0 + (ob.x - frame.ox) * frame.c + (ob.y - frame.oy) * frame.s,
-                           window_m=40.0) for ob in obstacles]
+        prs = [
+            ref.project(
+                ob.x, ob.y, ob.psi, s_hint=s0 + (ob.x - frame.ox) * frame.c + (ob.y - frame.oy) * frame.s, window_m=40.0
+            )
+            for ob in obstacles
+        ]
         if not prs:
             return 0, False
         s_all = np.array([pr.s for pr in prs])
@@ -278,8 +312,17 @@ class NominalMPC:
             return 0, False
         # lateral intervals of the obstacles, for the room check of the passing-side rule (with their speed
         # along the road and length, for rule 6)
-        spans = [(c[2].s, c[2].e_y - 0.5 * c[1].width, c[2].e_y + 0.5 * c[1].width, c[1].id,
-                  c[1].v * math.cos(c[2].e_psi), c[1].length) for c in cand]
+        spans = [
+            (
+                c[2].s,
+                c[2].e_y - 0.5 * c[1].width,
+                c[2].e_y + 0.5 * c[1].width,
+                c[1].id,
+                c[1].v * math.cos(c[2].e_psi),
+                c[1].length,
+            )
+            for c in cand
+        ]
         t_min = self.horizon * p.ts_s
         th_now = min(abs(float(xi0[3])), p.max_planning_heading_rad)
         _, across0 = ego_extent(self._front, self._rear, self._half_w, th_now)
@@ -291,8 +334,7 @@ class NominalMPC:
             key = ob.id or f"#{j}"
             prev = self._sides.get(key)
             ds = pr.s - s0
-            if (ds > 0.0 and abs(ey0 - pr.e_y) < hc_now and v_t >= vx
-                    and not (prev is not None and prev.mode == "fcc")):
+            if ds > 0.0 and abs(ey0 - pr.e_y) < hc_now and v_t >= vx and not (prev is not None and prev.mode == "fcc"):
                 # rule 7 (constraints docstring): a lead in the ego's lane that is not slower than the ego
                 # (e.g. a faster car cutting in inside R) is followed, not passed: the "behind" line at the
                 # distance it had when the rule began (never closer, up to R as it pulls away), so that
@@ -302,12 +344,41 @@ class NominalMPC:
                 self._follow_m[key] = R
             else:
                 self._follow_m.pop(key, None)
-                blocked = [(a, b) for (s_o, a, b, oid, v_o, l_o) in spans if oid != ob.id and (
-                    abs(s_o - pr.s) < R or closing_from_behind(s_o, v_o, l_o, s0, vx, self.vehicle.length_m, pr.s,
-                                                               v_t, R, p.behind_headway_s, p.pass_window_max_s,
-                                                               t_min))]
-                dec = choose_side(ey0, pr.e_y, ob.width, hc_now, lw, -rw, 2 * self._half_w, p.lateral_margin_m,
-                                  blocked, prev, obstacle_behind=pr.s < s0)
+                blocked = [
+                    (a, b)
+                    for (s_o, a, b, oid, v_o, l_o) in spans
+                    if oid != ob.id
+                    and (
+                        abs(s_o - pr.s) < R
+                        or closing_from_behind(
+                            s_o,
+                            v_o,
+                            l_o,
+                            s0,
+                            vx,
+                            self.vehicle.length_m,
+                            pr.s,
+                            v_t,
+                            R,
+                            p.behind_headway_s,
+                            p.pass_window_max_s,
+                            t_min,
+                        )
+                    )
+                ]
+                dec = choose_side(
+                    ey0,
+                    pr.e_y,
+                    ob.width,
+                    hc_now,
+                    lw,
+                    -rw,
+                    2 * self._half_w,
+                    p.lateral_margin_m,
+                    blocked,
+                    prev,
+                    obstacle_behind=pr.s < s0,
+                )
             self._sides[key] = dec
             if dec.mode == "follower":
                 continue
@@ -327,8 +398,12 @@ class NominalMPC:
         J = len(sel)
         # per obstacle: e_y, e_psi, R, side, s, speed along the road, half length, half width, each repeated
         # over the horizon as a (J, N) array (same-shape operands: numpy's fast path, no broadcasting)
-        sc = np.array([(pr.e_y, pr.e_psi, R, dec.side, pr.s, ob.v * math.cos(pr.e_psi), 0.5 * ob.length,
-                        0.5 * ob.width) for _, ob, pr, R, dec in sel]).T
+        sc = np.array(
+            [
+                (pr.e_y, pr.e_psi, R, dec.side, pr.s, ob.v * math.cos(pr.e_psi), 0.5 * ob.length, 0.5 * ob.width)
+                for _, ob, pr, R, dec in sel
+            ]
+        ).T
         sc = np.repeat(sc[:, :, None], N, axis=2)
         ey, epsi, R, side = sc[0], sc[1], sc[2], sc[3]
         s_ob = sc[4] + sc[5] * self._tk
@@ -338,8 +413,10 @@ class NominalMPC:
         for j, m in enumerate(modes):
             groups[m if m in ("side", "behind") else "fcc"].append(j)
         # row selectors of the mode groups (a slice when one group holds every obstacle: views, no copies)
-        i_side, i_behind, i_fcc = (slice(None) if len(g) == J else (np.array(g) if g else None)
-                                   for g in (groups["side"], groups["behind"], groups["fcc"]))
+        i_side, i_behind, i_fcc = (
+            slice(None) if len(g) == J else (np.array(g) if g else None)
+            for g in (groups["side"], groups["behind"], groups["fcc"])
+        )
         n_fcc = len(groups["fcc"])
         # FCC while behind the obstacle's centre, RCC once past it (step_mode); P3 on the obstacle's lane
         # line R behind / ahead of it: one reference lookup for those and the obstacles' own points
@@ -355,8 +432,8 @@ class NominalMPC:
         # lie on the obstacle's lane line (offset e_y from the reference, normal (-sin, cos)): one conversion
         # into the local frame for both
         lx, ly = frame.to_local(tab[:, 0] - ey_pts * np.sin(tab[:, 2]), tab[:, 1] + ey_pts * np.cos(tab[:, 2]))
-        cx, cy = lx[:J * N].reshape(J, N), ly[:J * N].reshape(J, N)
-        psi_l = tab[:J * N, 2].reshape(J, N) + epsi - frame.th
+        cx, cy = lx[: J * N].reshape(J, N), ly[: J * N].reshape(J, N)
+        psi_l = tab[: J * N, 2].reshape(J, N) + epsi - frame.th
         rel = np.minimum(np.abs(wrap_angle(pred[1:, 3] - psi_l)), p.max_planning_heading_rad)
         reach = max(self._front, self._rear)
         ha = sc[6] + _extent(reach, self._half_w, rel)  # ego_extent, vectorised
@@ -390,13 +467,14 @@ class NominalMPC:
             ax[k], ay[k], b[k] = tx, ty, tx * bx + ty * by
         if i_fcc is not None:
             k = i_fcc
-            p3x, p3y = lx[J * N:].reshape(n_fcc, N), ly[J * N:].reshape(n_fcc, N)
-            ax[k], ay[k], b[k] = collision_rows(cx[k], cy[k], psi_l[k], ha[k], hc[k], side[k], fcc, R[k],
-                                                p.lateral_safety_w_m, p3x, p3y)
+            p3x, p3y = lx[J * N :].reshape(n_fcc, N), ly[J * N :].reshape(n_fcc, N)
+            ax[k], ay[k], b[k] = collision_rows(
+                cx[k], cy[k], psi_l[k], ha[k], hc[k], side[k], fcc, R[k], p.lateral_safety_w_m, p3x, p3y
+            )
         rows = [c[0] for c in sel]
         if rows == list(range(2, 2 + J)):  # the usual case: consecutive slots from the first one
-            hp[:, 2:2 + J, 0], hp[:, 2:2 + J, 1], hp[:, 2:2 + J, 2] = ax.T, ay.T, b.T
-            active[:, 2:2 + J] = on.T
+            hp[:, 2 : 2 + J, 0], hp[:, 2 : 2 + J, 1], hp[:, 2 : 2 + J, 2] = ax.T, ay.T, b.T
+            active[:, 2 : 2 + J] = on.T
         else:
             hp[:, rows, 0], hp[:, rows, 1], hp[:, rows, 2] = ax.T, ay.T, b.T
             active[:, rows] = on.T
@@ -413,8 +491,10 @@ class NominalMPC:
         rs = {"s": s_pred, **{name: tab[:, k] for k, name in enumerate(Reference._COLUMNS)}}
         frame = Frame(float(tab[0, 0]), float(tab[0, 1]), float(tab[0, 2]))
         lx, ly = frame.to_local(ego.x, ego.y)
-        xi0 = np.array([float(lx), float(ly), ego.vx, float(wrap_angle(ego.psi - frame.th))]
-                       + ([ego.vy, ego.r] if self._dynamic else []))
+        xi0 = np.array(
+            [float(lx), float(ly), ego.vx, float(wrap_angle(ego.psi - frame.th))]
+            + ([ego.vy, ego.r] if self._dynamic else [])
+        )
         if self.v_ref is None:
             self.v_ref = max(ego.vx, 0.0)  # paper: v_xref is the initial speed
         pred = self._predicted(frame, xi0)
@@ -438,10 +518,30 @@ class NominalMPC:
         hp[:, 1, 2] = -(nx * (rx[1:] - dr * nx) + ny * (ry[1:] - dr * ny))
         active[:, :2] = True
         horizon_m = float(rs["s"][-1] - s0)
-        n_obs, engaged = self._obstacle_rows(frame, ref, s0, proj.e_y, pred, rs["s"], rx, ry, rpsi, xi0, obstacles,
-                                             hp, active, horizon_m)
-        return Step(ego, proj, s0, frame, xi0, pred, rs, rx, ry, rpsi, mu, d_max, a_min, a_max, hp, active,
-                    n_obs, engaged, max(ego.vx, p.v_min_model_mps))
+        n_obs, engaged = self._obstacle_rows(
+            frame, ref, s0, proj.e_y, pred, rs["s"], rx, ry, rpsi, xi0, obstacles, hp, active, horizon_m
+        )
+        return Step(
+            ego,
+            proj,
+            s0,
+            frame,
+            xi0,
+            pred,
+            rs,
+            rx,
+            ry,
+            rpsi,
+            mu,
+            d_max,
+            a_min,
+            a_max,
+            hp,
+            active,
+            n_obs,
+            engaged,
+            max(ego.vx, p.v_min_model_mps),
+        )
 
     def _qp_args(self, st: Step) -> dict:
         """The TrackingQP.update arguments of the nominal planner (the others add hooks to them)."""
@@ -460,9 +560,23 @@ class NominalMPC:
         u_prev = self._u_applied.copy()
         u_prev[0] = min(max(float(u_prev[0]), -st.d_max), st.d_max)  # np.clip on a scalar
         v_max = max(float(np.max(v_steps)), st.ego.vx) + 5.0
-        qa = dict(Ad=Ad, Bd=Bd, xi0=st.xi0, ref=refm, psi_ref=st.rpsi[1:], weights=self._weights, hp=st.hp,
-                  hp_active=st.active, u_lo=u_lo, u_hi=u_hi, rate_max=p.max_steer_rate_radps * ts, u_prev=u_prev,
-                  v_max=v_max, q_w=self._qw, terminal=self._terminal(v_nom))
+        qa = dict(
+            Ad=Ad,
+            Bd=Bd,
+            xi0=st.xi0,
+            ref=refm,
+            psi_ref=st.rpsi[1:],
+            weights=self._weights,
+            hp=st.hp,
+            hp_active=st.active,
+            u_lo=u_lo,
+            u_hi=u_hi,
+            rate_max=p.max_steer_rate_radps * ts,
+            u_prev=u_prev,
+            v_max=v_max,
+            q_w=self._qw,
+            terminal=self._terminal(v_nom),
+        )
         if b1 is not None:  # the delayed steering's column (steer_delay_s > 0)
             qa["b1"] = b1
         if affine is not None:  # the turned heading's offsets
@@ -489,11 +603,13 @@ class NominalMPC:
             if self._prev is not None and self._prev_age == 0:
                 ax_bar[:-1], ax_bar[-1] = self._prev.u[1:, 1], self._prev.u[-1, 1]
             stiff = [self._stiffness(st.mu, float(a)) for a in ax_bar]
-            Ad, Bd, b1, affine = dynamic_ltv_matrices(v_bar, ts, psi_bar, stiff, self.vehicle, p.yaw_control_tau_s,
-                                                      delay)
+            Ad, Bd, b1, affine = dynamic_ltv_matrices(
+                v_bar, ts, psi_bar, stiff, self.vehicle, p.yaw_control_tau_s, delay
+            )
         else:
-            Ad, Bd, b1, affine = heading_ltv_matrices(v_bar, ts, psi_bar, self.vehicle,
-                                                      [self._gains(float(vk), st.mu) for vk in v_bar], delay)
+            Ad, Bd, b1, affine = heading_ltv_matrices(
+                v_bar, ts, psi_bar, self.vehicle, [self._gains(float(vk), st.mu) for vk in v_bar], delay
+            )
         return Ad, Bd, (b1 if delay > 0.0 else None), affine
 
     def _gains(self, v_nom: float, mu: float) -> tuple[float, float] | None:
@@ -559,7 +675,7 @@ class NominalMPC:
             self.counters["qp_failures"] += 1
             return self._fallback(ego, ref, res.status, proj=st.proj)
         u, xi, slack = self.qp.unpack(res.x)
-        if not np.isfinite(res.x[:self.qp.n_ux]).all():  # u and xi
+        if not np.isfinite(res.x[: self.qp.n_ux]).all():  # u and xi
             self.counters["qp_failures"] += 1
             return self._fallback(ego, ref, "nonfinite_solution", proj=st.proj)
         u, xi = self._finish(st, qa, u, xi)
@@ -571,10 +687,28 @@ class NominalMPC:
         states[0] = (ego.x, ego.y, ego.vx, ego.psi)
         states[1:, 0], states[1:, 1], states[1:, 2], states[1:, 3] = gx, gy, xi[:, 2], xi[:, 3] + frame.th
         cons = frame.halfplanes_to_global(hp[0], active[0])
-        plan = Plan("solved", u, states, None, 0.0, res.iterations, float(max(slack.max(), 0.0)), st.s0,
-                    st.proj.e_y, st.proj.e_psi, cons, st.n_obs,
-                    {"mu": st.mu, "delta_max": st.d_max, "a_min": st.a_min, "v_ref": self.v_ref,
-                     "engaged": st.engaged, **self._plan_info(st)})
+        plan = Plan(
+            "solved",
+            u,
+            states,
+            None,
+            0.0,
+            res.iterations,
+            float(max(slack.max(), 0.0)),
+            st.s0,
+            st.proj.e_y,
+            st.proj.e_psi,
+            cons,
+            st.n_obs,
+            {
+                "mu": st.mu,
+                "delta_max": st.d_max,
+                "a_min": st.a_min,
+                "v_ref": self.v_ref,
+                "engaged": st.engaged,
+                **self._plan_info(st),
+            },
+        )
         self._accept(plan)
         return plan
 

@@ -68,8 +68,8 @@ def disturbance_matrix(v_nom_mps: float, ts_s: float) -> np.ndarray:
 def observer_gain(v_nom_mps: float, ts_s: float, of: OffsetFreeParams) -> np.ndarray:
     """L (2 x 2): steady-state Kalman gain of d+ = d + w, nu = G_lat d + v (see the module docstring)."""
     C = disturbance_matrix(v_nom_mps, ts_s)[[1, 3]]
-    Q = np.diag([of.sigma_w_dy_mps ** 2, of.sigma_w_dpsi_radps ** 2])
-    R = np.diag([of.sigma_v_y_m ** 2, of.sigma_v_psi_rad ** 2])
+    Q = np.diag([of.sigma_w_dy_mps**2, of.sigma_w_dpsi_radps**2])
+    R = np.diag([of.sigma_v_y_m**2, of.sigma_v_psi_rad**2])
     P = solve_discrete_are(np.eye(2), C.T, Q, R)  # a-priori covariance (filter DARE: A = I)
     return P @ C.T @ np.linalg.inv(C @ P @ C.T + R)
 
@@ -121,8 +121,9 @@ class OffsetFreeMPC(NominalMPC):
             self.counters["observer_held"] += 1
             return
         d = self.d_hat + self._gain(st.v_nom) @ nu
-        self.d_hat = np.clip(d, [-self.of.d_y_max_mps, -self.of.d_psi_max_radps],
-                             [self.of.d_y_max_mps, self.of.d_psi_max_radps])
+        self.d_hat = np.clip(
+            d, [-self.of.d_y_max_mps, -self.of.d_psi_max_radps], [self.of.d_y_max_mps, self.of.d_psi_max_radps]
+        )
         self.counters["observer_updates"] += 1
 
     # ------------------------------------------------------------------ QP hooks
@@ -175,8 +176,10 @@ def _check() -> None:  # pragma: no cover - documentation helper
     """The default observer poles (printed by `python -m ecas.ego_controller.mpc.offset_free`)."""
     of = OffsetFreeParams()
     for v in (10.0, 22.2, 30.0):
-        print(f"v = {v:5.1f} m/s: L = {observer_gain(v, 0.1, of).round(4).tolist()}, poles = "
-              f"{np.round(observer_poles(v, 0.1, of), 3).tolist()}")
+        print(
+            f"v = {v:5.1f} m/s: L = {observer_gain(v, 0.1, of).round(4).tolist()}, poles = "
+            f"{np.round(observer_poles(v, 0.1, of), 3).tolist()}"
+        )
 
 
 if __name__ == "__main__":  # pragma: no cover

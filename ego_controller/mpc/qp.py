@@ -105,9 +105,18 @@ class TrackingQP:
 
     NX, NU = 4, 2
 
-    def __init__(self, horizon: int, rows_per_step: int, solver: str = "osqp", state_rows: int = 0,
-                 backup: str | None = None, ltv: bool = False, steer_delay: bool = False, nx: int = 4,
-                 **solver_settings):
+    def __init__(
+        self,
+        horizon: int,
+        rows_per_step: int,
+        solver: str = "osqp",
+        state_rows: int = 0,
+        backup: str | None = None,
+        ltv: bool = False,
+        steer_delay: bool = False,
+        nx: int = 4,
+        **solver_settings,
+    ):
         """ltv: the dynamics rows also hold the entries that a model linearised about a heading other
         than the frame's needs (models.heading_ltv_matrices: x_{k+1} on psi_k, y_{k+1} on v_k, x on delta,
         y on a_x); `update` then takes per-step (N, 4, 4) / (N, 4, 2) matrices besides one shared pair.
@@ -158,8 +167,11 @@ class TrackingQP:
             self.ad_pat += [(0, 3), (1, 2)]
             self.bd_pat += [(0, 0), (1, 1)]
         ks = np.arange(1, N)
-        self.e_dyn_A = np.stack([A.add(self.r_dyn[ks, i], self.ix[ks - 1, j]) for i, j in self.ad_pat], axis=1) \
-            if N > 1 else np.zeros((0, len(self.ad_pat)), dtype=np.int64)
+        self.e_dyn_A = (
+            np.stack([A.add(self.r_dyn[ks, i], self.ix[ks - 1, j]) for i, j in self.ad_pat], axis=1)
+            if N > 1
+            else np.zeros((0, len(self.ad_pat)), dtype=np.int64)
+        )
         ka = np.arange(N)
         self.e_dyn_B = np.stack([A.add(self.r_dyn[ka, i], self.iu[ka, j]) for i, j in self.bd_pat], axis=1)
         self.steer_delay = bool(steer_delay)
@@ -215,19 +227,24 @@ class TrackingQP:
         # (every block above is a contiguous range of rows / entries) instead of index arrays
         # A_d / B_d entries: target entry ids and, for each, its source in [A_d.ravel(), B_d.ravel()]
         self._dyn_ids = np.concatenate([self.e_dyn_A.T.ravel(), self.e_dyn_B.T.ravel()])
-        self._dyn_src = np.concatenate([np.repeat([nx * i + j for i, j in self.ad_pat], N - 1),
-                                        np.repeat([nx * nx + nu * i + j for i, j in self.bd_pat], N)])
+        self._dyn_src = np.concatenate(
+            [
+                np.repeat([nx * i + j for i, j in self.ad_pat], N - 1),
+                np.repeat([nx * nx + nu * i + j for i, j in self.bd_pat], N),
+            ]
+        )
         self._ad_i, self._ad_j = (np.array(c) for c in zip(*self.ad_pat, strict=True))
         self._bd_i, self._bd_j = (np.array(c) for c in zip(*self.bd_pat, strict=True))
         self._s_hp_x, self._s_hp_y = _as_slice(self.e_hp_x), _as_slice(self.e_hp_y)
-        (self._s_xx, self._s_xy, self._s_yy, self._s_vv, self._s_pp, self._s_uu, self._s_du,
-         self._s_ss) = (_as_slice(e) for e in (self.p_xx, self.p_xy, self.p_yy, self.p_vv, self.p_pp, self.p_uu,
-                                               self.p_du, self.p_ss))
+        (self._s_xx, self._s_xy, self._s_yy, self._s_vv, self._s_pp, self._s_uu, self._s_du, self._s_ss) = (
+            _as_slice(e)
+            for e in (self.p_xx, self.p_xy, self.p_yy, self.p_vv, self.p_pp, self.p_uu, self.p_du, self.p_ss)
+        )
         self._lv = {k: self.l[_as_slice(b)].reshape(b.shape) for k, b in blocks.items()}  # views of l, u
         self._uv = {k: self.u[_as_slice(b)].reshape(b.shape) for k, b in blocks.items()}
-        self._q_u = self.q[:nu * N].reshape(N, nu)  # views of q: q[iu], q[ix], q[isl]
-        self._q_x = self.q[nu * N:(nu + nx) * N].reshape(N, nx)
-        self._q_s = self.q[(nu + nx) * N:].reshape(N, 2)
+        self._q_u = self.q[: nu * N].reshape(N, nu)  # views of q: q[iu], q[ix], q[isl]
+        self._q_x = self.q[nu * N : (nu + nx) * N].reshape(N, nx)
+        self._q_s = self.q[(nu + nx) * N :].reshape(N, 2)
         self._input_key = None  # the input weights last written into P (those entries change with nothing else)
         self.solver = make_solver(solver, **solver_settings)
         self.solver_name = solver
@@ -242,9 +259,29 @@ class TrackingQP:
         self._is_setup = False
 
     # ------------------------------------------------------------------
-    def update(self, Ad, Bd, xi0, ref, psi_ref, weights, hp, hp_active, u_lo, u_hi, rate_max,
-               u_prev, v_max, q_w: dict, terminal: tuple[float, float, float, float] | None = None,
-               affine=None, u_target=None, state_rows=None, state_active=None, b1=None) -> None:
+    def update(
+        self,
+        Ad,
+        Bd,
+        xi0,
+        ref,
+        psi_ref,
+        weights,
+        hp,
+        hp_active,
+        u_lo,
+        u_hi,
+        rate_max,
+        u_prev,
+        v_max,
+        q_w: dict,
+        terminal: tuple[float, float, float, float] | None = None,
+        affine=None,
+        u_target=None,
+        state_rows=None,
+        state_active=None,
+        b1=None,
+    ) -> None:
         """Write this step's values into the fixed pattern.
 
         ref: (N, 4) reference [x, y, v, psi] at steps 1..N; psi_ref: (N,) tangent heading for the
@@ -404,13 +441,16 @@ class TrackingQP:
         """(u (N, 2), xi (N, nx) for steps 1..N, slacks (N, 2): road, obstacles); copies, not views of z."""
         N, nu, nx = self.N, self.NU, self.NX
         z = np.asarray(z)
-        return (z[:nu * N].reshape(N, nu).copy(), z[nu * N:(nu + nx) * N].reshape(N, nx).copy(),
-                z[(nu + nx) * N:].reshape(N, 2) * SLACK_UNIT_M)
+        return (
+            z[: nu * N].reshape(N, nu).copy(),
+            z[nu * N : (nu + nx) * N].reshape(N, nx).copy(),
+            z[(nu + nx) * N :].reshape(N, 2) * SLACK_UNIT_M,
+        )
 
     def pack(self, u, xi, s) -> np.ndarray:
         N, nu, nx = self.N, self.NU, self.NX
         z = np.empty(self.n)
-        z[:nu * N].reshape(N, nu)[:] = u  # the blocks of iu, ix, isl
-        z[nu * N:(nu + nx) * N].reshape(N, nx)[:] = xi
-        z[(nu + nx) * N:].reshape(N, 2)[:] = np.asarray(s) / SLACK_UNIT_M
+        z[: nu * N].reshape(N, nu)[:] = u  # the blocks of iu, ix, isl
+        z[nu * N : (nu + nx) * N].reshape(N, nx)[:] = xi
+        z[(nu + nx) * N :].reshape(N, 2)[:] = np.asarray(s) / SLACK_UNIT_M
         return z

@@ -52,7 +52,8 @@ class RobustMPC(NominalMPC):
         # band's tightened sets are empty, so a bad parameter set fails at construction
         self.bands = band_centres(self.rp)
         self.sets: dict[float, TubeSets] = {
-            float(v): tube_sets(TubeKey(float(v), self.vehicle, self.p, self.rp)) for v in self.bands}
+            float(v): tube_sets(TubeKey(float(v), self.vehicle, self.p, self.rp)) for v in self.bands
+        }
         self._log_bands = np.log(self.bands)
         self._powers: dict[float, np.ndarray] = {}  # A_K^k, k = 0 .. N, per band
         for v, ts in self.sets.items():
@@ -128,11 +129,12 @@ class RobustMPC(NominalMPC):
         nx, ny = -np.sin(rpsi), np.cos(rpsi)
         ey_r = nx * st.rx[1:] + ny * st.ry[1:]
         nh = hp[..., 0].size
-        h_all = ts.tighten_xy(np.concatenate([hp[..., 0].ravel(), nx, -nx]),
-                              np.concatenate([hp[..., 1].ravel(), ny, -ny]))
+        h_all = ts.tighten_xy(
+            np.concatenate([hp[..., 0].ravel(), nx, -nx]), np.concatenate([hp[..., 1].ravel(), ny, -ny])
+        )
         hp[..., 2] -= h_all[:nh].reshape(hp.shape[:2])
         qa["hp"] = hp
-        hz_n, hz_mn = h_all[nh:nh + N], h_all[nh + N:]
+        hz_n, hz_mn = h_all[nh : nh + N], h_all[nh + N :]
         emax = self.rp.e_y_max_m
         pmax_hi, pmax_lo = ts.xbar_hi[3], ts.xbar_lo[3]  # X_bar's e_psi bounds
         sc = PSI_ROW_SCALE_M_PER_RAD
@@ -160,8 +162,12 @@ class RobustMPC(NominalMPC):
         lo = bound_rows(N, -st.d_max, st.a_min)
         hi = bound_rows(N, st.d_max, st.a_max)
         u_out = np.clip(u_bar + Ek[:N] @ ts.K.T, lo, hi)
-        self._info = {"band_mps": band, "tube_error": [float(x) for x in e0], "u_bar_0": [float(x) for x in u_bar[0]],
-                      "delta_bar_max": float(qa["u_hi"][0, 0])}
+        self._info = {
+            "band_mps": band,
+            "tube_error": [float(x) for x in e0],
+            "u_bar_0": [float(x) for x in u_bar[0]],
+            "delta_bar_max": float(qa["u_hi"][0, 0]),
+        }
         return u_out, xi + Ek[1:]
 
     def _warm_start(self, st: Step) -> np.ndarray | None:

@@ -55,31 +55,47 @@ class OSQPSolver(QPSolver):
 
     name = "osqp"
 
-    def __init__(self, eps: float = OSQP_EPS_ABS, eps_rel: float = OSQP_EPS_REL, max_iter: int = 4000,
-                 time_limit_s: float = 0.0,
-                 **osqp_settings):
+    def __init__(
+        self,
+        eps: float = OSQP_EPS_ABS,
+        eps_rel: float = OSQP_EPS_REL,
+        max_iter: int = 4000,
+        time_limit_s: float = 0.0,
+        **osqp_settings,
+    ):
         import osqp
 
         self._osqp = osqp
-        self._settings = dict(eps_abs=eps, eps_rel=eps_rel, max_iter=max_iter, verbose=False, polishing=False,
-                              warm_starting=True, adaptive_rho=True, check_termination=10)
+        self._settings = dict(
+            eps_abs=eps,
+            eps_rel=eps_rel,
+            max_iter=max_iter,
+            verbose=False,
+            polishing=False,
+            warm_starting=True,
+            adaptive_rho=True,
+            check_termination=10,
+        )
         if time_limit_s > 0:
             self._settings["time_limit"] = time_limit_s
         self._settings.update(osqp_settings)  # any other OSQP setting by its own name (rho, sigma, ...)
         self._solver = None
-        self._ok = {int(osqp.SolverStatus.OSQP_SOLVED): "solved",
-                    int(osqp.SolverStatus.OSQP_SOLVED_INACCURATE): "solved_inaccurate"}
-        self._bad = {int(osqp.SolverStatus.OSQP_PRIMAL_INFEASIBLE): "infeasible",
-                     int(osqp.SolverStatus.OSQP_PRIMAL_INFEASIBLE_INACCURATE): "infeasible",
-                     int(osqp.SolverStatus.OSQP_DUAL_INFEASIBLE): "unbounded",
-                     int(osqp.SolverStatus.OSQP_DUAL_INFEASIBLE_INACCURATE): "unbounded",
-                     int(osqp.SolverStatus.OSQP_MAX_ITER_REACHED): "max_iter",
-                     int(osqp.SolverStatus.OSQP_TIME_LIMIT_REACHED): "time_limit"}
+        self._ok = {
+            int(osqp.SolverStatus.OSQP_SOLVED): "solved",
+            int(osqp.SolverStatus.OSQP_SOLVED_INACCURATE): "solved_inaccurate",
+        }
+        self._bad = {
+            int(osqp.SolverStatus.OSQP_PRIMAL_INFEASIBLE): "infeasible",
+            int(osqp.SolverStatus.OSQP_PRIMAL_INFEASIBLE_INACCURATE): "infeasible",
+            int(osqp.SolverStatus.OSQP_DUAL_INFEASIBLE): "unbounded",
+            int(osqp.SolverStatus.OSQP_DUAL_INFEASIBLE_INACCURATE): "unbounded",
+            int(osqp.SolverStatus.OSQP_MAX_ITER_REACHED): "max_iter",
+            int(osqp.SolverStatus.OSQP_TIME_LIMIT_REACHED): "time_limit",
+        }
 
     def setup(self, P, q, A, l, u, n_eq):
         self._solver = self._osqp.OSQP()
-        self._solver.setup(P, np.asarray(q, float), A, np.asarray(l, float), np.asarray(u, float),
-                           **self._settings)
+        self._solver.setup(P, np.asarray(q, float), A, np.asarray(l, float), np.asarray(u, float), **self._settings)
 
     def update(self, P_data, q, A_data, l, u):
         self._solver.update(q=q, l=l, u=u, Px=P_data, Ax=A_data)
@@ -127,8 +143,15 @@ class PIQPSolver(QPSolver):
         s.eps_rel = self._eps
         s.max_iter = self._max_iter
         s.verbose = False
-        self._solver.setup(P=self._P, c=np.asarray(q, float), A=self._Aeq, b=l[:n_eq], G=self._G,
-                           h_l=self._lo(l[n_eq:]), h_u=self._hi(u[n_eq:]))
+        self._solver.setup(
+            P=self._P,
+            c=np.asarray(q, float),
+            A=self._Aeq,
+            b=l[:n_eq],
+            G=self._G,
+            h_l=self._lo(l[n_eq:]),
+            h_u=self._hi(u[n_eq:]),
+        )
 
     @staticmethod
     def _rows(A: sp.csc_matrix, r0: int, r1: int) -> tuple[np.ndarray, sp.csc_matrix]:
@@ -152,8 +175,9 @@ class PIQPSolver(QPSolver):
         self._Aeq.data[:] = A_data[self._eq_idx]
         self._G.data[:] = A_data[self._g_idx]
         n_eq = self._n_eq
-        self._solver.update(P=self._P, c=q, A=self._Aeq, b=l[:n_eq], G=self._G,
-                            h_l=self._lo(l[n_eq:]), h_u=self._hi(u[n_eq:]))
+        self._solver.update(
+            P=self._P, c=q, A=self._Aeq, b=l[:n_eq], G=self._G, h_l=self._lo(l[n_eq:]), h_u=self._hi(u[n_eq:])
+        )
 
     def solve(self, warm_x=None):
         piqp = self._piqp

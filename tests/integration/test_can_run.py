@@ -39,8 +39,14 @@ ROOT = Path(__file__).resolve().parents[2]
 # limit of 0.6 rad/s (active for ~14 of the 2000 cycles, when the planner's held steering steps).
 # Measured: positions 6 mm, heading 1 mrad, min gap 1.4 mm, max |e_y| 0.7 mm, IACA_Mz 1.8 %.
 # Stated tolerances, with margin:
-TOL_ABS = {"min_gap_m": 0.02, "max_abs_ey_m": 0.02, "max_abs_epsi_rad": 0.003, "max_abs_beta_rad": 0.001,
-           "max_abs_ey_after_m": 0.02, "max_abs_epsi_after_rad": 0.003}
+TOL_ABS = {
+    "min_gap_m": 0.02,
+    "max_abs_ey_m": 0.02,
+    "max_abs_epsi_rad": 0.003,
+    "max_abs_beta_rad": 0.001,
+    "max_abs_ey_after_m": 0.02,
+    "max_abs_epsi_after_rad": 0.003,
+}
 TOL_REL = {"iaca_delta_rad": 0.02, "iaca_ax_mps2": 0.02, "iaca_mz_nm": 0.05}
 TOL_PATH_M, TOL_PSI_RAD = 0.05, 0.005
 SAME = ("completed", "end_reason", "collision", "road_departure", "sumo_collisions")
@@ -87,8 +93,16 @@ def test_virtual_bus_run_matches_the_direct_call_within_the_quantisation(runs):
 
 def test_summary_reports_the_can_counters(runs):
     s = json.loads((runs["dir"] / "virtual" / "summary.json").read_text())["can"]
-    for key in ("frames_sent", "frames_received", "crc_errors", "counter_errors", "timeouts", "rejected_commands",
-                "safe_state_entries", "injected"):
+    for key in (
+        "frames_sent",
+        "frames_received",
+        "crc_errors",
+        "counter_errors",
+        "timeouts",
+        "rejected_commands",
+        "safe_state_entries",
+        "injected",
+    ):
         assert key in s, key
     assert s["frames_sent"] == s["frames_received"] == 2 * 2000 + 200  # 2 commands per 10 ms, status per 100 ms
     assert s["crc_errors"] == s["counter_errors"] == s["timeouts"] == s["rejected_commands"] == 0
@@ -121,8 +135,14 @@ def test_log_of_the_default_run_decodes_with_cantools_every_command_with_valid_e
         if fid in last:
             assert ctr == (last[fid] + 1) % 15
         last[fid] = ctr
-    for name, period in ((M.STEER_CMD, 0.01), (M.TORQUE_CMD, 0.01), (M.WHEEL_SPEEDS, 0.01),
-                         (M.VEHICLE_DYNAMICS, 0.01), (M.PLANNER_STATUS, 0.1), (M.DIAG, 0.1)):
+    for name, period in (
+        (M.STEER_CMD, 0.01),
+        (M.TORQUE_CMD, 0.01),
+        (M.WHEEL_SPEEDS, 0.01),
+        (M.VEHICLE_DYNAMICS, 0.01),
+        (M.PLANNER_STATUS, 0.1),
+        (M.DIAG, 0.1),
+    ):
         t = np.asarray(times[db.get_message_by_name(name).frame_id])
         assert np.allclose(np.diff(t), period, atol=1e-6), name
     assert times[M.frame_id(M.STEER_CMD)][0] == 0.0 and times[M.frame_id(M.STEER_CMD)][-1] == pytest.approx(19.99)
@@ -168,11 +188,21 @@ def test_injected_faults_are_all_detected_and_no_corrupted_frame_reaches_the_pla
         plant_in.append((steer, tuple(torques)))
         return orig_advance(self, duration_s, steer, torques, mu)
 
-    for cls, name, fn in ((FaultInjector, "process", process), (TargetEcu, "receive", receive),
-                          (TargetEcu, "cycle", cycle), (Plant, "advance", advance)):
+    for cls, name, fn in (
+        (FaultInjector, "process", process),
+        (TargetEcu, "receive", receive),
+        (TargetEcu, "cycle", cycle),
+        (Plant, "advance", advance),
+    ):
         monkeypatch.setattr(cls, name, fn)
-    s = run_scenario(sc, tmp_path, plots=False, quiet=True, can="virtual",
-                     can_fault="drop=0.05,corrupt=0.01,delay_ms=20,repeat=0.01,seed=1")
+    s = run_scenario(
+        sc,
+        tmp_path,
+        plots=False,
+        quiet=True,
+        can="virtual",
+        can_fault="drop=0.05,corrupt=0.01,delay_ms=20,repeat=0.01,seed=1",
+    )
     c = s["can"]
     inj = c["injected"]
     assert inj["corrupt"] > 20 and inj["drop"] > 100 and inj["repeat"] > 20 and inj["delay"] > 3000
@@ -194,8 +224,14 @@ def test_five_percent_frame_loss_still_completes_without_collision(sc, tmp_path)
 
 
 def test_realtime_mode_paces_to_the_wall_clock(sc, tmp_path):
-    s = run_scenario(load_scenario(DEFAULT_SCENARIO, {"run.duration": 0.5}), tmp_path, plots=False, quiet=True,
-                     can="virtual", realtime=True)
+    s = run_scenario(
+        load_scenario(DEFAULT_SCENARIO, {"run.duration": 0.5}),
+        tmp_path,
+        plots=False,
+        quiet=True,
+        can="virtual",
+        realtime=True,
+    )
     r = s["realtime"]
     assert r["cycles"] == 50 and set(r) >= {"cycles", "deadline_misses", "jitter_ms_p99"}
     assert s["wall_time_s"] >= 0.48 and 0.8 <= s["realtime_factor"] <= 1.05
@@ -209,8 +245,14 @@ def _free_udp_port() -> int:
 
 
 def _start_ecu(*args) -> subprocess.Popen:
-    p = subprocess.Popen([sys.executable, "-m", "ecas.tools.cli", "ecu", *args], cwd=ROOT, stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True, env={**os.environ, "PYTHONUNBUFFERED": "1"})
+    p = subprocess.Popen(
+        [sys.executable, "-m", "ecas.tools.cli", "ecu", *args],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={**os.environ, "PYTHONUNBUFFERED": "1"},
+    )
     line = p.stdout.readline()  # "ecas ecu: listening on ..." once its bus is open
     if "listening" not in line:
         p.kill()
@@ -218,9 +260,9 @@ def _start_ecu(*args) -> subprocess.Popen:
     return p
 
 
-needs_msgpack = pytest.mark.skipif(not msgpack_available(),
-                                   reason="python-can's udp_multicast bus needs msgpack (pip install "
-                                          "'python-can[multicast]')")
+needs_msgpack = pytest.mark.skipif(
+    not msgpack_available(), reason="python-can's udp_multicast bus needs msgpack (pip install 'python-can[multicast]')"
+)
 
 
 @needs_msgpack
@@ -232,8 +274,9 @@ def test_two_processes_over_udp_multicast(sc, runs, tmp_path):
     bus = f"udp_multicast,port={_free_udp_port()}"
     p = _start_ecu("--can", bus, "--idle-timeout", "60", "--summary", str(tmp_path / "ecu.json"))
     try:
-        s = run_scenario(sc, tmp_path / "out", plots=False, quiet=True, can=bus, ecu="remote",
-                         can_fault="corrupt=0.01,seed=2")
+        s = run_scenario(
+            sc, tmp_path / "out", plots=False, quiet=True, can=bus, ecu="remote", can_fault="corrupt=0.01,seed=2"
+        )
         out, err = p.communicate(timeout=30)
     finally:
         if p.poll() is None:
@@ -260,8 +303,19 @@ def test_ecu_on_its_own_clock_accepts_a_replayed_log(runs, tmp_path, capsys):
             break
         w.on_message_received(m)
     w.stop()
-    p = _start_ecu("--can", bus, "--clock", "wall", "--start-on-frame", "--duration", "2.5", "--speed-kmh", "80",
-                   "--summary", str(tmp_path / "ecu.json"))
+    p = _start_ecu(
+        "--can",
+        bus,
+        "--clock",
+        "wall",
+        "--start-on-frame",
+        "--duration",
+        "2.5",
+        "--speed-kmh",
+        "80",
+        "--summary",
+        str(tmp_path / "ecu.json"),
+    )
     try:
         rc = cli.main(["can", "replay", str(short), "--can", bus, "--only", "commands"])
         out = capsys.readouterr().out
@@ -276,9 +330,11 @@ def test_ecu_on_its_own_clock_accepts_a_replayed_log(runs, tmp_path, capsys):
     assert ecu["frames_received"] == n and ecu["crc_errors"] == 0 and ecu["cycles"] == 250
 
 
-@pytest.mark.skipif(not vcan_available("vcan0"),
-                    reason="no SocketCAN interface vcan0 (this kernel may lack the vcan module); create it with: "
-                           "sudo modprobe vcan; sudo ip link add dev vcan0 type vcan; sudo ip link set up vcan0")
+@pytest.mark.skipif(
+    not vcan_available("vcan0"),
+    reason="no SocketCAN interface vcan0 (this kernel may lack the vcan module); create it with: "
+    "sudo modprobe vcan; sudo ip link add dev vcan0 type vcan; sudo ip link set up vcan0",
+)
 def test_socketcan_vcan0_in_process_and_two_processes(sc, tmp_path):
     short = load_scenario(DEFAULT_SCENARIO, {"run.duration": 3.0})
     s = run_scenario(short, tmp_path / "a", plots=False, quiet=True, can="socketcan:vcan0")
@@ -293,13 +349,19 @@ def test_socketcan_vcan0_in_process_and_two_processes(sc, tmp_path):
     assert p.returncode == 0 and r["completed"]
 
 
-@pytest.mark.parametrize("args,msg", [
-    (["--can", "bogus"], "error: --can: unknown bus 'bogus'"),
-    (["--can-log", "x.txt"], "error: --can-log x.txt: unknown log format '.txt'"),
-    (["--can-fault", "drop=0.5,dealy_ms=3"], 'error: --can-fault: dealy_ms: unknown key (did you mean "delay_ms"?)'),
-    (["--ecu", "remote"], "error: --ecu remote: the virtual bus"),
-    (["--can", "none", "--can-fault", "drop=0.1"], "error: --can-fault needs a bus"),
-])
+@pytest.mark.parametrize(
+    "args,msg",
+    [
+        (["--can", "bogus"], "error: --can: unknown bus 'bogus'"),
+        (["--can-log", "x.txt"], "error: --can-log x.txt: unknown log format '.txt'"),
+        (
+            ["--can-fault", "drop=0.5,dealy_ms=3"],
+            'error: --can-fault: dealy_ms: unknown key (did you mean "delay_ms"?)',
+        ),
+        (["--ecu", "remote"], "error: --ecu remote: the virtual bus"),
+        (["--can", "none", "--can-fault", "drop=0.1"], "error: --can-fault needs a bus"),
+    ],
+)
 def test_bad_can_options_exit_2_with_one_error_line(args, msg, capsys, tmp_path):
     t0 = time.perf_counter()
     rc = cli.main(["run", "--no-plots", "--out", str(tmp_path), *args])

@@ -13,8 +13,16 @@ import pytest
 from ecas.bridge.cosim import TRACE_COLUMNS
 from ecas.tools.demo import run_demo
 
-KPI_KEYS = ("collision", "min_gap_m", "max_abs_ey_m", "max_abs_epsi_rad", "max_abs_beta_rad",
-            "iaca_delta_rad", "iaca_ax_mps2", "iaca_mz_nm")
+KPI_KEYS = (
+    "collision",
+    "min_gap_m",
+    "max_abs_ey_m",
+    "max_abs_epsi_rad",
+    "max_abs_beta_rad",
+    "iaca_delta_rad",
+    "iaca_ax_mps2",
+    "iaca_mz_nm",
+)
 OBSTACLE_S_M = 130.0  # run_demo's default obstacle position along the road
 LANE_WIDTH_M = 5.0
 

@@ -11,15 +11,19 @@ import time
 import numpy as np
 import pytest
 
-pytestmark = pytest.mark.skipif(shutil.which("Xvfb") is None,
-                                reason="Xvfb is not installed (apt-get install xvfb): no headless display")
+pytestmark = pytest.mark.skipif(
+    shutil.which("Xvfb") is None, reason="Xvfb is not installed (apt-get install xvfb): no headless display"
+)
 
 
 @pytest.fixture(scope="module")
 def display():
     num = 90 + os.getpid() % 9
-    proc = subprocess.Popen(["Xvfb", f":{num}", "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(
+        ["Xvfb", f":{num}", "-screen", "0", "1280x1024x24", "-nolisten", "tcp"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     time.sleep(1.0)
     if proc.poll() is not None:
         pytest.skip(f"Xvfb could not start on :{num}")
@@ -35,9 +39,28 @@ def test_gui_screenshot_shows_the_ego_and_its_planned_path(display, tmp_path):
     hundred)."""
     shot = tmp_path / "gui.png"
     env = dict(os.environ, DISPLAY=display)
-    r = subprocess.run([sys.executable, "-m", "ecas.tools.cli", "run", "--gui", "--screenshot", str(shot), "--out",
-                        str(tmp_path / "out"), "--no-plots", "--can", "none", "--duration", "12"],
-                       capture_output=True, text=True, env=env, timeout=180)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "ecas.tools.cli",
+            "run",
+            "--gui",
+            "--screenshot",
+            str(shot),
+            "--out",
+            str(tmp_path / "out"),
+            "--no-plots",
+            "--can",
+            "none",
+            "--duration",
+            "12",
+        ],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=180,
+    )
     assert r.returncode == 0, r.stderr[-2000:]
     assert shot.exists() and shot.stat().st_size > 1000
     import matplotlib.image as mpimg

@@ -32,8 +32,15 @@ DETECTED_BY = {
     "masquerade=0.03": ("masquerade", ("wrong_data_id",)),
     "silence=0.003,silence_ms=50": ("silence", ("safe_state_entries",)),
 }
-ERRORS = ("crc_errors", "wrong_data_id", "counter_repeated", "counter_stale", "counter_wrong_sequence",
-          "late_frames", "safe_state_entries")
+ERRORS = (
+    "crc_errors",
+    "wrong_data_id",
+    "counter_repeated",
+    "counter_stale",
+    "counter_wrong_sequence",
+    "late_frames",
+    "safe_state_entries",
+)
 
 
 def _command(k: int) -> tuple[float, tuple[float, float, float, float]]:
@@ -54,8 +61,12 @@ def stream(spec: str, cycles: int = CYCLES, window: str = WINDOW):
         steer, tq = _command(k)
         frames = sender.command_frames(steer, tq)
         if k % M.STATUS_EVERY == 0:
-            frames.append((M.frame_id(M.PLANNER_STATUS), sender._protected(
-                sender.status_c, M.planner_status, "nominal", "solved", None, False, 1.0, 10)))
+            frames.append(
+                (
+                    M.frame_id(M.PLANNER_STATUS),
+                    sender._protected(sender.status_c, M.planner_status, "nominal", "solved", None, False, 1.0, 10),
+                )
+            )
         produced.update((fid, bytes(d)) for fid, d in frames)
         for fid, data in inj.process(k, frames):
             before = ecu._fresh.get(fid)
@@ -94,8 +105,9 @@ def test_each_fault_is_detected_by_its_counter_as_often_as_injected(spec):
 def test_nothing_that_failed_a_check_reaches_the_plant():
     """Every fault at once: whenever the ECU is active, the wheel torques it outputs are exactly those of
     the last torque frame it accepted; a rejected frame never changed its targets."""
-    inj, ecu, rec = stream("drop=0.02,corrupt=0.02,delay_ms=20,delay=0.02,repeat=0.02,reorder=0.02,"
-                           "masquerade=0.02,silence=0.002")
+    inj, ecu, rec = stream(
+        "drop=0.02,corrupt=0.02,delay_ms=20,delay=0.02,repeat=0.02,reorder=0.02,masquerade=0.02,silence=0.002"
+    )
     assert all(v > 0 for v in inj.injected.values()), inj.injected
     assert rec["leaks"] == 0
     active = 0
@@ -120,7 +132,7 @@ def test_safe_state_within_three_cycles_of_a_stall_torques_ramp_steering_held():
             assert outs[j].steer_rad == outs[entry - 1].steer_rad
             for a, b in zip(outs[j].torques_nm, outs[j - 1].torques_nm, strict=True):
                 assert abs(a) <= max(abs(b) - ramp, 0.0) + 1e-9
-        assert any(o.state == M.ECU_ACTIVE for o in outs[k + 8:k + 12])  # recovers after the stall
+        assert any(o.state == M.ECU_ACTIVE for o in outs[k + 8 : k + 12])  # recovers after the stall
 
 
 def test_a_constant_transport_latency_is_not_a_fault():
@@ -162,8 +174,10 @@ def test_new_fault_kinds_leave_the_old_ones_unchanged():
     assert b.injected["reorder"] > 0 and b.injected["masquerade"] > 0
 
 
-@pytest.mark.parametrize("text,msg", [("reordr=0.1", 'did you mean "reorder"?'), ("silence_ms=5", "silence_ms"),
-                                      ("masquerade=1.5", "masquerade")])
+@pytest.mark.parametrize(
+    "text,msg",
+    [("reordr=0.1", 'did you mean "reorder"?'), ("silence_ms=5", "silence_ms"), ("masquerade=1.5", "masquerade")],
+)
 def test_new_fault_keys_are_validated(text, msg):
     from ecas.ego_controller.errors import ConfigError
 

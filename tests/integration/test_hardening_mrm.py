@@ -58,8 +58,9 @@ def test_mrm_stops_in_lane_on_the_curve_and_holds_the_ego():
     from ecas.ego_controller.mpc.base import make_planner
 
     def one_iteration(p):
-        return InjectedPlanner(make_planner("nominal", solver="osqp", solver_settings={"max_iter": 1},
-                                            backup_solver=None), None)
+        return InjectedPlanner(
+            make_planner("nominal", solver="osqp", solver_settings={"max_iter": 1}, backup_solver=None), None
+        )
 
     s, tr, pl = _loop(wrap=one_iteration, duration_s=6.0)
     assert s["mrm"] and s["planner_failures_by_kind"]["qp"] == K == pl.calls
@@ -110,8 +111,10 @@ def test_every_lane_blocked_gives_emergency_braking_and_the_impact_speed():
     (the hard problem is infeasible), the engine brakes at the road's limit from the first period, the
     MRM follows after K; the impact speed is the ego's speed at the first overlap (from the trace)."""
     s_ego = 100.0
-    obs = [AnalyticObstacle("right", s_ego + 25.0, 0.0, 0.0, width_m=4.5),
-           AnalyticObstacle("left", s_ego + 25.0, 5.0, 0.0, width_m=4.5)]
+    obs = [
+        AnalyticObstacle("right", s_ego + 25.0, 0.0, 0.0, width_m=4.5),
+        AnalyticObstacle("left", s_ego + 25.0, 5.0, 0.0, width_m=4.5),
+    ]
     s, tr, pl = _loop(obstacles=obs, s0=s_ego, duration_s=4.0)
     assert s["collision"] and s["mrm"]
     assert s["planner_failures_by_kind"]["collision_predicted"] == K == s["emergency_braking_periods"]

@@ -148,8 +148,9 @@ def test_iso3888_2_passes_at_80_kmh_with_torque_vectoring(iso80):
     course speed 40 km/h, the plan lags it) and stays stable (|beta| < 0.15 rad)."""
     r = iso80
     assert r["cones"] == 30 and (r["min_cone_gap_m"] > 0.0) == (r["cones_touched"] == 0)
-    assert r["pass"] == (r["cones_touched"] == 0 and r["finished_course"]
-                         and abs(r["speed_at_entry_kmh"] - 80.0) <= m.ENTRY_TOL_KMH)
+    assert r["pass"] == (
+        r["cones_touched"] == 0 and r["finished_course"] and abs(r["speed_at_entry_kmh"] - 80.0) <= m.ENTRY_TOL_KMH
+    )
     assert r["pass"] and r["min_cone_gap_m"] >= 0.005, {k: r[k] for k in ("cones_touched", "min_cone_gap_m")}
     assert abs(r["speed_at_entry_kmh"] - 80.0) <= m.ENTRY_TOL_KMH
     assert r["brake_in_course"] and r["course_speed_target_kmh"] < 80.0 and r["speed_at_section3_kmh"] < 60.0
@@ -183,8 +184,8 @@ def test_iso_speed_profile_brakes_in_two_phases():
     assert p.speed(5.0) == pytest.approx(math.sqrt(400.0 - 80.0), abs=1e-12)
     assert p.speed(10.0) == pytest.approx(math.sqrt(400.0 - 80.0 - 40.0), abs=1e-12)
     assert p.speed(100.0) == pytest.approx(10.0, abs=1e-12)
-    assert p.lateral_capacity(2.0) == pytest.approx(math.sqrt(9.81 ** 2 - 64.0), abs=1e-12)
-    assert p.lateral_capacity(10.0) == pytest.approx(math.sqrt(9.81 ** 2 - 16.0), abs=1e-12)
+    assert p.lateral_capacity(2.0) == pytest.approx(math.sqrt(9.81**2 - 64.0), abs=1e-12)
+    assert p.lateral_capacity(10.0) == pytest.approx(math.sqrt(9.81**2 - 16.0), abs=1e-12)
     assert p.lateral_capacity(100.0) == pytest.approx(9.81, abs=1e-12)
 
 

@@ -18,8 +18,17 @@ sumolib = pytest.importorskip("sumolib")
 
 SUMO_NETS = Path(__file__).resolve().parents[2] / "sumo_nets"
 SHIPPED = sorted(SUMO_NETS.glob("*.toml"))
-EXPECTED = {"curve_r500", "curve_r550", "curve_r600", "curve_r650", "curve_r700", "curve_r750",
-            "s_curve_3lane", "junction_net", "long_loop"}
+EXPECTED = {
+    "curve_r500",
+    "curve_r550",
+    "curve_r600",
+    "curve_r650",
+    "curve_r700",
+    "curve_r750",
+    "s_curve_3lane",
+    "junction_net",
+    "long_loop",
+}
 
 SMALL = """
 name = "small"
@@ -113,7 +122,8 @@ def test_lane_centres_where_the_spec_says(small):
         # the first shape point of e0 is the spec's start shifted across by the lane offset
         assert lane.getShape()[0] == pytest.approx((x[0], y[0]), abs=1e-4)
     assert lane.getShape()[0] == pytest.approx(
-        (1000.0 - 4.0 * math.sin(math.radians(30.0)), -500.0 + 4.0 * math.cos(math.radians(30.0))), abs=1e-4)
+        (1000.0 - 4.0 * math.sin(math.radians(30.0)), -500.0 + 4.0 * math.cos(math.radians(30.0))), abs=1e-4
+    )
     # and in the arc, every lane point lies at its lane radius from the arc's centre
     arc_edge = next(e for e in nb.plan_edges(spec)[1] if e.s0 >= 110.0 - 1e-9)
     j = int(np.searchsorted(line.s, arc_edge.s0))
@@ -172,8 +182,9 @@ def test_shipped_net_matches_rebuild(spec_path, tmp_path):
         for la, lb in zip(old.getLanes(), edge.getLanes(), strict=True):
             assert np.allclose(la.getShape(), lb.getShape(), atol=1e-3)
             assert la.getWidth() == lb.getWidth()
-    assert json.loads(rebuilt_path.with_name(f"{spec.name}.friction.json").read_text()) == \
-        json.loads((SUMO_NETS / f"{spec.name}.friction.json").read_text())
+    assert json.loads(rebuilt_path.with_name(f"{spec.name}.friction.json").read_text()) == json.loads(
+        (SUMO_NETS / f"{spec.name}.friction.json").read_text()
+    )
     # the ego route: the main road's edges in order, every lane continuing into the next edge
     route_is_connected(spec, shipped)
     for eid in nb.main_route(spec):
@@ -191,8 +202,7 @@ def test_lane_polylines_along_the_route_always_advance(name):
         pts: list = []
         for a, b in zip(route[:-1], route[1:], strict=True):
             lane = net.getLane(f"{a}_{i}")
-            con = next(c for c in lane.getOutgoing()
-                       if c.getTo().getID() == b and c.getToLane().getIndex() == i)
+            con = next(c for c in lane.getOutgoing() if c.getTo().getID() == b and c.getToLane().getIndex() == i)
             for piece in (lane.getShape(), net.getLane(con.getViaLaneID()).getShape()):
                 if pts:
                     assert math.dist(piece[0], pts[-1]) < 1e-6  # continuous
@@ -211,8 +221,13 @@ def test_shipped_nets_load_in_libsumo(tmp_path):
     script = tmp_path / "drive.py"
     script.write_text(DRIVE)
     names = sorted(p.stem for p in SHIPPED)
-    proc = subprocess.run([sys.executable, str(script), str(SUMO_NETS), *names], capture_output=True,
-                          text=True, timeout=120, cwd=Path(__file__).resolve().parents[2])
+    proc = subprocess.run(
+        [sys.executable, str(script), str(SUMO_NETS), *names],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=Path(__file__).resolve().parents[2],
+    )
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.split() == [f"{n}:ok" for n in names]
 
@@ -316,8 +331,7 @@ def test_cli_prints_written_paths(tmp_path, capsys):
     spec_path.write_text(SMALL)
     assert nb.main_net_build([str(spec_path), "-o", str(tmp_path / "out")]) == 0
     printed = capsys.readouterr().out.split()
-    assert [Path(p).name for p in printed] == ["small.nod.xml", "small.edg.xml", "small.net.xml",
-                                               "small.friction.json"]
+    assert [Path(p).name for p in printed] == ["small.nod.xml", "small.edg.xml", "small.net.xml", "small.friction.json"]
     assert all(Path(p).is_file() for p in printed)
 
 

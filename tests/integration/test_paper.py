@@ -6,10 +6,30 @@ import csv
 
 from ecas.tools.paper import available_planners, run_paper
 
-SPEED_COLS = ["planner", "speed_kmh", "iaca_delta_rad", "iaca_ax_mps2", "max_abs_ey_m", "min_gap_m", "collision",
-              "paper_iaca_delta_rad", "paper_iaca_ax_mps2"]
-RADIUS_COLS = ["planner", "radius_m", "torque_vectoring", "iaca_mz_nm", "ey_max_m", "epsi_max_rad", "max_abs_beta_rad",
-               "collision", "paper_iaca_mz_nm", "paper_ey_max_m", "paper_epsi_max_rad"]
+SPEED_COLS = [
+    "planner",
+    "speed_kmh",
+    "iaca_delta_rad",
+    "iaca_ax_mps2",
+    "max_abs_ey_m",
+    "min_gap_m",
+    "collision",
+    "paper_iaca_delta_rad",
+    "paper_iaca_ax_mps2",
+]
+RADIUS_COLS = [
+    "planner",
+    "radius_m",
+    "torque_vectoring",
+    "iaca_mz_nm",
+    "ey_max_m",
+    "epsi_max_rad",
+    "max_abs_beta_rad",
+    "collision",
+    "paper_iaca_mz_nm",
+    "paper_ey_max_m",
+    "paper_epsi_max_rad",
+]
 
 
 def test_paper_quick_writes_tables_claims_and_figures(tmp_path):

@@ -19,8 +19,10 @@ SUBSET = ["paper_r750_stopped", "curve_r500_mu10", "slow_lead", "braking_lead", 
 @pytest.mark.parametrize("planner", ["offset_free", "robust"])
 @pytest.mark.parametrize("name", SUBSET)
 def test_planner_passes_scenario(name, planner, tv, tmp_path):
-    sc = load_scenario(ROOT / "sumo_nets" / "scenarios" / f"{name}.toml",
-                       {"controller.planner": planner, "controller.torque_vectoring": tv})
+    sc = load_scenario(
+        ROOT / "sumo_nets" / "scenarios" / f"{name}.toml",
+        {"controller.planner": planner, "controller.torque_vectoring": tv},
+    )
     s = run_scenario(sc, tmp_path, plots=False, quiet=True)
     assert s["planner"] == planner and s["torque_vectoring"] is tv
     assert s["completed"], s["end_reason"]

@@ -14,8 +14,18 @@ from ecas.ego_controller.errors import ConfigError
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "plugin"
 ROOT = Path(__file__).resolve().parents[2]
-KPIS = ("collision", "min_gap_m", "max_abs_ey_m", "max_abs_epsi_rad", "max_abs_beta_rad", "iaca_delta_rad",
-        "iaca_ax_mps2", "iaca_mz_nm", "sumo_collisions", "road_departure")
+KPIS = (
+    "collision",
+    "min_gap_m",
+    "max_abs_ey_m",
+    "max_abs_epsi_rad",
+    "max_abs_beta_rad",
+    "iaca_delta_rad",
+    "iaca_ax_mps2",
+    "iaca_mz_nm",
+    "sumo_collisions",
+    "road_departure",
+)
 
 
 def _in_child(fn, *args, **kw):
@@ -140,9 +150,16 @@ def test_two_egos_each_with_its_own_stack(tmp_path):
     the other as a road user, and they do not collide with each other or with the parked car."""
     d = tmp_path / "study"
     shutil.copytree(DATA, d)
-    veh = (d / "vehicles.rou.xml").read_text().replace("</routes>", """    <vehicle id="veh13" type="car" depart="1.0"
+    veh = (
+        (d / "vehicles.rou.xml")
+        .read_text()
+        .replace(
+            "</routes>",
+            """    <vehicle id="veh13" type="car" depart="1.0"
         departLane="1" departPos="20" departSpeed="20"><route edges="e0 e1 e2 e3 e4 e5 e6 e7"/></vehicle>
-</routes>""")
+</routes>""",
+        )
+    )
     (d / "vehicles.rou.xml").write_text(veh)
     cfg = (d / "study.sumocfg").read_text().replace("../../../sumo_nets", str(ROOT / "sumo_nets"))
     (d / "study.sumocfg").write_text(cfg)

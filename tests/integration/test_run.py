@@ -42,27 +42,76 @@ def test_default_scenario_outputs_and_rerun_is_identical(tmp_path):
     sc = load_scenario(DEFAULT_SCENARIO)
     a = run_scenario(sc, tmp_path / "a", plots=True, quiet=True)
     b = run_scenario(sc, tmp_path / "b", plots=False, quiet=True)
-    for key in ("collision", "min_gap_m", "max_abs_ey_m", "max_abs_epsi_rad", "max_abs_beta_rad", "iaca_delta_rad",
-                "iaca_ax_mps2", "iaca_mz_nm", "qp_failures", "fallbacks", "sim_time_s", "end_reason"):
+    for key in (
+        "collision",
+        "min_gap_m",
+        "max_abs_ey_m",
+        "max_abs_epsi_rad",
+        "max_abs_beta_rad",
+        "iaca_delta_rad",
+        "iaca_ax_mps2",
+        "iaca_mz_nm",
+        "qp_failures",
+        "fallbacks",
+        "sim_time_s",
+        "end_reason",
+    ):
         assert a[key] == b[key], key
     assert (tmp_path / "a" / "trace.csv").read_bytes() == (tmp_path / "b" / "trace.csv").read_bytes()
     summary = json.loads((tmp_path / "a" / "summary.json").read_text())
-    for key in ("completed", "end_reason", "collision", "sumo_collisions", "min_gap_m", "road_departure",
-                "max_abs_ey_m", "max_abs_epsi_rad", "max_abs_beta_rad", "iaca_delta_rad", "iaca_ax_mps2",
-                "iaca_mz_nm", "planner", "solver", "torque_vectoring", "sim_time_s", "wall_time_s",
-                "realtime_factor", "planner_ms", "qp_failures", "fallbacks"):
+    for key in (
+        "completed",
+        "end_reason",
+        "collision",
+        "sumo_collisions",
+        "min_gap_m",
+        "road_departure",
+        "max_abs_ey_m",
+        "max_abs_epsi_rad",
+        "max_abs_beta_rad",
+        "iaca_delta_rad",
+        "iaca_ax_mps2",
+        "iaca_mz_nm",
+        "planner",
+        "solver",
+        "torque_vectoring",
+        "sim_time_s",
+        "wall_time_s",
+        "realtime_factor",
+        "planner_ms",
+        "qp_failures",
+        "fallbacks",
+    ):
         assert key in summary, key
     header = (tmp_path / "a" / "trace.csv").read_text().splitlines()[0].split(",")
-    for col in ("t", "x", "y", "psi", "vx", "vy", "r", "delta", "ax", "ey", "epsi", "mz", "T_fl", "T_fr", "T_rl",
-                "T_rr", "min_gap_m"):
+    for col in (
+        "t",
+        "x",
+        "y",
+        "psi",
+        "vx",
+        "vy",
+        "r",
+        "delta",
+        "ax",
+        "ey",
+        "epsi",
+        "mz",
+        "T_fl",
+        "T_fr",
+        "T_rl",
+        "T_rr",
+        "min_gap_m",
+    ):
         assert col in header, col
     for png in ("trajectory.png", "timeseries.png"):
         assert (tmp_path / "a" / "plots" / png).stat().st_size > 10_000
 
 
 def _ecas(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "ecas.tools.cli", *args], capture_output=True, text=True, cwd=cwd,
-                          timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "ecas.tools.cli", *args], capture_output=True, text=True, cwd=cwd, timeout=120
+    )
 
 
 def _scenario(tmp_path: Path, text: str, net: str | None = "curve_r750.net.xml") -> Path:
@@ -76,10 +125,12 @@ def _scenario(tmp_path: Path, text: str, net: str | None = "curve_r750.net.xml")
 BASE = BASE_SCENARIO  # one minimal valid scenario, shared with `ecas check`
 
 BAD = {
-    "unknown_key": (BASE.replace("lane = 0", "lnae = 0"), "ego.lnae: unknown key (did you mean \"lane\"?)"),
+    "unknown_key": (BASE.replace("lane = 0", "lnae = 0"), 'ego.lnae: unknown key (did you mean "lane"?)'),
     "wrong_type": (BASE.replace("speed_kmh = 80.0", 'speed_kmh = "fast"'), "ego.speed_kmh: expected a number"),
-    "negative_speed": (BASE.replace("speed_kmh = 80.0", "speed_kmh = -5.0"),
-                       "ego.speed_kmh: -5.0 km/h is out of range"),
+    "negative_speed": (
+        BASE.replace("speed_kmh = 80.0", "speed_kmh = -5.0"),
+        "ego.speed_kmh: -5.0 km/h is out of range",
+    ),
     "friction_zero": (BASE + "[road]\nfriction = 0.0\n", "road.friction: 0.0 is out of range"),
     "friction_high": (BASE + "[road]\nfriction = 2.0\n", "road.friction: 2.0 is out of range"),
     "horizon_small": (BASE + "[controller]\nhorizon = 1\n", "controller.horizon: 1 is out of range"),
@@ -89,7 +140,7 @@ BAD = {
     "obstacle_beyond_lane": (BASE + '[[obstacle]]\nedge = "e1"\npos = 500.0\n', "obstacle[0].pos"),
     "missing_net": (BASE.replace("curve_r750.net.xml", "absent.net.xml"), "sumo.net: file 'absent.net.xml' not found"),
     "toml_syntax": ("[sumo\nnet = 1\n", "TOML syntax error"),
-    "mpc_unknown_key": (BASE + "[mpc]\nq_eyy = 1.0\n", "mpc.q_eyy: unknown key (did you mean \"q_ey\"?)"),
+    "mpc_unknown_key": (BASE + "[mpc]\nq_eyy = 1.0\n", 'mpc.q_eyy: unknown key (did you mean "q_ey"?)'),
     "mpc_wrong_type": (BASE + '[mpc]\nq_ey = "x"\n', "mpc.q_ey: expected a number, got 'x'"),
     "mpc_bad_model": (BASE + '[mpc]\nslip_model = "dynamc"\n', "mpc.slip_model: 'dynamc' is not one of"),
     "mpc_twice": (BASE + "[controller]\nhorizon = 10\n[mpc]\nhorizon = 12\n", "mpc.horizon: also given as"),
@@ -115,8 +166,9 @@ def test_bad_network_gives_exit_2(kind, tmp_path):
     with exit code 2 before libsumo sees them (libsumo can crash on a truncated network)."""
     net = tmp_path / "curve_r750.net.xml"
     src = (ROOT / "sumo_nets" / "curve_r750.net.xml").read_text()
-    net.write_text({"truncated": src[: len(src) // 2], "not_xml": "this is not xml\n",
-                    "not_a_net": "<routes></routes>\n"}[kind])
+    net.write_text(
+        {"truncated": src[: len(src) // 2], "not_xml": "this is not xml\n", "not_a_net": "<routes></routes>\n"}[kind]
+    )
     p = _scenario(tmp_path, BASE, net=None)
     r = _ecas("run", str(p), "--out", str(tmp_path / "out"), "--no-plots")
     assert r.returncode == 2, r.stderr

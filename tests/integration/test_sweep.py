@@ -13,8 +13,18 @@ from ecas.tools.sweep import load_sweep, run_sweep
 
 ROOT = Path(__file__).resolve().parents[2]
 BASE = ROOT / "sumo_nets" / "scenarios" / "paper_r750_stopped.toml"
-KPIS = ("collision", "min_gap_m", "max_abs_ey_m", "max_abs_epsi_rad", "max_abs_beta_rad", "iaca_delta_rad",
-        "iaca_ax_mps2", "iaca_mz_nm", "qp_failures", "sim_time_s")
+KPIS = (
+    "collision",
+    "min_gap_m",
+    "max_abs_ey_m",
+    "max_abs_epsi_rad",
+    "max_abs_beta_rad",
+    "iaca_delta_rad",
+    "iaca_ax_mps2",
+    "iaca_mz_nm",
+    "qp_failures",
+    "sim_time_s",
+)
 
 
 def _sweep(tmp_path: Path, body: str) -> Path:
@@ -31,8 +41,11 @@ def _rows(out: Path) -> dict[str, dict]:
 def test_expansion_is_the_cartesian_product_plus_explicit_cases(tmp_path):
     """3 x 2 axes give 6 cases in product order, explicit [[case]] tables are appended, and case ids
     are stable (index + hash of the overrides) so that a rerun finds them again."""
-    p = _sweep(tmp_path, '[axes]\n"ego.speed_kmh" = [60.0, 70.0, 80.0]\n"road.friction" = [1.0, 0.4]\n'
-                         '[[case]]\n"ego.speed_kmh" = 90.0\n')
+    p = _sweep(
+        tmp_path,
+        '[axes]\n"ego.speed_kmh" = [60.0, 70.0, 80.0]\n"road.friction" = [1.0, 0.4]\n'
+        '[[case]]\n"ego.speed_kmh" = 90.0\n',
+    )
     sw = load_sweep(p)
     assert len(sw.cases) == 7
     assert sw.cases[0].overrides == {"ego.speed_kmh": 60.0, "road.friction": 1.0}
@@ -41,12 +54,15 @@ def test_expansion_is_the_cartesian_product_plus_explicit_cases(tmp_path):
     assert [c.id for c in load_sweep(p).cases] == [c.id for c in sw.cases]
 
 
-@pytest.mark.parametrize("body, expected", [
-    ('[axes]\n"ego.sped_kmh" = [60.0]\n', 'unknown key (did you mean "speed_kmh"?)'),
-    ('[axes]\n"road.friction" = [2.0]\n', "road.friction: 2.0"),
-    ('[axes]\n"ego.speed_kmh" = 60.0\n', "expected a non-empty list"),
-    ('axis = 1\n', 'axis: unknown key (did you mean "axes"?)'),
-])
+@pytest.mark.parametrize(
+    "body, expected",
+    [
+        ('[axes]\n"ego.sped_kmh" = [60.0]\n', 'unknown key (did you mean "speed_kmh"?)'),
+        ('[axes]\n"road.friction" = [2.0]\n', "road.friction: 2.0"),
+        ('[axes]\n"ego.speed_kmh" = 60.0\n', "expected a non-empty list"),
+        ("axis = 1\n", 'axis: unknown key (did you mean "axes"?)'),
+    ],
+)
 def test_malformed_sweep_is_a_config_error_before_any_run(tmp_path, body, expected):
     """A typo or a bad value in a sweep file fails at load, naming the file and the key."""
     with pytest.raises(ConfigError, match=r".*") as exc:
@@ -57,8 +73,12 @@ def test_malformed_sweep_is_a_config_error_before_any_run(tmp_path, body, expect
 def test_malformed_sweep_exit_code_2(tmp_path):
     """Through the CLI: exit 2 and one `error:` line."""
     p = _sweep(tmp_path, '[axes]\n"ego.sped_kmh" = [60.0]\n')
-    r = subprocess.run([sys.executable, "-m", "ecas.tools.cli", "sweep", str(p), "--out", str(tmp_path / "o")],
-                       capture_output=True, text=True, timeout=60)
+    r = subprocess.run(
+        [sys.executable, "-m", "ecas.tools.cli", "sweep", str(p), "--out", str(tmp_path / "o")],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert r.returncode == 2 and r.stderr.startswith("error: ") and "Traceback" not in r.stderr
 
 

@@ -28,8 +28,9 @@ PLAN = SimpleNamespace(status="solved", fallback=None, info={"engaged": True}, i
 CODEC = default_codec()
 
 
-def _drive(ch, n=200, plant=None, steer=lambda k: 0.03 * math.sin(k / 30.0),
-           torques=lambda k: (100.0 + k, 120.0, -50.0, 60.0)):
+def _drive(
+    ch, n=200, plant=None, steer=lambda k: 0.03 * math.sin(k / 30.0), torques=lambda k: (100.0 + k, 120.0, -50.0, 60.0)
+):
     """n cycles of the loop's calls with a real plant; returns [(command, applied)]."""
     plant = plant or Plant(vx=22.0)
     meas = plant.measure()
@@ -212,8 +213,11 @@ def test_direct_channel_and_make_channel_rules():
     d = make_channel("none", realtime=True)
     assert isinstance(d, DirectChannel) and d.tick(0.0, 0, 0.1, (1.0, 2.0, 3.0, 4.0)) == (0.1, (1.0, 2.0, 3.0, 4.0))
     assert make_channel("none") is None
-    for kwargs, msg in [({"faults": "drop=0.1"}, "--can-fault needs a bus"), ({"log_path": "x.asc"}, "--can-log"),
-                        ({"remote": True}, "--ecu remote")]:
+    for kwargs, msg in [
+        ({"faults": "drop=0.1"}, "--can-fault needs a bus"),
+        ({"log_path": "x.asc"}, "--can-log"),
+        ({"remote": True}, "--ecu remote"),
+    ]:
         with pytest.raises(ConfigError, match=msg):
             make_channel("none", **kwargs)
     with pytest.raises(ConfigError, match="exists only inside one process"):
@@ -269,7 +273,11 @@ def test_status_frame_carries_the_plan():
     assert len(seen) == 2 and seen[1][0] is E2EStatus.OK
     d = seen[0][1]
     assert (d["PlannerSt_Planner"], d["PlannerSt_QPStatus"], d["PlannerSt_Engaged"], d["PlannerSt_Iterations"]) == (
-        0, 0, 1, 12)
+        0,
+        0,
+        1,
+        12,
+    )
     assert d["PlannerSt_SolveTime"] == pytest.approx(1.0)
 
 

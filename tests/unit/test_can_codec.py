@@ -115,10 +115,15 @@ def test_strict_encode_refuses_nonfinite_and_out_of_range(bad):
         CODEC[M.STEER_CMD].encode(M.steer_cmd(bad, 0.0, True, 0))
 
 
-@pytest.mark.parametrize("steer,torques", [
-    (math.nan, (0.0, 0.0, 0.0, 0.0)), (0.01, (math.inf, 0.0, 0.0, 0.0)), (0.9, (0.0, 0.0, 0.0, 0.0)),
-    (0.01, (0.0, 0.0, -5000.0, 0.0)),
-])
+@pytest.mark.parametrize(
+    "steer,torques",
+    [
+        (math.nan, (0.0, 0.0, 0.0, 0.0)),
+        (0.01, (math.inf, 0.0, 0.0, 0.0)),
+        (0.9, (0.0, 0.0, 0.0, 0.0)),
+        (0.01, (0.0, 0.0, -5000.0, 0.0)),
+    ],
+)
 def test_sender_replaces_an_unencodable_command_by_the_safe_command(steer, torques):
     """NaN, inf or out-of-range never leave the controller: both frames carry the safe command
     (steering held at the last angle sent, zero torque), with valid E2E, and the event is counted."""
@@ -171,9 +176,12 @@ def _near_range(name):
         lo, hi = c.ranges[n]
         w = 0.1 * (hi - lo)
         tol = abs(c.resolution(n)) * 1e-6
-        return st.one_of(st.floats(lo - w, hi + w, allow_nan=False),
-                         st.sampled_from([lo, hi, lo - 2 * tol, hi + 2 * tol, lo - 0.5 * tol, hi + 0.5 * tol]),
-                         st.integers(int(math.ceil(lo)), int(math.floor(hi))) if hi - lo >= 1 else st.just(lo))
+        return st.one_of(
+            st.floats(lo - w, hi + w, allow_nan=False),
+            st.sampled_from([lo, hi, lo - 2 * tol, hi + 2 * tol, lo - 0.5 * tol, hi + 0.5 * tol]),
+            st.integers(int(math.ceil(lo)), int(math.floor(hi))) if hi - lo >= 1 else st.just(lo),
+        )
+
     return st.fixed_dictionaries({n: sig(n) for n in c.names})
 
 

@@ -110,11 +110,14 @@ def test_no_command_at_start_is_a_timeout_too():
 def test_actuator_limits_are_data_from_plant_params():
     """A plant with other limits gives an ECU with those limits: angle clamped, torque clamped
     per wheel, the steering slewed at the rate limit; each clamp counted."""
-    pp = PlantParams(max_steer_rad=0.1, max_steer_rate_radps=1.0, max_drive_torque_nm=300.0,
-                     max_brake_torque_nm=400.0)
+    pp = PlantParams(max_steer_rad=0.1, max_steer_rate_radps=1.0, max_drive_torque_nm=300.0, max_brake_torque_nm=400.0)
     p = EcuParams.from_plant(pp)
     assert (p.max_steer_rad, p.max_steer_rate_radps, p.max_drive_torque_nm, p.max_brake_torque_nm) == (
-        0.1, 1.0, 300.0, 400.0)
+        0.1,
+        1.0,
+        300.0,
+        400.0,
+    )
     link = Link(p)
     outs = [link.cycle(0.3, (500.0, -900.0, 100.0, 299.0)) for _ in range(15)]
     assert outs[0].steer_rad == pytest.approx(0.01)  # 1 rad/s * 10 ms

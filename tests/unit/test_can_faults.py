@@ -15,14 +15,17 @@ def test_fault_spec_parses_the_issue_example():
     assert not FaultSpec.parse("").active and not FaultSpec.parse("seed=3").active
 
 
-@pytest.mark.parametrize("text,msg", [
-    ("dorp=0.1", 'dorp: unknown key (did you mean "drop"?)'),
-    ("drop=2", "drop: 2.0 - is outside the allowed range [0.0, 1.0]"),
-    ("drop", "expected key=value"),
-    ("corrupt=x", "corrupt: expected a number"),
-    ("delay_ms=-1", "delay_ms: -1.0 ms is outside"),
-    ("seed=1.5", "seed: expected a number"),
-])
+@pytest.mark.parametrize(
+    "text,msg",
+    [
+        ("dorp=0.1", 'dorp: unknown key (did you mean "drop"?)'),
+        ("drop=2", "drop: 2.0 - is outside the allowed range [0.0, 1.0]"),
+        ("drop", "expected key=value"),
+        ("corrupt=x", "corrupt: expected a number"),
+        ("delay_ms=-1", "delay_ms: -1.0 ms is outside"),
+        ("seed=1.5", "seed: expected a number"),
+    ],
+)
 def test_fault_spec_errors_name_the_key(text, msg):
     with pytest.raises(ConfigError) as e:
         FaultSpec.parse(text)
@@ -81,10 +84,16 @@ def test_repeat_sends_the_same_frame_twice_in_a_row():
     assert inj.injected["repeat"] == 6
 
 
-@pytest.mark.parametrize("text,kind,channel", [
-    ("none", "none", None), ("virtual:abc", "virtual", "abc"), ("socketcan:vcan0", "socketcan", "vcan0"),
-    ("udp_multicast", "udp_multicast", "239.74.163.2"), ("udp_multicast:ff15::1,port=5000", "udp_multicast", "ff15::1"),
-])
+@pytest.mark.parametrize(
+    "text,kind,channel",
+    [
+        ("none", "none", None),
+        ("virtual:abc", "virtual", "abc"),
+        ("socketcan:vcan0", "socketcan", "vcan0"),
+        ("udp_multicast", "udp_multicast", "239.74.163.2"),
+        ("udp_multicast:ff15::1,port=5000", "udp_multicast", "ff15::1"),
+    ],
+)
 def test_bus_spec_parses(text, kind, channel):
     s = BusSpec.parse(text)
     assert (s.kind, s.channel) == (kind, channel)
@@ -97,11 +106,16 @@ def test_virtual_bus_names_are_unique_per_run():
     assert a.channel != b.channel and a.channel.startswith("ecas-")
 
 
-@pytest.mark.parametrize("text,msg", [
-    ("virtaul", 'unknown bus \'virtaul\' (did you mean "virtual"?)'), ("socketcan", "needs an interface"),
-    ("udp_multicast,port=x", "port must be an integer"), ("none:x", "takes no channel"),
-    ("virtual:a,port=1", "unknown option"),
-])
+@pytest.mark.parametrize(
+    "text,msg",
+    [
+        ("virtaul", "unknown bus 'virtaul' (did you mean \"virtual\"?)"),
+        ("socketcan", "needs an interface"),
+        ("udp_multicast,port=x", "port must be an integer"),
+        ("none:x", "takes no channel"),
+        ("virtual:a,port=1", "unknown option"),
+    ],
+)
 def test_bus_spec_errors(text, msg):
     with pytest.raises(ConfigError, match="--can"):
         BusSpec.parse(text)

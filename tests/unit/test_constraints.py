@@ -36,8 +36,15 @@ coords = st.floats(-200.0, 200.0)
 
 
 @settings(max_examples=200, deadline=None)
-@given(xr=coords, yr=coords, psi=angles, left=st.floats(0.5, 15.0), right=st.floats(0.5, 15.0),
-       frac=st.floats(0.0, 1.0, exclude_min=True, exclude_max=True), along=st.floats(-50.0, 50.0))
+@given(
+    xr=coords,
+    yr=coords,
+    psi=angles,
+    left=st.floats(0.5, 15.0),
+    right=st.floats(0.5, 15.0),
+    frac=st.floats(0.0, 1.0, exclude_min=True, exclude_max=True),
+    along=st.floats(-50.0, 50.0),
+)
 def test_road_halfplanes_hold_inside_the_road_and_fail_outside(xr, yr, psi, left, right, frac, along):
     """With ego half extent 0 and margin 0, a point at the reference pose's arc length with a
     lateral offset strictly inside (-right, left) satisfies both road half-planes (the current
@@ -98,14 +105,28 @@ def _gap(zx, zy, heading, front, rear, half_w, cx, cy, psi, length, width) -> fl
 
 
 @settings(max_examples=200, deadline=None)
-@given(cx=coords, cy=coords, psi=angles, length=obs_len, width=obs_wid,
-       front=ego_front, rear=ego_rear, half_w=ego_half_w, theta=st.floats(0.0, HEADING_MAX),
-       margin=st.floats(0.0, 1.0), radius=st.floats(0.0, 80.0), lat_w=st.floats(0.5, 10.0),
-       side=st.sampled_from([1, -1]), mode=st.sampled_from(["fcc", "rcc", "side", "behind"]),
-       t_line=st.floats(-80.0, 80.0), depth=st.floats(1e-6, 5.0), phi=st.floats(-1.0, 1.0))
-def test_collision_halfplane_excludes_the_inflated_footprint(cx, cy, psi, length, width, front, rear, half_w,
-                                                             theta, margin, radius, lat_w, side, mode, t_line,
-                                                             depth, phi):
+@given(
+    cx=coords,
+    cy=coords,
+    psi=angles,
+    length=obs_len,
+    width=obs_wid,
+    front=ego_front,
+    rear=ego_rear,
+    half_w=ego_half_w,
+    theta=st.floats(0.0, HEADING_MAX),
+    margin=st.floats(0.0, 1.0),
+    radius=st.floats(0.0, 80.0),
+    lat_w=st.floats(0.5, 10.0),
+    side=st.sampled_from([1, -1]),
+    mode=st.sampled_from(["fcc", "rcc", "side", "behind"]),
+    t_line=st.floats(-80.0, 80.0),
+    depth=st.floats(1e-6, 5.0),
+    phi=st.floats(-1.0, 1.0),
+)
+def test_collision_halfplane_excludes_the_inflated_footprint(
+    cx, cy, psi, length, width, front, rear, half_w, theta, margin, radius, lat_w, side, mode, t_line, depth, phi
+):
     """For any obstacle pose and size, ego dimensions, relative heading bound theta <= the
     planner's cap, passing side and mode: every CG point z inside the half-plane (at least 1e-6 m
     inside, anywhere along the boundary, near or far from the obstacle) puts the ego footprint,
@@ -122,14 +143,29 @@ def test_collision_halfplane_excludes_the_inflated_footprint(cx, cy, psi, length
 
 
 @settings(max_examples=200, deadline=None)
-@given(cx=coords, cy=coords, psi=angles, length=obs_len, width=obs_wid,
-       front=ego_front, rear=ego_rear, half_w=ego_half_w, theta=st.floats(0.0, HEADING_MAX),
-       margin=st.floats(0.0, 1.0), radius=st.floats(0.0, 80.0), lat_w=st.floats(0.5, 10.0),
-       side=st.sampled_from([1, -1]), fcc=st.booleans(), b3=st.floats(-12.0, 12.0),
-       t_line=st.floats(-80.0, 80.0), depth=st.floats(1e-6, 5.0), phi=st.floats(-1.0, 1.0))
-def test_collision_rows_with_displaced_p3_exclude_the_footprint(cx, cy, psi, length, width, front, rear, half_w,
-                                                                theta, margin, radius, lat_w, side, fcc, b3,
-                                                                t_line, depth, phi):
+@given(
+    cx=coords,
+    cy=coords,
+    psi=angles,
+    length=obs_len,
+    width=obs_wid,
+    front=ego_front,
+    rear=ego_rear,
+    half_w=ego_half_w,
+    theta=st.floats(0.0, HEADING_MAX),
+    margin=st.floats(0.0, 1.0),
+    radius=st.floats(0.0, 80.0),
+    lat_w=st.floats(0.5, 10.0),
+    side=st.sampled_from([1, -1]),
+    fcc=st.booleans(),
+    b3=st.floats(-12.0, 12.0),
+    t_line=st.floats(-80.0, 80.0),
+    depth=st.floats(1e-6, 5.0),
+    phi=st.floats(-1.0, 1.0),
+)
+def test_collision_rows_with_displaced_p3_exclude_the_footprint(
+    cx, cy, psi, length, width, front, rear, half_w, theta, margin, radius, lat_w, side, fcc, b3, t_line, depth, phi
+):
     """The vectorised FCC/RCC rows with P3 given explicitly, displaced laterally by b3 from the
     obstacle's axis (the planner puts P3 on the obstacle's lane line along the curve, R^2 / (2 R_c)
     off the axis: 1.4 m for R = 46 m on R_c = 750 m, up to 12 m on tight curves, either side, so
@@ -141,9 +177,19 @@ def test_collision_rows_with_displaced_p3_exclude_the_footprint(cx, cy, psi, len
     r = max(radius, geo.half_along_m + 0.5)
     sign = -1.0 if fcc else 1.0
     p3x, p3y = cx + sign * r * c - b3 * s, cy + sign * r * s + b3 * c
-    ax, ay, b = collision_rows(np.array([cx]), np.array([cy]), np.array([psi]), np.array([geo.half_along_m]),
-                               np.array([geo.half_across_m]), side, np.array([fcc]), np.array([radius]), lat_w,
-                               np.array([p3x]), np.array([p3y]))
+    ax, ay, b = collision_rows(
+        np.array([cx]),
+        np.array([cy]),
+        np.array([psi]),
+        np.array([geo.half_along_m]),
+        np.array([geo.half_across_m]),
+        side,
+        np.array([fcc]),
+        np.array([radius]),
+        lat_w,
+        np.array([p3x]),
+        np.array([p3y]),
+    )
     ax, ay, b = float(ax[0]), float(ay[0]), float(b[0])
     assert ax * p3x + ay * p3y == pytest.approx(b, abs=1e-9 * 300)  # the line passes through P3
     zx, zy = _line_point(ax, ay, b, cx, cy, t_line, depth)
@@ -157,10 +203,17 @@ def test_collision_rows_match_collision_halfplane():
     geos = [inflate(3.0, -2.0, 0.4, 4.5, 1.8, 2.5, 1.2, 0.3), inflate(-50.0, 10.0, -2.0, 12.0, 2.5, 2.2, 0.9, 0.0)]
     for side in (1, -1):
         for fcc in (True, False):
-            ax, ay, b = collision_rows(np.array([g.cx for g in geos]), np.array([g.cy for g in geos]),
-                                       np.array([g.psi for g in geos]), np.array([g.half_along_m for g in geos]),
-                                       np.array([g.half_across_m for g in geos]), side, np.array([fcc, fcc]),
-                                       np.array([30.0, 5.0]), 3.0)
+            ax, ay, b = collision_rows(
+                np.array([g.cx for g in geos]),
+                np.array([g.cy for g in geos]),
+                np.array([g.psi for g in geos]),
+                np.array([g.half_along_m for g in geos]),
+                np.array([g.half_across_m for g in geos]),
+                side,
+                np.array([fcc, fcc]),
+                np.array([30.0, 5.0]),
+                3.0,
+            )
             for i, g in enumerate(geos):
                 hp = collision_halfplane(g, side, "fcc" if fcc else "rcc", [30.0, 5.0][i], 3.0)
                 assert (hp.ax, hp.ay, hp.b) == pytest.approx((ax[i], ay[i], b[i]), abs=1e-12)
@@ -176,9 +229,19 @@ def test_collision_rows_p3_displaced_beyond_half_across_towards_passing_side():
     half_w = 0.75
     along, across = ego_extent(front, rear, half_w, 0.0)
     geo = inflate(0.0, 0.0, 0.0, 3.0, 2.0, along, across, 0.0)
-    ax, ay, b = collision_rows(np.array([0.0]), np.array([0.0]), np.array([0.0]), np.array([geo.half_along_m]),
-                               np.array([geo.half_across_m]), 1, np.array([False]), np.array([0.0]), 0.5,
-                               np.array([4.0]), np.array([2.0]))
+    ax, ay, b = collision_rows(
+        np.array([0.0]),
+        np.array([0.0]),
+        np.array([0.0]),
+        np.array([geo.half_along_m]),
+        np.array([geo.half_across_m]),
+        1,
+        np.array([False]),
+        np.array([0.0]),
+        0.5,
+        np.array([4.0]),
+        np.array([2.0]),
+    )
     zx, zy = _line_point(float(ax[0]), float(ay[0]), float(b[0]), 0.0, 0.0, 0.0, 1.0)
     assert _gap(zx, zy, 0.0, front, rear, half_w, 0.0, 0.0, 0.0, 3.0, 2.0) > 0.0
 
@@ -289,8 +352,9 @@ def test_follower_in_the_ego_lane_adds_no_constraint():
     """Rule 5: a vehicle behind the ego and overlapping it laterally, which the ego is not passing, is a
     follower: mode "follower" (no half-plane). The same vehicle ahead is passed ("fcc"), and a pass
     under way stays sticky after the ego has gone by (RCC keeps the ego clear while it returns)."""
-    args = dict(obs_width_m=1.8, half_across_m=2.1, left_edge_ey_m=7.5, right_edge_ey_m=-2.5, ego_width_m=1.8,
-                margin_m=0.3)
+    args = dict(
+        obs_width_m=1.8, half_across_m=2.1, left_edge_ey_m=7.5, right_edge_ey_m=-2.5, ego_width_m=1.8, margin_m=0.3
+    )
     dec = choose_side(0.0, 0.2, obstacle_behind=True, **args)
     assert dec.mode == "follower"
     ahead = choose_side(0.0, 0.2, obstacle_behind=False, **args)

@@ -74,8 +74,12 @@ def test_rect_gap_accepts_sequences_and_clockwise_order():
 # random rectangles: centres in a 20 m box, any heading, car- to truck-like sizes
 rects = st.builds(
     footprint,
-    st.floats(-10.0, 10.0), st.floats(-10.0, 10.0), st.floats(-math.pi, math.pi),
-    st.floats(0.5, 8.0), st.floats(0.3, 3.0), st.floats(-1.0, 1.0),
+    st.floats(-10.0, 10.0),
+    st.floats(-10.0, 10.0),
+    st.floats(-math.pi, math.pi),
+    st.floats(0.5, 8.0),
+    st.floats(0.3, 3.0),
+    st.floats(-1.0, 1.0),
 )
 
 
@@ -218,9 +222,17 @@ def test_iaca_errors():
 
 def _feed(acc, ts, values, marked=None, gaps=None):
     for k, (t, v) in enumerate(zip(ts, values, strict=True)):
-        acc.update(t, v, 2 * v, 100 * v, 0.1 * v, 0.01 * v, 0.001 * v,
-                   gaps=None if gaps is None else gaps(k),
-                   in_manoeuvre=bool(marked and marked[0] <= k <= marked[1]))
+        acc.update(
+            t,
+            v,
+            2 * v,
+            100 * v,
+            0.1 * v,
+            0.01 * v,
+            0.001 * v,
+            gaps=None if gaps is None else gaps(k),
+            in_manoeuvre=bool(marked and marked[0] <= k <= marked[1]),
+        )
 
 
 def test_accumulator_whole_run_matches_iaca():
@@ -283,8 +295,13 @@ def test_accumulator_edge_cases():
 
     def run(n):
         a = KPIAccumulator()
-        _feed(a, np.arange(n) * 0.01, np.full(n, 0.2), marked=(2, n - 2),
-              gaps=lambda k: {"lead": 10.0 - k * 1e-3, "car2": 5.0})
+        _feed(
+            a,
+            np.arange(n) * 0.01,
+            np.full(n, 0.2),
+            marked=(2, n - 2),
+            gaps=lambda k: {"lead": 10.0 - k * 1e-3, "car2": 5.0},
+        )
         return len(pickle.dumps(a))
 
     assert run(1000) == run(20000)

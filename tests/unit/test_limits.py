@@ -26,8 +26,9 @@ from hypothesis import HealthCheck, given, settings
 PLANT = PlantParams()
 
 
-@settings(max_examples=10_000, deadline=None, derandomize=True, database=None,
-          suppress_health_check=[HealthCheck.too_slow])
+@settings(
+    max_examples=10_000, deadline=None, derandomize=True, database=None, suppress_health_check=[HealthCheck.too_slow]
+)
 @given(limits_strategy())
 def test_no_command_frame_ever_exceeds_the_limits(outputs):
     frames, applied = command_path(outputs)
@@ -44,8 +45,12 @@ def test_the_limits_bind_on_a_step_that_exceeds_them():
     (_, s), (_, t) = sender.command_frames(0.5, (9e3, -9e3, 2000.0, -3000.0))
     steer, torque = steer_m.decode(bytes(s)), torque_m.decode(bytes(t))
     assert abs(steer["SteerCmd_Angle"] - PLANT.max_steer_rate_radps * CYCLE_S) < 1e-12
-    assert [torque[f"TorqueCmd_{w}"] for w in M.WHEELS] == [PLANT.max_drive_torque_nm, -PLANT.max_brake_torque_nm,
-                                                             PLANT.max_drive_torque_nm, -PLANT.max_brake_torque_nm]
+    assert [torque[f"TorqueCmd_{w}"] for w in M.WHEELS] == [
+        PLANT.max_drive_torque_nm,
+        -PLANT.max_brake_torque_nm,
+        PLANT.max_drive_torque_nm,
+        -PLANT.max_brake_torque_nm,
+    ]
     assert sender.limited == 1 and sender.replaced == 0
     (_, s), _ = sender.command_frames(math.nan, (0.0,) * 4)  # NaN: the safe command, steering held
     assert steer_m.decode(bytes(s))["SteerCmd_Angle"] == steer["SteerCmd_Angle"] and sender.replaced == 1
@@ -56,8 +61,12 @@ def test_limit_violations_sees_a_frame_beyond_the_limits():
     3000 N m of drive torque through (both inside the DBC's ranges), and limit_violations names them."""
     sender = CommandSender(default_codec())  # no limits: only the DBC's ranges
     db = _limits_setup()["db"]
-    frames = [[db.get_message_by_frame_id(fid).decode(bytes(d), decode_choices=False)
-               for fid, d in sender.command_frames(0.4, (3000.0, 0.0, 0.0, 0.0))]]
+    frames = [
+        [
+            db.get_message_by_frame_id(fid).decode(bytes(d), decode_choices=False)
+            for fid, d in sender.command_frames(0.4, (3000.0, 0.0, 0.0, 0.0))
+        ]
+    ]
 
     class Out:
         steer_rad, torques_nm = 0.0, (0.0, 0.0, 0.0, 0.0)

@@ -48,8 +48,14 @@ def test_delayed_steering_splits_the_hold_exactly():
     A, B = np.zeros((4, 4)), np.zeros((4, 2))  # lti_matrices, written out: the small-angle model at v
     A[0, 2], A[1, 3], B[1, 0], B[2, 1], B[3, 0] = 1.0, v, v * VEH.lr_m / VEH.wheelbase_m, 1.0, v / VEH.wheelbase_m
     x0 = np.array([0.0, 0.1, v, 0.02])
-    sol = solve_ivp(lambda t, x: A @ x + B @ np.array([d_prev if t < delay else d_now, a]), (0.0, ts), x0,
-                    rtol=1e-10, atol=1e-12, max_step=delay / 4)
+    sol = solve_ivp(
+        lambda t, x: A @ x + B @ np.array([d_prev if t < delay else d_now, a]),
+        (0.0, ts),
+        x0,
+        rtol=1e-10,
+        atol=1e-12,
+        max_step=delay / 4,
+    )
     ad, bd, b1d = lti_discrete_delayed(v, ts, delay, VEH)
     np.testing.assert_allclose(ad @ x0 + bd @ [d_now, a] + b1d * d_prev, sol.y[:, -1], atol=1e-9)
     with pytest.raises(ValueError, match="within"):
@@ -83,9 +89,14 @@ def test_heading_linearisation_follows_a_turn_the_frame_model_misreads():
     small-angle model runs ahead along x by > 0.6 m (why ltv_heading exists)."""
     v, ts, N, delta = 15.0, 0.1, 14, 0.057  # ~0.32 rad/s of yaw rate
     L, beta = VEH.wheelbase_m, math.atan(VEH.lr_m / VEH.wheelbase_m * math.tan(delta))
-    sol = solve_ivp(lambda t, x: [v * math.cos(x[2] + beta), v * math.sin(x[2] + beta),
-                                  v * math.cos(beta) * math.tan(delta) / L],
-                    (0.0, N * ts), [0.0, 0.0, 0.0], t_eval=ts * np.arange(N + 1), rtol=1e-10, atol=1e-12)
+    sol = solve_ivp(
+        lambda t, x: [v * math.cos(x[2] + beta), v * math.sin(x[2] + beta), v * math.cos(beta) * math.tan(delta) / L],
+        (0.0, N * ts),
+        [0.0, 0.0, 0.0],
+        t_eval=ts * np.arange(N + 1),
+        rtol=1e-10,
+        atol=1e-12,
+    )
     exact = sol.y.T  # (N + 1, 3): x, y, psi
     Ad, Bd, _, c = heading_ltv_matrices(np.full(N, v), ts, exact[:N, 2], VEH)
     Af, Bf = lti_discrete(v, ts, VEH)
@@ -180,11 +191,17 @@ def _step_residual(pl, qa, u, xi, delay):
     return worst
 
 
-@pytest.mark.parametrize("opts", [dict(ltv_heading=True), dict(steer_delay_s=0.05),
-                                  dict(ltv_heading=True, slip_model="steady_state", steer_delay_s=0.1),
-                                  dict(slip_model="dynamic"), dict(ltv_heading=True, slip_model="dynamic",
-                                                                   steer_delay_s=0.05, yaw_control_tau_s=0.1)],
-                         ids=["ltv", "delay", "ltv_ss_delay", "dynamic", "dynamic_all"])
+@pytest.mark.parametrize(
+    "opts",
+    [
+        dict(ltv_heading=True),
+        dict(steer_delay_s=0.05),
+        dict(ltv_heading=True, slip_model="steady_state", steer_delay_s=0.1),
+        dict(slip_model="dynamic"),
+        dict(ltv_heading=True, slip_model="dynamic", steer_delay_s=0.05, yaw_control_tau_s=0.1),
+    ],
+    ids=["ltv", "delay", "ltv_ss_delay", "dynamic", "dynamic_all"],
+)
 @pytest.mark.parametrize("solver", ["osqp", "piqp"])
 def test_the_qp_solution_obeys_each_model_option(opts, solver):
     """With each option the QP's predicted states satisfy that option's model, step by step, to the solvers'

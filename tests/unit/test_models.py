@@ -45,16 +45,19 @@ def test_continuous_matrices_are_the_jacobian_of_the_small_angle_model():
     x0 = np.array([3.0, -1.0, v, 0.0])
     u0 = np.zeros(2)
     h = 1e-6
-    J_x = np.column_stack([(kinematic_bicycle(x0 + h * e, u0, VEH) - kinematic_bicycle(x0 - h * e, u0, VEH))
-                           / (2 * h) for e in np.eye(4)])
-    J_u = np.column_stack([(kinematic_bicycle(x0, u0 + h * e, VEH) - kinematic_bicycle(x0, u0 - h * e, VEH))
-                           / (2 * h) for e in np.eye(2)])
+    J_x = np.column_stack(
+        [(kinematic_bicycle(x0 + h * e, u0, VEH) - kinematic_bicycle(x0 - h * e, u0, VEH)) / (2 * h) for e in np.eye(4)]
+    )
+    J_u = np.column_stack(
+        [(kinematic_bicycle(x0, u0 + h * e, VEH) - kinematic_bicycle(x0, u0 - h * e, VEH)) / (2 * h) for e in np.eye(2)]
+    )
     np.testing.assert_allclose(J_x, A, atol=1e-7)
     np.testing.assert_allclose(J_u, B, atol=1e-7)
     # small angles: exact and small-angle models differ at second order (1e-3 rad -> ~1e-6 relative)
     xi, u = np.array([0.0, 0.0, v, 1e-3]), np.array([1e-3, 0.5])
-    np.testing.assert_allclose(kinematic_bicycle(xi, u, VEH), kinematic_bicycle_exact(xi, u, VEH),
-                               rtol=0, atol=v * 1e-5)
+    np.testing.assert_allclose(
+        kinematic_bicycle(xi, u, VEH), kinematic_bicycle_exact(xi, u, VEH), rtol=0, atol=v * 1e-5
+    )
 
 
 @pytest.mark.parametrize("v", [1.0, 22.2])
@@ -116,11 +119,14 @@ def _riccati_limit(A, B, Q, R, iters=20000):
     raise AssertionError("Riccati recursion did not converge")
 
 
-@pytest.mark.parametrize("v, q_ey, q_epsi, q_v, r_delta, r_ax", [
-    (22.2, 0.1, 100.0, 0.5, 50.0, 0.2),  # MPCParams defaults at 80 km/h
-    (5.0, 1.0, 10.0, 2.0, 5.0, 1.0),
-    (35.0, 0.01, 500.0, 0.1, 200.0, 0.05),
-])
+@pytest.mark.parametrize(
+    "v, q_ey, q_epsi, q_v, r_delta, r_ax",
+    [
+        (22.2, 0.1, 100.0, 0.5, 50.0, 0.2),  # MPCParams defaults at 80 km/h
+        (5.0, 1.0, 10.0, 2.0, 5.0, 1.0),
+        (35.0, 0.01, 500.0, 0.1, 200.0, 0.05),
+    ],
+)
 def test_terminal_lqr_weights_are_the_riccati_limit(v, q_ey, q_epsi, q_v, r_delta, r_ax):
     """(p_ey, p_ey_psi, p_psi) is the limit of the backward Riccati recursion of the lateral
     subsystem ([y, psi] | delta of lti_discrete) and p_v that of v+ = v + ts a; the lateral block
@@ -140,7 +146,7 @@ def test_terminal_lqr_weights_are_the_riccati_limit(v, q_ey, q_epsi, q_v, r_delt
     pv_lim = _riccati_limit(np.eye(1), np.array([[ts]]), np.array([[q_v]]), np.array([[r_ax]]))
     assert p_v == pytest.approx(float(pv_lim[0, 0]), rel=1e-8)
     # the closed-form scalar root is the DARE p = q + p - p^2 ts^2 / (r + p ts^2)
-    assert p_v == pytest.approx(q_v + p_v - p_v ** 2 * ts ** 2 / (r_ax + p_v * ts ** 2), rel=1e-12)
+    assert p_v == pytest.approx(q_v + p_v - p_v**2 * ts**2 / (r_ax + p_v * ts**2), rel=1e-12)
 
 
 def test_exact_model_turns_on_a_circle():

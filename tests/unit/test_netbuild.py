@@ -59,8 +59,10 @@ def test_valid_spec_fields_and_defaults():
 
 def test_load_spec_names_the_file(tmp_path):
     path = tmp_path / "road.toml"
-    path.write_text('name = "road"\nlanes = 0\nlane_width_m = 5.0\nspeed_limit_kmh = 100.0\n'
-                    '[[segment]]\nkind = "straight"\nlength_m = 10.0\n')
+    path.write_text(
+        'name = "road"\nlanes = 0\nlane_width_m = 5.0\nspeed_limit_kmh = 100.0\n'
+        '[[segment]]\nkind = "straight"\nlength_m = 10.0\n'
+    )
     with pytest.raises(ConfigError, match=r"road\.toml: lanes: 0 is out of range; allowed \[1, 8\]"):
         nb.load_spec(path)
 
@@ -77,10 +79,8 @@ def test_load_spec_bad_toml_and_missing_file(tmp_path):
 @pytest.mark.parametrize(
     "data, pattern",
     [
-        (spec_with(lane_widht_m=5.0),
-         r'^t\.toml: lane_widht_m: unknown key \(did you mean "lane_width_m"\?\)'),
-        (seg_with(1, radus_m=5.0),
-         r'^t\.toml: segment\[1\]\.radus_m: unknown key \(did you mean "radius_m"\?\)'),
+        (spec_with(lane_widht_m=5.0), r'^t\.toml: lane_widht_m: unknown key \(did you mean "lane_width_m"\?\)'),
+        (seg_with(1, radus_m=5.0), r'^t\.toml: segment\[1\]\.radus_m: unknown key \(did you mean "radius_m"\?\)'),
         (spec_with(lanes=2.0), r"^t\.toml: lanes: expected an integer in \[1, 8\], got float 2\.0"),
         (spec_with(lanes=True), r"^t\.toml: lanes: expected an integer"),
         (spec_with(lanes=0), r"^t\.toml: lanes: 0 is out of range; allowed \[1, 8\]"),
@@ -91,33 +91,41 @@ def test_load_spec_bad_toml_and_missing_file(tmp_path):
         (spec_with(name="a b"), r"^t\.toml: name: 'a b' is not allowed"),
         (spec_with(closed="yes"), r"^t\.toml: closed: expected true or false"),
         (spec_with(segment=[]), r"^t\.toml: segment: expected an array"),
-        (seg_with(0, length_m=-5.0),
-         r"^t\.toml: segment\[0\]\.length_m: -5 m is out of range; allowed \[1, 100000\] m"),
+        (
+            seg_with(0, length_m=-5.0),
+            r"^t\.toml: segment\[0\]\.length_m: -5 m is out of range; allowed \[1, 100000\] m",
+        ),
         (seg_with(0, length_m=0.0), r"^t\.toml: segment\[0\]\.length_m: 0 m is out of range"),
-        (seg_with(2, radius_m=0.0),
-         r"^t\.toml: segment\[2\]\.radius_m: 0 m is out of range; allowed \(0, inf\) m"),
+        (seg_with(2, radius_m=0.0), r"^t\.toml: segment\[2\]\.radius_m: 0 m is out of range; allowed \(0, inf\) m"),
         (seg_with(2, radius_m=-750.0), r"^t\.toml: segment\[2\]\.radius_m: -750 m is out of range"),
         (seg_with(2, radius_m=None), r"^t\.toml: segment\[2\]\.radius_m: missing"),
-        (seg_with(2, direction="up"),
-         r"^t\.toml: segment\[2\]\.direction: 'up' is not allowed; allowed: left, right"),
+        (seg_with(2, direction="up"), r"^t\.toml: segment\[2\]\.direction: 'up' is not allowed; allowed: left, right"),
         (seg_with(1, kind="clothoide"), r'^t\.toml: segment\[1\]\.kind: .*did you mean "clothoid"'),
         (seg_with(0, radius_m=100.0), r'^t\.toml: segment\[0\]\.radius_m: not allowed for kind "straight"'),
-        (seg_with(1, radius_m=None),
-         r"^t\.toml: segment\[1\]\.direction: not allowed for a clothoid without"),
-        (seg_with(2, friction_by_lane=[0.4]),
-         r"^t\.toml: segment\[2\]\.friction_by_lane: expected a list of 2"),
+        (seg_with(1, radius_m=None), r"^t\.toml: segment\[1\]\.direction: not allowed for a clothoid without"),
+        (seg_with(2, friction_by_lane=[0.4]), r"^t\.toml: segment\[2\]\.friction_by_lane: expected a list of 2"),
         (seg_with(2, friction_by_lane=[0.4, 1.0]), r"^t\.toml: segment\[2\]\.friction_by_lane: give either"),
-        (seg_with(2, friction=None, friction_by_lane=[0.4, 2.0]),
-         r"^t\.toml: segment\[2\]\.friction_by_lane\[1\]: 2 is out of range"),
+        (
+            seg_with(2, friction=None, friction_by_lane=[0.4, 2.0]),
+            r"^t\.toml: segment\[2\]\.friction_by_lane\[1\]: 2 is out of range",
+        ),
         (seg_with(2, friction=-0.1), r"^t\.toml: segment\[2\]\.friction: -0\.1 is out of range"),
-        (spec_with(side_road=[{"at_s_m": 100.0, "side": "right", "flow": "in"}]),
-         r"^t\.toml: side_road\[0\]\.length_m: missing"),
-        (spec_with(side_road=[{"at_s_m": 100.0, "side": "right", "flow": "inn", "length_m": 50.0}]),
-         r'^t\.toml: side_road\[0\]\.flow: .*did you mean "in"'),
-        (spec_with(side_road=[{"at_s_m": 2000.0, "side": "right", "flow": "in", "length_m": 50.0}]),
-         r"^t\.toml: side_road\[0\]\.at_s_m: 2000 m is out of range; allowed \[5, 895\] m"),
-        (spec_with(side_road=[{"at_s_m": 202.0, "side": "right", "flow": "in", "length_m": 50.0}]),
-         r"^t\.toml: side_road\[0\]\.at_s_m: 202 m is 2 m from the segment joint at 200 m"),
+        (
+            spec_with(side_road=[{"at_s_m": 100.0, "side": "right", "flow": "in"}]),
+            r"^t\.toml: side_road\[0\]\.length_m: missing",
+        ),
+        (
+            spec_with(side_road=[{"at_s_m": 100.0, "side": "right", "flow": "inn", "length_m": 50.0}]),
+            r'^t\.toml: side_road\[0\]\.flow: .*did you mean "in"',
+        ),
+        (
+            spec_with(side_road=[{"at_s_m": 2000.0, "side": "right", "flow": "in", "length_m": 50.0}]),
+            r"^t\.toml: side_road\[0\]\.at_s_m: 2000 m is out of range; allowed \[5, 895\] m",
+        ),
+        (
+            spec_with(side_road=[{"at_s_m": 202.0, "side": "right", "flow": "in", "length_m": 50.0}]),
+            r"^t\.toml: side_road\[0\]\.at_s_m: 202 m is 2 m from the segment joint at 200 m",
+        ),
         (spec_with(closed=True), r"^t\.toml: closed: the road ends .* m from its start"),
     ],
 )
@@ -145,14 +153,22 @@ def test_friction_by_lane():
 
 
 def arc_spec(radius: float, length: float, direction: str = "left", **top) -> nb.RoadSpec:
-    return nb.parse_spec({"name": "arc", "lanes": 2, "lane_width_m": 5.0, "speed_limit_kmh": 100.0,
-                          "segment": [{"kind": "arc", "length_m": length, "radius_m": radius,
-                                       "direction": direction}], **top})
+    return nb.parse_spec(
+        {
+            "name": "arc",
+            "lanes": 2,
+            "lane_width_m": 5.0,
+            "speed_limit_kmh": 100.0,
+            "segment": [{"kind": "arc", "length_m": length, "radius_m": radius, "direction": direction}],
+            **top,
+        }
+    )
 
 
-@pytest.mark.parametrize("radius, direction, start, heading",
-                         [(500.0, "left", (0.0, 0.0), 0.0), (750.0, "right", (1234.5, -678.9), 37.0),
-                          (60.0, "left", (5.0, 5.0), -170.0)])
+@pytest.mark.parametrize(
+    "radius, direction, start, heading",
+    [(500.0, "left", (0.0, 0.0), 0.0), (750.0, "right", (1234.5, -678.9), 37.0), (60.0, "left", (5.0, 5.0), -170.0)],
+)
 def test_pure_arc_lies_on_circle(radius, direction, start, heading):
     spec = arc_spec(radius, 0.9 * math.pi * radius, direction, start=list(start), heading_deg=heading)
     line = nb.centre_line(spec)
@@ -172,9 +188,15 @@ def test_pure_arc_lies_on_circle(radius, direction, start, heading):
 def test_clothoid_matches_fresnel_closed_form():
     scipy_special = pytest.importorskip("scipy.special")
     radius, length = 500.0, 100.0
-    spec = nb.parse_spec({"name": "c", "lanes": 1, "lane_width_m": 5.0, "speed_limit_kmh": 100.0,
-                          "segment": [{"kind": "clothoid", "length_m": length, "radius_m": radius,
-                                       "direction": "left"}]})
+    spec = nb.parse_spec(
+        {
+            "name": "c",
+            "lanes": 1,
+            "lane_width_m": 5.0,
+            "speed_limit_kmh": 100.0,
+            "segment": [{"kind": "clothoid", "length_m": length, "radius_m": radius, "direction": "left"}],
+        }
+    )
     line = nb.centre_line(spec)
     a = math.sqrt(radius * length)  # clothoid parameter, kappa = s / A^2
     S, C = scipy_special.fresnel(line.s / (a * math.sqrt(math.pi)))
@@ -235,8 +257,9 @@ def check_edges(spec: nb.RoadSpec) -> None:
         pts = np.asarray(e.shape)
         steps = np.hypot(*np.diff(pts, axis=0).T)
         assert steps.sum() <= e.length_m + 1e-6  # chords never longer than the arc
-        if e.id.startswith("e") and not all(spec.segments[i].kind == "straight" for i in
-                                            _segments_of(spec, e.s0, e.s1)):
+        if e.id.startswith("e") and not all(
+            spec.segments[i].kind == "straight" for i in _segments_of(spec, e.s0, e.s1)
+        ):
             assert steps.max() <= nb.SHAPE_STEP_M + 1e-9
 
 
@@ -306,15 +329,28 @@ def test_side_roads_split_the_main_road():
 @settings(max_examples=40, deadline=None)
 @given(
     st.lists(
-        st.tuples(st.sampled_from(nb.SEGMENT_KINDS), st.floats(1.0, 700.0), st.floats(30.0, 3000.0),
-                  st.sampled_from(nb.DIRECTIONS)),
-        min_size=1, max_size=6),
+        st.tuples(
+            st.sampled_from(nb.SEGMENT_KINDS),
+            st.floats(1.0, 700.0),
+            st.floats(30.0, 3000.0),
+            st.sampled_from(nb.DIRECTIONS),
+        ),
+        min_size=1,
+        max_size=6,
+    ),
     st.floats(10.0, 400.0),
     st.floats(-180.0, 180.0),
 )
 def test_random_chains(segments, max_len, heading):
-    data = {"name": "h", "lanes": 1, "lane_width_m": 3.5, "speed_limit_kmh": 80.0,
-            "heading_deg": heading, "max_edge_length_m": max_len, "segment": []}
+    data = {
+        "name": "h",
+        "lanes": 1,
+        "lane_width_m": 3.5,
+        "speed_limit_kmh": 80.0,
+        "heading_deg": heading,
+        "max_edge_length_m": max_len,
+        "segment": [],
+    }
     for kind, length, radius, direction in segments:
         seg = {"kind": kind, "length_m": length}
         if kind != "straight":
@@ -324,7 +360,6 @@ def test_random_chains(segments, max_len, heading):
     check_edges(spec)
     line = nb.centre_line(spec)
     # total heading change = integral of the piecewise-linear curvature
-    turn = sum(0.5 * (k0 + k1) * s.length_m for s, (k0, k1) in zip(spec.segments, spec.curvatures(),
-                                                                     strict=True))
+    turn = sum(0.5 * (k0 + k1) * s.length_m for s, (k0, k1) in zip(spec.segments, spec.curvatures(), strict=True))
     assert line.psi[-1] - line.psi[0] == pytest.approx(turn, abs=1e-9)
     assert np.all(np.diff(line.s) > 0)

@@ -29,8 +29,9 @@ STRAIGHT = Reference.from_curvature([(3000.0, 0.0, 0.0)], left_width=7.5, right_
 WIDE = Reference.from_curvature([(2000.0, 0.0, 0.0)], left_width=50.0, right_width=50.0)
 R_CURVE = 500.0
 K_CURVE = -1.0 / R_CURVE  # curving right
-CURVE = Reference.from_curvature([(50.0, 0.0, 0.0), (60.0, 0.0, K_CURVE), (1200.0, K_CURVE, K_CURVE)],
-                                 left_width=7.5, right_width=2.5)
+CURVE = Reference.from_curvature(
+    [(50.0, 0.0, 0.0), (60.0, 0.0, K_CURVE), (1200.0, K_CURVE, K_CURVE)], left_width=7.5, right_width=2.5
+)
 
 
 # ------------------------------------------------------------------------------ parameters
@@ -66,8 +67,8 @@ def test_observer_gain_is_the_steady_state_kalman_gain():
     model is detectable (rank [[I - A, -G], [C, 0]] = n + n_d, Pannocchia & Rawlings 2003)."""
     v = 22.2
     C = disturbance_matrix(v, MPC.ts_s)[[1, 3]]
-    Q = np.diag([OF.sigma_w_dy_mps ** 2, OF.sigma_w_dpsi_radps ** 2])
-    R = np.diag([OF.sigma_v_y_m ** 2, OF.sigma_v_psi_rad ** 2])
+    Q = np.diag([OF.sigma_w_dy_mps**2, OF.sigma_w_dpsi_radps**2])
+    R = np.diag([OF.sigma_v_y_m**2, OF.sigma_v_psi_rad**2])
     P = solve_discrete_are(np.eye(2), C.T, Q, R)
     np.testing.assert_allclose(observer_gain(v, MPC.ts_s, OF), P @ C.T @ np.linalg.inv(C @ P @ C.T + R))
     poles = np.abs(observer_poles(v, MPC.ts_s, OF))
@@ -178,8 +179,12 @@ def test_lateral_error_rows_are_the_path_lateral_error():
 
     pl.qp.update = upd
     d = CURVE.sample(400.0)
-    ego = EgoState(float(d["x"]) - 1.0 * math.sin(float(d["psi"])), float(d["y"]) + 1.0 * math.cos(float(d["psi"])),
-                   float(d["psi"]) + 0.02, 22.2)
+    ego = EgoState(
+        float(d["x"]) - 1.0 * math.sin(float(d["psi"])),
+        float(d["y"]) + 1.0 * math.cos(float(d["psi"])),
+        float(d["psi"]) + 0.02,
+        22.2,
+    )
     plan = pl.plan(ego, CURVE, [])
     rows = captured["state_rows"]
     _, xi, _ = pl.qp.unpack(pl.qp.pack(plan.u, np.zeros((pl.horizon, 4)), np.zeros((pl.horizon, 2))))

@@ -47,12 +47,21 @@ LANE_BOUNDARY = 2.5  # m, between the ego's lane and the left one
 CURVED = demo_reference()  # straight, clothoid, R = 750 m arc to the right; two 5 m lanes
 
 
-def on_road(ref: Reference, s: float, e_y: float, v: float, dpsi: float = 0.0, oid: str = "",
-            length: float = 4.5, width: float = 1.8) -> Obstacle:
+def on_road(
+    ref: Reference,
+    s: float,
+    e_y: float,
+    v: float,
+    dpsi: float = 0.0,
+    oid: str = "",
+    length: float = 4.5,
+    width: float = 1.8,
+) -> Obstacle:
     d = ref.sample(s)
     psi = float(d["psi"])
-    return Obstacle(float(d["x"]) - e_y * math.sin(psi), float(d["y"]) + e_y * math.cos(psi), psi + dpsi, v,
-                    length, width, oid)
+    return Obstacle(
+        float(d["x"]) - e_y * math.sin(psi), float(d["y"]) + e_y * math.cos(psi), psi + dpsi, v, length, width, oid
+    )
 
 
 def ego_on(ref: Reference, s: float, e_y: float, v: float, dpsi: float = 0.0) -> EgoState:
@@ -97,8 +106,10 @@ def finite_horizon_lqr_u0(mp: MPCParams, v0: float, xi0: np.ndarray) -> np.ndarr
     N: q_x on x and p_terminal_scale * the DARE weights (p_ey, p_ey_psi cross term, p_psi, p_v)."""
     N, ts = mp.horizon, mp.ts_s
     Ad, Bd = lti_discrete(v0, ts, VEH)
-    pe, pep, pp, pv = (mp.p_terminal_scale * w for w in
-                       terminal_lqr_weights(v0, ts, mp.q_ey, mp.q_epsi, mp.q_v, mp.r_delta, mp.r_ax, VEH))
+    pe, pep, pp, pv = (
+        mp.p_terminal_scale * w
+        for w in terminal_lqr_weights(v0, ts, mp.q_ey, mp.q_epsi, mp.q_v, mp.r_delta, mp.r_ax, VEH)
+    )
     A = np.eye(5)
     A[:4, :4] = Ad
     A[0, 4] = ts * (V_REF - v0)
@@ -173,9 +184,11 @@ S_EGO = 300.0  # on the demo road's R = 750 m arc
 def three_obstacles(v: float) -> list[Obstacle]:
     """Stopped in the ego's lane 40 m ahead, moving in the adjacent lane 10 m ahead, and one
     falling back in the ego's lane 35 m behind (all three get rows)."""
-    return [on_road(CURVED, S_EGO + 40.0, 0.0, 0.0, oid="stopped"),
-            on_road(CURVED, S_EGO + 10.0, 5.0, 0.8 * v, oid="adjacent"),
-            on_road(CURVED, S_EGO - 35.0, 0.0, 0.9 * v, oid="behind")]
+    return [
+        on_road(CURVED, S_EGO + 40.0, 0.0, 0.0, oid="stopped"),
+        on_road(CURVED, S_EGO + 10.0, 5.0, 0.8 * v, oid="adjacent"),
+        on_road(CURVED, S_EGO - 35.0, 0.0, 0.9 * v, oid="behind"),
+    ]
 
 
 def _first_inputs(v: float, osqp_settings: dict) -> tuple[np.ndarray, np.ndarray, Plan]:
@@ -236,14 +249,25 @@ PLANNERS_BY_SOLVER = {s: make_planner("nominal", solver=s) for s in SOLVERS}
 
 obstacle_st = st.builds(
     lambda ds, e_y, dpsi, v, length, width: (ds, e_y, dpsi, v, length, width),
-    st.floats(-60.0, 120.0), st.floats(-8.0, 10.0), st.floats(-0.5, 0.5), st.floats(0.0, 40.0),
-    st.floats(2.0, 15.0), st.floats(1.0, 3.0))
+    st.floats(-60.0, 120.0),
+    st.floats(-8.0, 10.0),
+    st.floats(-0.5, 0.5),
+    st.floats(0.0, 40.0),
+    st.floats(2.0, 15.0),
+    st.floats(1.0, 3.0),
+)
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(solver=st.sampled_from(SOLVERS), s=st.floats(0.0, CURVED.length), e_y=st.floats(-30.0, 30.0),
-       dpsi=st.floats(-math.pi, math.pi), v=st.floats(0.0, 40.0), obstacles=st.lists(obstacle_st, max_size=4),
-       steps=st.integers(1, 3))
+@given(
+    solver=st.sampled_from(SOLVERS),
+    s=st.floats(0.0, CURVED.length),
+    e_y=st.floats(-30.0, 30.0),
+    dpsi=st.floats(-math.pi, math.pi),
+    v=st.floats(0.0, 40.0),
+    obstacles=st.lists(obstacle_st, max_size=4),
+    steps=st.integers(1, 3),
+)
 def test_outputs_finite_and_within_limits_for_any_finite_input(solver, s, e_y, dpsi, v, obstacles, steps):
     """For any finite ego (on or far off the road, any heading, 0..40 m/s) and up to four
     obstacles anywhere around it, every plan (a few consecutive steps, so warm starts and sticky
@@ -252,8 +276,10 @@ def test_outputs_finite_and_within_limits_for_any_finite_input(solver, s, e_y, d
     pl = PLANNERS_BY_SOLVER[solver]
     pl.reset()
     ego = ego_on(CURVED, s, e_y, v, dpsi)
-    obs = [on_road(CURVED, min(max(s + o[0], 0.0), CURVED.length), o[1], o[3], o[2], f"o{i}", o[4], o[5])
-           for i, o in enumerate(obstacles)]
+    obs = [
+        on_road(CURVED, min(max(s + o[0], 0.0), CURVED.length), o[1], o[3], o[2], f"o{i}", o[4], o[5])
+        for i, o in enumerate(obstacles)
+    ]
     for _ in range(steps):
         plan = pl.plan(ego, CURVED, obs)
         assert_plan_within_limits(plan, pl, ego)
@@ -262,8 +288,11 @@ def test_outputs_finite_and_within_limits_for_any_finite_input(solver, s, e_y, d
 
 
 @pytest.mark.parametrize("solver", SOLVERS)
-@pytest.mark.parametrize("bad", [dict(x=math.nan), dict(y=math.inf), dict(psi=math.nan), dict(vx=-math.inf)],
-                         ids=["x_nan", "y_inf", "psi_nan", "vx_-inf"])
+@pytest.mark.parametrize(
+    "bad",
+    [dict(x=math.nan), dict(y=math.inf), dict(psi=math.nan), dict(vx=-math.inf)],
+    ids=["x_nan", "y_inf", "psi_nan", "vx_-inf"],
+)
 @pytest.mark.parametrize("with_previous", [False, True], ids=["fresh", "after_plan"])
 def test_non_finite_ego_gives_a_fallback_plan(solver, bad, with_previous):
     """A non-finite state estimate never raises: the plan is a fallback ("shifted" or "brake")
@@ -361,8 +390,9 @@ def test_exception_inside_a_step_becomes_a_fallback(monkeypatch):
 
 
 @pytest.mark.parametrize("solver", SOLVERS)
-@pytest.mark.parametrize("e_y0, dpsi0", [(0.0, 0.0), (1.0, 0.03), (1.8, 0.05)],
-                         ids=["centred", "drifting_left", "near_boundary"])
+@pytest.mark.parametrize(
+    "e_y0, dpsi0", [(0.0, 0.0), (1.0, 0.03), (1.8, 0.05)], ids=["centred", "drifting_left", "near_boundary"]
+)
 def test_adjacent_lane_obstacle_alongside_keeps_the_ego_in_its_lane(solver, e_y0, dpsi0):
     """A car in the left lane alongside the ego at the ego's speed, and a stopped car in the
     ego's lane 50 m ahead (so the planner would like to move left): the planned CG stays in the
@@ -385,8 +415,10 @@ def test_adjacent_lane_obstacle_alongside_keeps_the_ego_in_its_lane(solver, e_y0
     for k in range(1, pl.horizon + 1):
         x, y, _, psi = plan.states[k]
         ox, oy = neighbour.at(k * MPC.ts_s)
-        gap = rect_gap(footprint(x, y, psi, VEH.length_m, VEH.width_m, offset),
-                       footprint(ox, oy, neighbour.psi, neighbour.length, neighbour.width))
+        gap = rect_gap(
+            footprint(x, y, psi, VEH.length_m, VEH.width_m, offset),
+            footprint(ox, oy, neighbour.psi, neighbour.length, neighbour.width),
+        )
         assert gap >= MPC.lateral_margin_m - tol
 
 
@@ -427,10 +459,16 @@ def test_obstacle_halfplanes_of_a_batch_equal_those_of_each_obstacle_alone():
     every mode (side, FCC/RCC, behind) and mixed batches."""
     blocked = [on_road(TWO_LANES, 140.0, e_y, 0.0, oid=f"b{i}", width=2.0) for i, e_y in enumerate((0.0, 2.6, 5.2))]
     scenes = [
-        blocked + [on_road(TWO_LANES, 105.0, 5.0, 20.0, oid="c"),  # left lane alongside: laterally clear
-                   on_road(TWO_LANES, 128.0, 0.0, 15.0, oid="d")],  # the ego's lane, before the blocked line
-        [on_road(TWO_LANES, 135.0, 0.0, 0.0, oid="a"), on_road(TWO_LANES, 105.0, 5.0, 20.0, oid="c"),
-         on_road(TWO_LANES, 150.0, 5.0, 10.0, oid="f")],
+        blocked
+        + [
+            on_road(TWO_LANES, 105.0, 5.0, 20.0, oid="c"),  # left lane alongside: laterally clear
+            on_road(TWO_LANES, 128.0, 0.0, 15.0, oid="d"),
+        ],  # the ego's lane, before the blocked line
+        [
+            on_road(TWO_LANES, 135.0, 0.0, 0.0, oid="a"),
+            on_road(TWO_LANES, 105.0, 5.0, 20.0, oid="c"),
+            on_road(TWO_LANES, 150.0, 5.0, 10.0, oid="f"),
+        ],
     ]
     modes, batches = set(), 0
     for obs in scenes:
@@ -476,8 +514,10 @@ def test_a_faster_car_cutting_in_inside_the_safety_radius_is_followed_not_passed
         worst_ey, min_ax = 0.0, 0.0
         for k in range(10):
             dt = 0.1 * k
-            obs = [Obstacle(cut.x + v_cut * dt, cut.y, cut.psi, v_cut, 4.5, 1.8, "cut"),
-                   Obstacle(left.x + 27.0 * dt, left.y, left.psi, 27.0, 4.5, 1.8, "left")]
+            obs = [
+                Obstacle(cut.x + v_cut * dt, cut.y, cut.psi, v_cut, 4.5, 1.8, "cut"),
+                Obstacle(left.x + 27.0 * dt, left.y, left.psi, 27.0, 4.5, 1.8, "left"),
+            ]
             plan = pl.plan(ego, TWO_LANES, obs)
             assert_plan_within_limits(plan, pl)
             worst_ey = max(worst_ey, float(np.max(np.abs(e_y_of(TWO_LANES, plan)))))

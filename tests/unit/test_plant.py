@@ -69,12 +69,12 @@ def test_steady_state_cornering_matches_linear_bicycle():
     c_af = 2 * TYRE.by * TYRE.cy * fz_f
     c_ar = 2 * TYRE.by * TYRE.cy * fz_r
     k_us = m / L * (VEH.lr_m / c_af - VEH.lf_m / c_ar)
-    delta = 1.0 * (L + k_us * v0 ** 2) / v0 ** 2  # ay = v r = 1 m/s^2
+    delta = 1.0 * (L + k_us * v0**2) / v0**2  # ay = v r = 1 m/s^2
     torque = resistance_n(v0) * VEH.wheel_radius_m / 4.0  # balance drag and rolling resistance
     p = Plant(vx=v0)
     p.advance(3.0, delta, (torque,) * 4, MU1)
     meas = p.measure()
-    expected = meas.vx * delta / (L + k_us * meas.vx ** 2)
+    expected = meas.vx * delta / (L + k_us * meas.vx**2)
     assert meas.r == pytest.approx(expected, rel=0.05)
     assert meas.ay == pytest.approx(1.0, rel=0.05)
     assert meas.vx == pytest.approx(v0, rel=0.01)
@@ -103,10 +103,16 @@ def test_friction_bound_per_tyre_any_state():
     inside the friction circle, sqrt(fx^2 + fy^2) <= mu Fz (1e-9 relative: rounding only)."""
 
     @settings(max_examples=200, deadline=None)
-    @given(vx=st.floats(-5.0, 60.0), vy=st.floats(-5.0, 5.0), r=st.floats(-2.0, 2.0),
-           w=st.lists(st.floats(0.0, 250.0), min_size=4, max_size=4),
-           delta=st.floats(-0.5, 0.5), mu=st.lists(st.floats(0.0, 1.2), min_size=4, max_size=4),
-           ax=st.floats(-10.0, 5.0), ay=st.floats(-10.0, 10.0))
+    @given(
+        vx=st.floats(-5.0, 60.0),
+        vy=st.floats(-5.0, 5.0),
+        r=st.floats(-2.0, 2.0),
+        w=st.lists(st.floats(0.0, 250.0), min_size=4, max_size=4),
+        delta=st.floats(-0.5, 0.5),
+        mu=st.lists(st.floats(0.0, 1.2), min_size=4, max_size=4),
+        ax=st.floats(-10.0, 5.0),
+        ay=st.floats(-10.0, 10.0),
+    )
     def check(vx, vy, r, w, delta, mu, ax, ay):
         p = Plant(vx=vx)
         p._s[3:6] = [vx, vy, r]
@@ -133,7 +139,7 @@ def test_straight_coasting_stays_straight_and_slows_by_resistance_only():
     p.advance(t_end, 0.0, ZERO_T, MU1)
     s = p.state_vector()
     assert abs(s[1]) < 1e-9 and abs(s[2]) < 1e-12 and abs(s[4]) < 1e-12 and abs(s[5]) < 1e-12
-    m_eff = VEH.mass_kg + 4 * VEH.wheel_inertia_kgm2 / VEH.wheel_radius_m ** 2
+    m_eff = VEH.mass_kg + 4 * VEH.wheel_inertia_kgm2 / VEH.wheel_radius_m**2
     a = VEH.drag_coef_n_per_mps2 / m_eff
     b = VEH.rolling_resistance * VEH.mass_kg * G_MPS2 / m_eff
     v_ref = math.sqrt(b / a) * math.tan(math.atan(v0 * math.sqrt(a / b)) - math.sqrt(a * b) * t_end)
@@ -180,8 +186,13 @@ def test_wheel_dynamics_stable_and_converged(v0):
     and brake with some steering, at 1 and 45 m/s: every state stays finite, wheel speeds stay
     >= 0, and the trajectory matches a dt = 0.1 ms run within 2 % of speed (the 2 ms run's
     first-order error through the slip-peak transients is ~0.5 %)."""
-    phases = [(1.0, 0.05, PAR.max_drive_torque_nm), (1.0, 0.0, -PAR.max_brake_torque_nm),
-              (1.0, 0.05, 300.0), (0.5, -0.05, -300.0), (1.0, 0.0, 100.0)]
+    phases = [
+        (1.0, 0.05, PAR.max_drive_torque_nm),
+        (1.0, 0.0, -PAR.max_brake_torque_nm),
+        (1.0, 0.05, 300.0),
+        (0.5, -0.05, -300.0),
+        (1.0, 0.0, 100.0),
+    ]
     results = []
     for dt in (PAR.dt_s, 1e-4):
         p = Plant(params=PlantParams(dt_s=dt), vx=v0)
@@ -198,8 +209,9 @@ def test_wheel_dynamics_stable_and_converged(v0):
     scale = max(v0, 5.0)
     for coarse, fine in zip(*results, strict=True):
         assert abs(coarse[3] - fine[3]) < 0.02 * scale
-        np.testing.assert_allclose(coarse[6:10] * VEH.wheel_radius_m,
-                                   fine[6:10] * VEH.wheel_radius_m, atol=0.02 * 250.0)
+        np.testing.assert_allclose(
+            coarse[6:10] * VEH.wheel_radius_m, fine[6:10] * VEH.wheel_radius_m, atol=0.02 * 250.0
+        )
 
 
 def test_no_chatter_after_brake_release_at_low_speed():
@@ -284,11 +296,19 @@ def test_lateral_relaxation_same_steady_state_slower_response():
     assert res[1][1] == pytest.approx(res[0][1], rel=0.005)
 
 
-@pytest.mark.parametrize("bad", [
-    dict(steer=math.nan), dict(steer=math.inf), dict(torques=(0.0, math.nan, 0.0, 0.0)),
-    dict(torques=(0.0, 0.0, -math.inf, 0.0)), dict(mu=(1.0, 1.0, 1.0, math.nan)),
-    dict(mu=(1.0, -0.1, 1.0, 1.0)), dict(torques=(0.0, 0.0, 0.0)), dict(mu="abcd"),
-])
+@pytest.mark.parametrize(
+    "bad",
+    [
+        dict(steer=math.nan),
+        dict(steer=math.inf),
+        dict(torques=(0.0, math.nan, 0.0, 0.0)),
+        dict(torques=(0.0, 0.0, -math.inf, 0.0)),
+        dict(mu=(1.0, 1.0, 1.0, math.nan)),
+        dict(mu=(1.0, -0.1, 1.0, 1.0)),
+        dict(torques=(0.0, 0.0, 0.0)),
+        dict(mu="abcd"),
+    ],
+)
 def test_bad_command_raises_and_leaves_state(bad):
     """A non-finite command, a negative or non-finite mu, or a wrong shape raises EcasError
     naming the problem, and the plant state and time are untouched (not poisoned)."""

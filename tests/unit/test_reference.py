@@ -64,8 +64,9 @@ REF_CIRC = Reference.from_curvature([(ARC_CIRC, 1.0 / R_CIRC, 1.0 / R_CIRC)])  #
 
 
 @settings(max_examples=150, deadline=None)
-@given(s=st.floats(5.0, ARC_CIRC - 5.0), e_y=st.floats(-20.0, 20.0), dpsi=st.floats(-3.0, 3.0),
-       turns=st.integers(-2, 2))
+@given(
+    s=st.floats(5.0, ARC_CIRC - 5.0), e_y=st.floats(-20.0, 20.0), dpsi=st.floats(-3.0, 3.0), turns=st.integers(-2, 2)
+)
 def test_project_points_at_known_offsets_on_a_circle(s, e_y, dpsi, turns):
     """A point at arc length s and lateral offset e_y (left positive: towards the centre of the CCW
     circle) with heading psi_ref(s) + dpsi (+ whole turns) projects back to (s, e_y, dpsi).
@@ -140,8 +141,12 @@ def test_sample_rows_is_sample_without_the_dict():
     """sample_rows (the planner's lookup of many points at once) and sample are linear interpolation of the
     reference's own arrays, clamped to the line: checked against np.interp column by column (1e-12 m:
     the same formula up to rounding); the horizon's arc lengths are s0 + ts * cumulative speeds (>= 0)."""
-    ref = Reference.from_curvature([(60.0, 0.0, 0.0), (60.0, 0.0, -1 / 750), (200.0, -1 / 750, -1 / 750)],
-                                   left_width=7.5, right_width=2.5, friction=0.6)
+    ref = Reference.from_curvature(
+        [(60.0, 0.0, 0.0), (60.0, 0.0, -1 / 750), (200.0, -1 / 750, -1 / 750)],
+        left_width=7.5,
+        right_width=2.5,
+        friction=0.6,
+    )
     s = np.array([-5.0, 0.0, 0.3, 17.77, 59.999, 60.0, 123.4, ref.length, ref.length + 3.0])
     rows, sc = ref.sample_rows(s)
     d = ref.sample(s)
@@ -152,8 +157,9 @@ def test_sample_rows_is_sample_without_the_dict():
         np.testing.assert_allclose(d[name], want, rtol=0, atol=1e-12)
     arcs = Reference.horizon_arcs(12.5, np.array([20.0, 21.0, -1.0]), 0.1)
     np.testing.assert_allclose(arcs, [12.5, 14.5, 16.6, 16.6], rtol=0, atol=1e-12)  # a negative speed counts as 0
-    np.testing.assert_allclose(ref.sample_horizon(12.5, [20.0, 21.0, -1.0], 0.1)["x"],
-                               np.interp(arcs, ref.s, ref.x), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        ref.sample_horizon(12.5, [20.0, 21.0, -1.0], 0.1)["x"], np.interp(arcs, ref.s, ref.x), rtol=0, atol=1e-12
+    )
 
 
 # ---------------------------------------------------------------------------------- from_curvature
@@ -170,13 +176,14 @@ def test_from_curvature_heading_is_integral_of_kappa():
     integral = sum(0.5 * (k0 + k1) * length for length, k0, k1 in segs)
     assert ref.psi[-1] == pytest.approx(0.3 + integral, abs=1e-12)
     assert ref.length == pytest.approx(195.5, abs=1e-9)
-    np.testing.assert_allclose(np.interp([20.0, 55.0, 70.0, 120.0, 195.5], ref.s, ref.kappa),
-                               [0.0, 0.5 * k, k, k, -0.5 * k], atol=1e-12)
+    np.testing.assert_allclose(
+        np.interp([20.0, 55.0, 70.0, 120.0, 195.5], ref.s, ref.kappa), [0.0, 0.5 * k, k, k, -0.5 * k], atol=1e-12
+    )
     # an arc of R = 150 m: positions on the exact circle within the trapezoidal drift
     # L ds^2 kappa^2 / 12 (9.3e-5 m over the 100 m arc; the rule's error per step is h^3/12 |f''|)
     arc = Reference.from_curvature([(100.0, k, k)])
     th = arc.s * k
-    drift = 100.0 * arc.ds ** 2 * k * k / 12.0
+    drift = 100.0 * arc.ds**2 * k * k / 12.0
     np.testing.assert_allclose(arc.x, np.sin(th) / k, rtol=0, atol=drift)
     np.testing.assert_allclose(arc.y, (1.0 - np.cos(th)) / k, rtol=0, atol=drift)
 
@@ -207,8 +214,7 @@ def test_per_point_widths_are_interpolated_along_s():
     The friction array behaves the same way."""
     x = np.arange(0.0, 101.0, 10.0)
     pts = np.column_stack([x, np.zeros_like(x)])
-    ref = Reference.from_polyline(pts, left_width=2.0 + 0.02 * x, right_width=3.0 - 0.01 * x,
-                                  friction=1.0 - 0.005 * x)
+    ref = Reference.from_polyline(pts, left_width=2.0 + 0.02 * x, right_width=3.0 - 0.01 * x, friction=1.0 - 0.005 * x)
     np.testing.assert_allclose(ref.left_width, 2.0 + 0.02 * ref.x, atol=1e-9)
     np.testing.assert_allclose(ref.right_width, 3.0 - 0.01 * ref.x, atol=1e-9)
     np.testing.assert_allclose(ref.friction, 1.0 - 0.005 * ref.x, atol=1e-9)
@@ -252,14 +258,18 @@ def test_edges_lie_at_the_widths_from_the_reference():
 # ---------------------------------------------------------------------------------- validation
 
 
-@pytest.mark.parametrize("xy, words", [
-    ([[0.0, 0.0], [np.nan, 1.0], [2.0, 0.0]], "finite"),
-    ([[0.0, 0.0], [1.0, np.inf]], "finite"),
-    ([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], "(n, 2)"),
-    ([0.0, 1.0, 2.0], "(n, 2)"),
-    ([[1.0, 2.0]], "n >= 2"),
-    ([[1.0, 2.0], [1.0, 2.0], [1.0, 2.0]], "coincide"),
-], ids=["nan", "inf", "three_columns", "flat", "single_point", "coincident"])
+@pytest.mark.parametrize(
+    "xy, words",
+    [
+        ([[0.0, 0.0], [np.nan, 1.0], [2.0, 0.0]], "finite"),
+        ([[0.0, 0.0], [1.0, np.inf]], "finite"),
+        ([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]], "(n, 2)"),
+        ([0.0, 1.0, 2.0], "(n, 2)"),
+        ([[1.0, 2.0]], "n >= 2"),
+        ([[1.0, 2.0], [1.0, 2.0], [1.0, 2.0]], "coincide"),
+    ],
+    ids=["nan", "inf", "three_columns", "flat", "single_point", "coincident"],
+)
 def test_from_polyline_rejects_bad_points(xy, words):
     """Bad point sets raise ConfigError with a message saying what is wrong."""
     with pytest.raises(ConfigError, match="Reference.xy") as exc:

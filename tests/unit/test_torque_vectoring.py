@@ -35,9 +35,21 @@ MU1 = (1.0, 1.0, 1.0, 1.0)
 
 
 def meas(vx=20.0, r=0.0, delta=0.0, fx=(0.0,) * 4, fy=(0.0,) * 4, fz=FZ_STATIC, vy=0.0):
-    return VehicleMeasurement(X=0.0, Y=0.0, psi=0.0, vx=vx, vy=vy, r=r, ax=0.0, ay=vx * r,
-                              delta=delta, omega=(vx / R,) * 4, fx=tuple(fx), fy=tuple(fy),
-                              fz=tuple(fz))
+    return VehicleMeasurement(
+        X=0.0,
+        Y=0.0,
+        psi=0.0,
+        vx=vx,
+        vy=vy,
+        r=r,
+        ax=0.0,
+        ay=vx * r,
+        delta=delta,
+        omega=(vx / R,) * 4,
+        fx=tuple(fx),
+        fy=tuple(fy),
+        fz=tuple(fz),
+    )
 
 
 def correction(cmd: TVCommand) -> list[float]:
@@ -54,6 +66,7 @@ def fx_budget(m: VehicleMeasurement, mu, tv: TVParams = TVParams()) -> list[floa
 
 
 # ---------------------------------------------------------------------------------- speed control
+
 
 def test_straight_line_at_commanded_speed_gives_no_correction_and_equal_torques():
     """v* = v, a_x* = 0, no steering, no yaw rate, tyres unloaded longitudinally: F_des = F(f) = 0,
@@ -109,6 +122,7 @@ def test_acceleration_feed_forward_adds_m_a_r():
 
 
 # ---------------------------------------------------------------------------------- yaw control
+
 
 def _turn(r_measured, delta=0.04, vx=20.0):
     """A left turn: measured lateral forces of a steady turn at r_measured."""
@@ -188,6 +202,7 @@ def test_realised_command_is_a_fixed_point():
 
 # ---------------------------------------------------------------------------------- limits
 
+
 def test_enabled_false_gives_equal_split_and_no_moment():
     """The paper's "without torque vectoring": T_ff / 4 per wheel, mz = 0, even in an
     understeering turn. Exact (rounding only)."""
@@ -245,9 +260,15 @@ mus = st.tuples(*[st.floats(0.0, 1.5)] * 4)
 
 @st.composite
 def scenarios(draw):
-    m = meas(vx=draw(st.floats(-2.0, 60.0)), r=draw(st.floats(-2.0, 2.0)),
-             delta=draw(st.floats(-0.5, 0.5)), fx=draw(forces), fy=draw(forces), fz=draw(loads),
-             vy=draw(st.floats(-5.0, 5.0)))
+    m = meas(
+        vx=draw(st.floats(-2.0, 60.0)),
+        r=draw(st.floats(-2.0, 2.0)),
+        delta=draw(st.floats(-0.5, 0.5)),
+        fx=draw(forces),
+        fy=draw(forces),
+        fz=draw(loads),
+        vy=draw(st.floats(-5.0, 5.0)),
+    )
     cmd_in = (draw(st.floats(-0.5, 0.5)), draw(st.floats(0.0, 60.0)), draw(st.floats(-10.0, 5.0)))
     return cmd_in, m, draw(mus)
 
@@ -267,9 +288,19 @@ def test_every_wheel_stays_inside_its_friction_circle(sc):
 
 
 @settings(max_examples=300, deadline=None)
-@given(finite, finite, finite, st.floats(-1e3, 1e3), st.floats(-1e2, 1e2), finite,
-       st.tuples(*[finite] * 4), st.tuples(*[finite] * 4), st.tuples(*[finite] * 4),
-       st.tuples(*[finite] * 4), st.booleans())
+@given(
+    finite,
+    finite,
+    finite,
+    st.floats(-1e3, 1e3),
+    st.floats(-1e2, 1e2),
+    finite,
+    st.tuples(*[finite] * 4),
+    st.tuples(*[finite] * 4),
+    st.tuples(*[finite] * 4),
+    st.tuples(*[finite] * 4),
+    st.booleans(),
+)
 def test_outputs_finite_for_finite_inputs(delta, v, ax, vx, r, d_meas, fx, fy, fz, mu, enabled):
     """Any finite input (including extreme and negative values) gives finite outputs: torques,
     mz, T_ff (as long as T_ff itself does not overflow), F_des. An overflowing combination is
@@ -321,7 +352,7 @@ def test_step_uses_the_same_cg_force_model():
     assert got[2] == pytest.approx(cmd.f_des[2], rel=1e-3)
 
 
-log_weights = st.floats(-9.0, 6.0).map(lambda e: 10.0 ** e)
+log_weights = st.floats(-9.0, 6.0).map(lambda e: 10.0**e)
 
 
 @settings(max_examples=200, deadline=None)
@@ -331,7 +362,7 @@ def test_any_allowed_weights_give_finite_commands_inside_the_friction_circle(sc,
     ill-conditioned 4x4 system): finite torques inside each friction circle (tolerance as in
     the friction-circle test)."""
     (delta, v, ax), m, mu = sc
-    tvp = TVParams(w_df=wdf, w_error_fx=wx, w_error_fy=wy, w_error_gz=wz, w_f=10.0 ** lwf)
+    tvp = TVParams(w_df=wdf, w_error_fx=wx, w_error_fy=wy, w_error_gz=wz, w_f=10.0**lwf)
     cmd = TorqueVectoring(tv=tvp).step(delta, v, ax, m, mu)
     assert all(math.isfinite(t) for t in cmd.torques_nm) and math.isfinite(cmd.mz_nm)
     for t, cap in zip(cmd.torques_nm, fx_budget(m, mu, tvp), strict=True):
