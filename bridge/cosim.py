@@ -51,8 +51,10 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+from ecas.ego_controller.angles import wrap_angle
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.kpi import KPIAccumulator, footprint, rect_gap
+from ecas.ego_controller.lane_keeping import LANE_HOLD_TAU_S, lane_keeping_steer, limit_steer
 from ecas.ego_controller.mpc.base import Plan
 from ecas.ego_controller.params import G_MPS2, PlantParams, VehicleParams
 from ecas.ego_controller.plant import Plant
@@ -67,8 +69,6 @@ FAILURE_LOG_MAX = 50  # failed planner periods listed one by one in summary["pla
 WORLD_EVENT_LOG_MAX = 100  # world events listed one by one in summary["world_events"]["log"] (all are counted)
 MRM_AFTER_FAILURES = 7  # K: consecutive failed planner periods that start the minimal-risk manoeuvre (docstring)
 MRM_STANDSTILL_MPS = 0.05  # m/s, below this the MRM holds the ego (minimal-risk condition reached)
-LANE_HOLD_TAU_S = 1.0  # s, time constant of the lateral offset under the lane-keeping law (poles ~3 rad/s, zeta 0.7)
-MRM_K_EY, MRM_K_EPSI = 0.05, 0.5  # rad/m, rad/rad: the lane-keeping law of the planner's braking fallback
 
 TRACE_COLUMNS = (
     "t",
@@ -436,14 +436,12 @@ class EgoEngine:
         p, ref, L = self.planner.p, self.ref, self.vehicle.wheelbase_m
         pr = self._pr  # the ego on the reference after the previous tick
         kap = float(np.interp(pr.s, ref.s, ref.kappa))
-        delta = L * kap - MRM_K_EY * pr.e_y - MRM_K_EPSI * pr.e_psi
         mu = self._mu(pr.s)[0]
         v = max(self.meas.vx, 1.0)
         d_max = min(p.max_steer_rad, p.max_lat_accel_frac * mu * G_MPS2 * L / (v * v))
         step = p.max_steer_rate_radps * TV_PERIOD_S
         prev = self._delta_cmd if math.isfinite(self._delta_cmd) else self.guard.last_steer
-        delta = min(max(delta, prev - step), prev + step)
-        self._delta_cmd = min(max(delta, -d_max), d_max) if math.isfinite(delta) else prev
+        self._delta_cmd = limit_steer(lane_keeping_steer(kap, pr.e_y, pr.e_psi, L), prev, step, d_max)
 
     def _mrm_tick(self, t: float) -> float:
         """This tick's MRM command (sets the held steering and a_x commands); returns v_cmd [m/s]."""
@@ -493,7 +491,7 @@ class EgoEngine:
         xp, yp = p0[0] + f * (p1[0] - p0[0]), p0[1] + f * (p1[1] - p0[1])
         psip = p0[3] + f * (p1[3] - p0[3])
         ey_plan = abs(-math.sin(psip) * (meas.X - xp) + math.cos(psip) * (meas.Y - yp))
-        epsi_plan = abs((meas.psi - psip + math.pi) % (2.0 * math.pi) - math.pi)
+        epsi_plan = abs(wrap_angle(meas.psi - psip))
         if not ey_plan <= self.plan_ey_max:  # NaN stays visible
             self.plan_ey_max = ey_plan
         if not epsi_plan <= self.plan_epsi_max:

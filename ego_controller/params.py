@@ -330,6 +330,40 @@ KMH = 1.0 / 3.6  # (m/s) per (km/h)
 G_MPS2 = 9.81  # m/s^2, standard gravity
 
 
+@dataclass(frozen=True)
+class Limit:
+    """The allowed range of an input that is not a parameter field (a scenario key, a command-line
+    option, a vehicle inserted into SUMO): one home per limit, read by every validator."""
+
+    lo: float | None
+    hi: float | None
+    unit: str = ""
+    lo_open: bool = False
+
+    def contains(self, v: float) -> bool:
+        if not math.isfinite(v):
+            return False
+        if self.lo is not None and (v <= self.lo if self.lo_open else v < self.lo):
+            return False
+        return self.hi is None or v <= self.hi
+
+    def check(self, key: str, v: object) -> float:
+        """float(v) if it is a finite number inside the range, else ConfigError "<key>: ..."."""
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(float(v)):
+            raise ConfigError(f"{key}: expected a finite number, got {v!r}")
+        f = float(v)
+        if not self.contains(f):
+            unit = f" {self.unit}" if self.unit else ""
+            raise ConfigError(f"{key}: {f:g}{unit} is outside {_fmt_range(self.lo, self.hi, self.lo_open)}{unit}")
+        return f
+
+
+FRICTION = Limit(0.0, 1.5, lo_open=True)  # road friction coefficient mu (1.0 dry asphalt; > 1 racing tyres)
+VEHICLE_LENGTH_M = Limit(0.1, 50.0, "m")  # any road user's length (a road train is ~50 m)
+VEHICLE_WIDTH_M = Limit(0.1, 10.0, "m")
+VEHICLE_SPEED_MPS = Limit(0.0, 150.0, "m/s")
+
+
 SLACK_DOC = (
     "L1 weight of the soft rows in this planner (the nominal's is MPCParams.slack_weight, 1e4). On the "
     "benchmark scene's QPs of the robust planner, 1e3 and 3e3 give the same slacks as 1e4 (the penalty "

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import solve_banded
 
+from .angles import wrap_angle
 from .errors import ConfigError
 
 
@@ -63,15 +64,6 @@ class Projection:
     s: float
     e_y: float
     e_psi: float
-
-
-def wrap_angle(a):
-    """Wrap an angle [rad] (float or array) to [-pi, pi)."""
-    return (
-        (np.asarray(a) + math.pi) % (2.0 * math.pi) - math.pi
-        if np.ndim(a)
-        else (a + math.pi) % (2.0 * math.pi) - math.pi
-    )
 
 
 def _per_point(value, n: int, name: str) -> np.ndarray:
@@ -292,8 +284,7 @@ class Reference:
             if s is not None and s_lo < s < s_hi and abs(s - s_hint) < window_m:
                 xr, yr, pr = pose(s)
                 e_y = -math.sin(pr) * (x - xr) + math.cos(pr) * (y - yr)
-                a = psi - pr  # wrap_angle's scalar branch, inline
-                return Projection(s, e_y, float((a + math.pi) % (2.0 * math.pi) - math.pi))
+                return Projection(s, e_y, float(wrap_angle(psi - pr)))
         if s_hint is not None and math.isfinite(s_hint):
             i0 = max(int((s_hint - self.s[0] - window_m) / self.ds), 0)
             i1 = min(int((s_hint - self.s[0] + window_m) / self.ds) + 2, self.s.size)

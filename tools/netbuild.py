@@ -77,6 +77,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from ecas.ego_controller.angles import wrap_angle
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.params import nearest
 
@@ -454,7 +455,7 @@ def _check_layout(spec: RoadSpec) -> None:
     if spec.closed:
         line = centre_line(spec)
         dist = math.hypot(line.x[-1] - line.x[0], line.y[-1] - line.y[0])
-        dpsi = (line.psi[-1] - line.psi[0] + math.pi) % (2 * math.pi) - math.pi
+        dpsi = wrap_angle(line.psi[-1] - line.psi[0])
         if dist > CLOSE_TOL_M or abs(dpsi) > CLOSE_TOL_RAD:
             raise ConfigError(
                 f"{spec.source}: closed: the road ends {dist:.3f} m from its start with a "

@@ -24,6 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..angles import wrap_angle
 from ..constraints import (
     HalfPlane,
     SideDecision,
@@ -35,6 +36,7 @@ from ..constraints import (
     safety_radius,
 )
 from ..errors import ConfigError
+from ..lane_keeping import lane_keeping_steer, limit_steer
 from ..models import (
     dynamic_ltv_matrices,
     heading_ltv_matrices,
@@ -44,7 +46,7 @@ from ..models import (
     terminal_lqr_weights,
 )
 from ..params import G_MPS2, LeadVehicleParams, MPCParams, VehicleParams
-from ..reference import Reference, wrap_angle
+from ..reference import Reference
 from ..types import EgoState, Obstacle
 from .base import Plan
 from .qp import TrackingQP
@@ -760,9 +762,8 @@ class NominalMPC:
             pr = ref.project(x, y, psi, s_hint=s_hint)
             s_hint = pr.s
             kap = float(np.interp(pr.s, ref.s, ref.kappa))
-            delta = L * kap - 0.05 * pr.e_y - 0.5 * pr.e_psi
             step = self.p.max_steer_rate_radps * ts
-            delta = float(np.clip(np.clip(delta, delta_prev - step, delta_prev + step), -d_max, d_max))
+            delta = limit_steer(lane_keeping_steer(kap, pr.e_y, pr.e_psi, L), delta_prev, step, d_max)
             delta_prev = delta
             a = a_min if v > 0.0 else 0.0
             u[k] = (delta, a)

@@ -50,8 +50,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import solve_discrete_are
 
+from ..angles import wrap_angle
 from ..params import OffsetFreeParams
-from ..reference import wrap_angle
 from .nominal import NominalMPC, Step
 
 

@@ -31,8 +31,8 @@ import math
 
 import numpy as np
 
+from ..angles import wrap_angle
 from ..params import RobustParams
-from ..reference import wrap_angle
 from ..robust_sets import TubeKey, TubeSets, band_centres, tube_sets
 from .nominal import NominalMPC, Step, bound_rows
 

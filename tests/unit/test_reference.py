@@ -7,8 +7,9 @@ import math
 
 import numpy as np
 import pytest
+from ecas.ego_controller.angles import wrap_angle
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.reference import Reference, wrap_angle
+from ecas.ego_controller.reference import Reference
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
