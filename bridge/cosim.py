@@ -51,6 +51,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+
 from ecas.ego_controller.angles import wrap_angle
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.kpi import KPIAccumulator, footprint, rect_gap

@@ -30,6 +30,7 @@ from typing import NamedTuple
 
 import libsumo
 import numpy as np
+
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.types import Obstacle
 

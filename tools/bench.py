@@ -28,6 +28,7 @@ import warnings
 from pathlib import Path
 
 import numpy as np
+
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.mpc.solvers import OSQP_EPS_ABS, OSQP_EPS_REL
 from ecas.ego_controller.params import KMH, MPCParams, VehicleParams

@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 import can
+
 from ecas.bridge.can import messages as M
 from ecas.bridge.can.bus import BusSpec, Frame
 from ecas.bridge.can.codec import Codec

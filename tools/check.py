@@ -49,6 +49,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
 from ecas.ego_controller.errors import ConfigError
 from ecas.sumo_nets import data_path
 
@@ -698,6 +699,7 @@ _LIMITS: dict = {}
 def _limits_setup() -> dict:
     if not _LIMITS:
         import cantools
+
         from ecas.bridge.can.codec import DBC_PATH
         from ecas.bridge.can.ecu import EcuParams
         from ecas.ego_controller.params import PlantParams, TVParams, TyreParams, VehicleParams

@@ -42,6 +42,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
 from ecas.ego_controller.params import G_MPS2, KMH, PlantParams, TVParams, TyreParams, VehicleParams
 from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.torque_vectoring import YAW_RATE_TAU_S, TorqueVectoring

@@ -77,6 +77,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
 from ecas.ego_controller.angles import wrap_angle
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.params import nearest

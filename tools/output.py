@@ -7,6 +7,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+
 from ecas.bridge.cosim import TRACE_COLUMNS, LoopResult
 
 

@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.mpc.base import PLANNERS, make_planner
 from ecas.sumo_nets import data_path

@@ -20,6 +20,7 @@ import math
 from pathlib import Path
 
 import numpy as np
+
 from ecas.ego_controller.params import KMH, MPCParams, RobustParams, VehicleParams
 from ecas.ego_controller.robust_sets import STATE_NAMES, STATE_UNITS, TubeKey, band_centres, tube_sets
 

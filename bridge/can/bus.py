@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import can
+
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import nearest
 

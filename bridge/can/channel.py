@@ -36,6 +36,7 @@ from pathlib import Path
 
 import can
 import numpy as np
+
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.params import PlantParams
 from ecas.ego_controller.types import VehicleMeasurement

@@ -28,6 +28,7 @@ from pathlib import Path
 
 import cantools
 from cantools.database.errors import EncodeError
+
 from ecas.ego_controller.errors import ConfigError, EcasError
 
 DBC_PATH = Path(__file__).with_name("ecas.dbc")

@@ -15,10 +15,11 @@ from pathlib import Path
 
 import can
 import cantools
-import ecas.bridge.can.channel as channel_mod
 import numpy as np
 import pytest
 from crccheck.crc import Crc8SaeJ1850
+
+import ecas.bridge.can.channel as channel_mod
 from ecas.bridge.can import messages as M
 from ecas.bridge.can.bus import msgpack_available, vcan_available
 from ecas.bridge.can.codec import DBC_PATH

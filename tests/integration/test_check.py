@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 
 import pytest
+
 from ecas.tools import cli
 from ecas.tools.check import campaign
 

@@ -10,6 +10,7 @@ import json
 
 import numpy as np
 import pytest
+
 from ecas.bridge.cosim import TRACE_COLUMNS
 from ecas.tools.demo import run_demo
 

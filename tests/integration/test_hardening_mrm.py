@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 import pytest
+
 from ecas.bridge.cosim import MRM_AFTER_FAILURES, TRACE_COLUMNS, CoSim
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticObstacle, AnalyticWorld

@@ -5,9 +5,10 @@ from __future__ import annotations
 
 import math
 
-import ecas.tools.manoeuvres as m
 import numpy as np
 import pytest
+
+import ecas.tools.manoeuvres as m
 from ecas.ego_controller.params import G_MPS2, KMH, VehicleParams
 from ecas.tools.manoeuvres import DWELL_S, FREQ_HZ, delta_03g, sine_with_dwell, steer_profile
 

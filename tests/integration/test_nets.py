@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.tools import netbuild as nb
 

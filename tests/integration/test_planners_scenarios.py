@@ -8,6 +8,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+
 from ecas.tools.run import run_scenario
 from ecas.tools.scenario import load_scenario
 

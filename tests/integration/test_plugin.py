@@ -9,6 +9,7 @@ import shutil
 from pathlib import Path
 
 import pytest
+
 from ecas.bridge import EgoPlugin
 from ecas.ego_controller.errors import ConfigError
 

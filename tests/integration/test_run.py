@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 import pytest
+
 from ecas.tools.check import BASE_SCENARIO
 from ecas.tools.run import run_scenario
 from ecas.tools.scenario import DEFAULT_SCENARIO, load_scenario

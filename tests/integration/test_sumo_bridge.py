@@ -23,6 +23,7 @@ import numpy as np
 import pytest
 import sumolib
 import sumolib.geomhelper as gh
+
 from ecas.bridge.sumo import SumoWorld
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.types import Obstacle

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+
 from ecas.ego_controller.errors import ConfigError
 from ecas.tools.sweep import load_sweep, run_sweep
 

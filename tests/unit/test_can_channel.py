@@ -11,6 +11,7 @@ from types import SimpleNamespace
 
 import can
 import pytest
+
 from ecas.bridge.can import messages as M
 from ecas.bridge.can.bus import BusSpec
 from ecas.bridge.can.channel import CanChannel, CanLog, DirectChannel, RemoteCanChannel, RemotePlant, make_channel

@@ -8,13 +8,14 @@ import math
 
 import cantools
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from ecas.bridge.can import messages as M
 from ecas.bridge.can.channel import CommandSender
 from ecas.bridge.can.codec import DBC_PATH, Codec, EncodeRefused, default_codec
 from ecas.bridge.can.e2e import E2EChecker, E2EStatus
 from ecas.ego_controller.params import PlantParams
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 CODEC = default_codec()
 ALL = sorted(CODEC.by_name)

@@ -5,6 +5,9 @@ from __future__ import annotations
 
 import pytest
 from crccheck.crc import Crc8SaeJ1850
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from ecas.bridge.can.e2e import (
     COUNTER_MODULO,
     E2EChecker,
@@ -15,8 +18,6 @@ from ecas.bridge.can.e2e import (
     e2e_crc,
     protect,
 )
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 # CRC-8 SAE J1850 (poly 0x1D, init 0xFF, xor-out 0xFF): the standard check value and the test
 # vectors of AUTOSAR SWS CRC Library (Crc_CalculateCRC8), each also computed by crccheck.

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import pytest
+
 from ecas.bridge.can import messages as M
 from ecas.bridge.can.channel import CommandSender
 from ecas.bridge.can.codec import default_codec

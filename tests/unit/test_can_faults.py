@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+
 from ecas.bridge.can.bus import BusSpec
 from ecas.bridge.can.faults import FaultInjector, FaultSpec
 from ecas.ego_controller.errors import ConfigError

@@ -8,6 +8,9 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from ecas.ego_controller.constraints import (
     SideDecision,
     choose_side,
@@ -21,8 +24,6 @@ from ecas.ego_controller.constraints import (
 )
 from ecas.ego_controller.kpi import footprint, rect_gap
 from ecas.ego_controller.params import MPCParams, VehicleParams
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 HEADING_CAP = MPCParams().max_planning_heading_rad  # 0.2 rad: the planner's default inflation heading
 # the largest inflation heading MPCParams accepts (1.0 rad): the properties must hold up to it

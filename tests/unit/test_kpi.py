@@ -7,10 +7,11 @@ import pickle
 
 import numpy as np
 import pytest
-from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.kpi import KPIAccumulator, _convex_gap, footprint, iaca, rect_gap
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.kpi import KPIAccumulator, _convex_gap, footprint, iaca, rect_gap
 
 SQ2 = math.sqrt(2.0)
 

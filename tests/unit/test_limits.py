@@ -15,13 +15,14 @@ from __future__ import annotations
 
 import math
 
+from hypothesis import HealthCheck, given, settings
+
 from ecas.bridge.can import messages as M
 from ecas.bridge.can.channel import CYCLE_S, CommandSender
 from ecas.bridge.can.codec import default_codec
 from ecas.bridge.can.ecu import EcuParams
 from ecas.ego_controller.params import PlantParams
 from ecas.tools.check import _limits_setup, command_path, limit_violations, limits_strategy
-from hypothesis import HealthCheck, given, settings
 
 PLANT = PlantParams()
 

@@ -8,6 +8,8 @@ import math
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
+
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.models import (
     dynamic_ltv_matrices,
@@ -23,7 +25,6 @@ from ecas.ego_controller.mpc.offset_free import OffsetFreeMPC
 from ecas.ego_controller.mpc.robust import RobustMPC
 from ecas.ego_controller.params import G_MPS2, MPCParams, VehicleParams
 from ecas.ego_controller.types import EgoState
-from scipy.integrate import solve_ivp
 
 VEH = VehicleParams()
 C = 12.15 * G_MPS2 * VEH.mass_kg / VEH.wheelbase_m  # the default stiffness per unit of axle lever (mu 1)

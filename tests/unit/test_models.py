@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+
 from ecas.ego_controller.models import (
     augmented_matrices,
     kinematic_bicycle,

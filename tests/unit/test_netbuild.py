@@ -8,10 +8,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from ecas.ego_controller.errors import ConfigError
-from ecas.tools import netbuild as nb
 from hypothesis import given, settings
 from hypothesis import strategies as st
+
+from ecas.ego_controller.errors import ConfigError
+from ecas.tools import netbuild as nb
 
 SUMO_NETS = Path(__file__).resolve().parents[2] / "sumo_nets"
 

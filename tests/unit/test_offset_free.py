@@ -10,6 +10,8 @@ import math
 
 import numpy as np
 import pytest
+from scipy.linalg import solve_discrete_are
+
 from ecas.bridge.cosim import TRACE_COLUMNS, CoSim
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticWorld
@@ -20,7 +22,6 @@ from ecas.ego_controller.mpc.offset_free import OffsetFreeMPC, disturbance_matri
 from ecas.ego_controller.params import MPCParams, OffsetFreeParams, VehicleParams
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.types import EgoState
-from scipy.linalg import solve_discrete_are
 
 VEH = VehicleParams()
 MPC = MPCParams()

@@ -6,6 +6,7 @@ import dataclasses
 import math
 
 import pytest
+
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import (
     LeadVehicleParams,

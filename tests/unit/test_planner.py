@@ -8,6 +8,9 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.kpi import footprint, rect_gap
 from ecas.ego_controller.models import lti_discrete, terminal_lqr_weights
@@ -17,8 +20,6 @@ from ecas.ego_controller.params import MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.types import EgoState, Obstacle
 from ecas.tools.demo import demo_reference
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
 
 VEH = VehicleParams()
 MPC = MPCParams()

@@ -9,12 +9,13 @@ import time
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from ecas.ego_controller.errors import EcasError
 from ecas.ego_controller.params import G_MPS2, PlantParams, TyreParams, VehicleParams
 from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.types import VehicleMeasurement
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 VEH = VehicleParams()
 TYRE = TyreParams()

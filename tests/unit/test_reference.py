@@ -7,11 +7,12 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from ecas.ego_controller.angles import wrap_angle
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.reference import Reference
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 R_ARC = 500.0  # m
 
@@ -314,8 +315,9 @@ def test_natural_cubic_is_scipys_natural_cubicspline(n):
     """reference._natural_cubic solves the same tridiagonal system as scipy's CubicSpline(bc_type="natural"):
     values and both derivatives agree to 1e-10 relative to the data's scale (rounding only; measured
     ~1e-15), on random uneven knots."""
-    from ecas.ego_controller.reference import _natural_cubic
     from scipy.interpolate import CubicSpline
+
+    from ecas.ego_controller.reference import _natural_cubic
 
     rng = np.random.default_rng(n)
     t = np.concatenate([[0.0], np.cumsum(rng.uniform(0.2, 4.0, n - 1))])

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from ecas.ego_controller.mpc.base import make_planner
 from ecas.ego_controller.mpc.robust import RobustMPC
 from ecas.ego_controller.params import MPCParams, RobustParams, VehicleParams

@@ -9,6 +9,8 @@ import json
 
 import numpy as np
 import pytest
+from scipy.linalg import solve_discrete_are
+
 from ecas.ego_controller.errors import ConfigError, InfeasibleError
 from ecas.ego_controller.models import lti_discrete
 from ecas.ego_controller.params import MPCParams, RobustParams, VehicleParams
@@ -23,7 +25,6 @@ from ecas.ego_controller.robust_sets import (
     tube_sets,
     unit_directions,
 )
-from scipy.linalg import solve_discrete_are
 
 VEH = VehicleParams()
 MPC = MPCParams()

@@ -9,6 +9,9 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import G_MPS2, PlantParams, TVParams, VehicleParams
 from ecas.ego_controller.torque_vectoring import (
@@ -19,8 +22,6 @@ from ecas.ego_controller.torque_vectoring import (
     cg_forces,
 )
 from ecas.ego_controller.types import VehicleMeasurement
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 VEH = VehicleParams()
 R = VEH.wheel_radius_m
