@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ecas.ego_controller.mpc.base import make_planner
+from ecas.ego_controller.mpc.registry import make_planner
 from ecas.ego_controller.params import MPCParams, PlantParams, TVParams, TyreParams, VehicleParams
 from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.torque_vectoring import TorqueVectoring

@@ -4,7 +4,8 @@ from ecas.ego_controller import EgoState, Obstacle, Reference, make_planner
 """
 
 from .errors import ConfigError, EcasError, InfeasibleError, SolverError
-from .mpc.base import Plan, make_planner
+from .mpc.base import Plan
+from .mpc.registry import make_planner
 from .reference import Reference
 from .types import EgoState, Obstacle, VehicleMeasurement
 

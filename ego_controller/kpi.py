@@ -180,7 +180,7 @@ def rect_gap(a: Any, b: Any) -> float:
     rb = b.tolist() if hasattr(b, "tolist") else b
     fa = _rect_frame(ra)
     fb = _rect_frame(rb) if fa is not None else None
-    if fb is None:
+    if fa is None or fb is None:
         return _convex_gap(ra, rb)
     sep_ab, d2_ab = _rect_side(fa, rb)
     sep_ba, d2_ba = _rect_side(fb, ra)

@@ -7,14 +7,16 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Sequence
 
 import numpy as np
+import numpy.typing as npt
 from scipy.linalg import expm
 
 from .params import VehicleParams
 
 
-def kinematic_bicycle(xi, u, vehicle: VehicleParams = VehicleParams()) -> np.ndarray:
+def kinematic_bicycle(xi: npt.ArrayLike, u: npt.ArrayLike, vehicle: VehicleParams = VehicleParams()) -> np.ndarray:
     """Paper eq. (label system_model), the small-angle kinematic single-track model:
     x' = v_x, y' = v_x psi + lr/(lf+lr) v_x delta, v_x' = a_x, psi' = v_x delta / (lf+lr)."""
     x, y, vx, psi = xi
@@ -23,7 +25,9 @@ def kinematic_bicycle(xi, u, vehicle: VehicleParams = VehicleParams()) -> np.nda
     return np.array([vx, vx * psi + vehicle.lr_m / L * vx * delta, ax, vx * delta / L])
 
 
-def kinematic_bicycle_exact(xi, u, vehicle: VehicleParams = VehicleParams()) -> np.ndarray:
+def kinematic_bicycle_exact(
+    xi: npt.ArrayLike, u: npt.ArrayLike, vehicle: VehicleParams = VehicleParams()
+) -> np.ndarray:
     """The same model without the small-angle approximation (slip angle beta = atan(lr tan(delta)/L)),
     used by tests and for rolling plans forward in the fixed frame."""
     x, y, vx, psi = xi
@@ -101,8 +105,7 @@ def lti_discrete_delayed(
         B_0 = [B_d(ts - delay)[:, delta], B_d(ts)[:, a_x]],   b_1 = A_d(ts - delay) B_d(delay)[:, delta]
 
     Returns (A_d, B_0, b_1); delay 0 gives lti_discrete and b_1 = 0. The steering actuator's slew over a
-    planner step and its lag make the wheels follow a step of the command ~0.1 s late (measured on the
-    ISO 3888-2 course: the one-step heading prediction erred by up to 0.04 rad in the lane changes)."""
+    planner step and its lag make the wheels follow a step of the command about 0.1 s late."""
     if not 0.0 <= delay_s <= ts_s + 1e-12:
         raise ValueError(f"steering delay {delay_s} s must be within [0, ts = {ts_s}] s")
     Ad, Bd = lti_discrete(v_nom_mps, ts_s, vehicle, gains)
@@ -127,7 +130,7 @@ def steady_state_gains(
     At v -> 0 both are the kinematic model's (lr / L, 1). With speed the rear axle needs a slip angle to
     carry the lateral force, so the CG's side slip turns negative: at 60 km/h ~ -0.43 delta for the paper's
     car on dry road, where the kinematic model says +0.46 delta (the car moves sideways the wrong way in
-    the prediction, measured on the ISO 3888-2 course: the plan lagged the line by ~0.5 m)."""
+    the prediction)."""
     m, lf, lr, L = vehicle.mass_kg, vehicle.lf_m, vehicle.lr_m, vehicle.wheelbase_m
     v2 = v_mps * v_mps
     k_v = m * (lr / front_stiffness_npr - lf / rear_stiffness_npr) / L
@@ -140,7 +143,7 @@ def heading_ltv_matrices(
     ts_s: float,
     psi_bar_rad: np.ndarray,
     vehicle: VehicleParams = VehicleParams(),
-    gains: list | None = None,
+    gains: Sequence[tuple[float, float] | None] | None = None,
     delay_s: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The kinematic model linearised about a guessed speed v_bar_k and heading psi_bar_k per step instead
@@ -239,7 +242,7 @@ def dynamic_ltv_matrices(
     v_bar_mps: np.ndarray,
     ts_s: float,
     psi_bar_rad: np.ndarray,
-    stiffness_npr: list,
+    stiffness_npr: Sequence[tuple[float, float]],
     vehicle: VehicleParams = VehicleParams(),
     yaw_tau_s: float = 0.0,
     delay_s: float = 0.0,
@@ -319,7 +322,7 @@ def augmented_matrices(
     return At, Bt, Ct
 
 
-@functools.lru_cache(maxsize=4096)  # ~5 ms per DARE: shared by every planner of the process
+@functools.lru_cache(maxsize=4096)  # a DARE per call: shared by every planner of the process
 def terminal_lqr_weights(
     v_nom_mps: float,
     ts_s: float,

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import difflib
 import math
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field, fields, replace
 from typing import Any, TypeVar
 
@@ -23,17 +23,17 @@ T = TypeVar("T", bound="Validated")
 
 def p(
     default: Any, lo: float | None = None, hi: float | None = None, unit: str = "", doc: str = "", lo_open: bool = False
-):
+) -> Any:
     """A dataclass field with a range and a unit. `lo_open`: the lower bound is exclusive."""
     return field(default=default, metadata={"lo": lo, "hi": hi, "unit": unit, "doc": doc, "lo_open": lo_open})
 
 
-def _fmt_range(lo, hi, lo_open) -> str:
+def _fmt_range(lo: float | None, hi: float | None, lo_open: bool) -> str:
     left = "(" if lo_open else "["
     return f"{left}{'-inf' if lo is None else lo}, {'inf' if hi is None else hi}]"
 
 
-def nearest(name: str, options) -> str:
+def nearest(name: str, options: Iterable[str]) -> str:
     """', did you mean "x"?' for the closest option, or ''."""
     close = difflib.get_close_matches(name, list(options), n=1, cutoff=0.5)
     return f' (did you mean "{close[0]}"?)' if close else ""
@@ -312,8 +312,7 @@ class TVParams(Validated):
         "1/N^2",
         "W_E weight on F_y error; 0: F_y is reachable only "
         "through sin(delta) "
-        "at the front, weighting it makes the WLS drive the front and brake the rear "
-        "(measured: +-1000 N m, 0.39 m/s speed error)",
+        "at the front, weighting it makes the WLS drive the front and brake the rear",
     )
     w_error_gz: float = p(4.0, 0.0, 1e6, "1/(N m)^2", "W_E weight on G_z error")
     w_df: float = p(0.05, 1e-9, 1e6, "1/N^2", "W_df: weight on the correction size")
@@ -365,10 +364,9 @@ VEHICLE_SPEED_MPS = Limit(0.0, 150.0, "m/s")
 
 
 SLACK_DOC = (
-    "L1 weight of the soft rows in this planner (the nominal's is MPCParams.slack_weight, 1e4). On the "
-    "benchmark scene's QPs of the robust planner, 1e3 and 3e3 give the same slacks as 1e4 (the penalty "
-    "stays exact: checked with PIQP at 1e-9) and cut OSQP's max_iter failures (cold start) from 19 to 4 "
-    "(1e3) and 8 (3e3) of 150; OSQP's accuracy problem with large L1 weights is in solvers.py"
+    "L1 weight of the soft rows in this planner (the nominal's is MPCParams.slack_weight, 1e4): lower "
+    "weights keep the penalty exact here and give OSQP fewer max_iter failures; OSQP's accuracy problem "
+    "with large L1 weights is in solvers.py"
 )
 
 
@@ -382,8 +380,7 @@ class OffsetFreeParams(Validated):
     (Pannocchia & Rawlings 2003; Maeder, Borrelli & Morari 2009). The noise levels below set its
     gain: the ratio sigma_w / sigma_v places the estimator poles (offset_free.observer_poles); the
     defaults give poles 0.80 / 0.76 at 80 km/h (time constant ~0.45 s at 10 Hz), fast against a curve
-    entry (~3 s). Four times larger sigma_w (poles 0.42 / 0.34) makes a limit cycle with the plant
-    without torque vectoring (measured on R = 500 m: mean |e_y| 0.09 m, period ~1.7 s).
+    entry (~3 s); much faster poles make a limit cycle with the plant without torque vectoring.
     """
 
     e_y_max_m: float = p(4.0, 0.1, 50.0, "m", "|e_y| bound (paper off:const)")
@@ -495,8 +492,7 @@ class RobustParams(Validated):
         1.0,
         1e9,
         "1/m",
-        SLACK_DOC + "; 3e3 here: with 1e3 the dense_traffic "
-        "scenario ended 0.17-0.23 m from a car, with 3e3 it passes (a chaotic case, see README)",
+        SLACK_DOC + "; 3e3 here (the dense_traffic scenario needs it, a chaotic case, see README)",
     )
     min_input_fraction: float = p(
         0.2,

@@ -65,6 +65,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -189,8 +190,10 @@ class Plant:
         return np.array(self._s, dtype=float)
 
     # ------------------------------------------------------------------ inputs
-    def _inputs(self, steer_cmd_rad, torques_nm, mu) -> tuple[float, ...]:
-        """Floats (numpy scalars would make every later operation ~5x slower) and checks."""
+    def _inputs(
+        self, steer_cmd_rad: float, torques_nm: Sequence[float], mu: Sequence[float]
+    ) -> tuple[float, float, float, float, float, float, float, float, float]:
+        """Floats (numpy scalars would make every later operation several times slower) and checks."""
         try:
             t0, t1, t2, t3 = torques_nm
             m0, m1, m2, m3 = mu
@@ -238,7 +241,9 @@ class Plant:
                 raise EcasError(f"Plant.step: friction {name} = {v!r} is negative")
 
     # ------------------------------------------------------------------ model
-    def _forces(self, s, mu0: float, mu1: float, mu2: float, mu3: float, ax_prev: float, ay_prev: float):
+    def _forces(
+        self, s: Any, mu0: float, mu1: float, mu2: float, mu3: float, ax_prev: float, ay_prev: float
+    ) -> tuple[Any, ...]:
         """Tyre and body forces at state s (load transfer from ax_prev, ay_prev).
 
         Returns (FX, FY, MZ, fx, fy, fz, k, vden, alpha_kin): body-frame force sums [N] and

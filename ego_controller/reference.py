@@ -33,8 +33,8 @@ def _natural_cubic(t: np.ndarray, y: np.ndarray, tt: np.ndarray):
     M at the knots solve the tridiagonal system h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} =
     6 (d_i - d_{i-1}), d_i the slope of segment i, with M_0 = M_{n-1} = 0 (de Boor 2001, "A Practical
     Guide to Splines", ch. IV; Press et al. 2007, "Numerical Recipes", sec. 3.3). The same spline as
-    scipy.interpolate.CubicSpline(bc_type="natural"), without importing scipy.interpolate (~0.4 s of
-    every process's start-up)."""
+    scipy.interpolate.CubicSpline(bc_type="natural"), without importing scipy.interpolate (a large part
+    of every process's start-up)."""
     n = t.size
     h = np.diff(t)
     d = np.diff(y, axis=0) / h[:, None]

@@ -43,7 +43,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.linalg import solve_discrete_are
-from scipy.spatial import ConvexHull
 
 from .errors import InfeasibleError
 from .models import lti_discrete
@@ -77,6 +76,8 @@ def hull_vertices(points: np.ndarray, tol: float = 1e-12) -> np.ndarray:
         return np.array([[pts.min()], [pts.max()]])
     if np.ptp(pts, axis=0).max() <= tol:
         return pts[:1]
+    from scipy.spatial import ConvexHull  # here, not at the top: an import that only the tube sets need
+
     hull = ConvexHull(pts)
     return pts[hull.vertices] if pts.shape[1] == 2 else pts[np.unique(hull.simplices)]
 
@@ -85,6 +86,8 @@ def h_rep(vertices: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(F, g) with P = {x : F x <= g} for a full-dimensional polytope given by its vertices."""
     if vertices.shape[1] == 1:
         return np.array([[1.0], [-1.0]]), np.array([vertices.max(), -vertices.min()])
+    from scipy.spatial import ConvexHull
+
     hull = ConvexHull(vertices)
     eq = hull.equations  # normal . x + offset <= 0, unit normals
     F, g = eq[:, :-1], -eq[:, -1]

@@ -48,8 +48,8 @@ Pipeline of one step (each stage cites its source beside the code):
    forces that already contain the last correction, cancels its own previous action: with wheels
    that realise a command within a step and the default weights (W_E grad_F^T grad_F >> W_df) it
    alternates between almost the full and almost no correction; in closed loop with the project's
-   plant (slower wheel/tyre response) it was a damped oscillation closing only part of the error
-   (rms yaw-rate error 0.070 against 0.051 rad/s here, 75 km/h sine steer, mu = 1). The form used
+   plant (slower wheel/tyre response) it is a damped oscillation closing only part of the error.
+   The form used
    here holds a correction the wheels realise and only adds what is still missing
    (tests/unit/test_torque_vectoring.py, fixed-point test).
    dT_i is bounded by TVParams.max_correction_nm; then each wheel's request is kept inside its
@@ -60,14 +60,12 @@ Pipeline of one step (each stage cites its source beside the code):
    equal split; the common-mode term l_f sin(delta) (F_FL + F_FR) is left out: it is not torque
    vectoring and is present without it).
 
-Tuning note (checked in closed loop with ego_controller/plant.py, 75 km/h sine steer, mu 1 and
-0.4): because the fixed point of the incremental correction is the allocation
+Tuning note: because the fixed point of the incremental correction is the allocation
 argmin |F_des - F(f)|^2_WE + |f|^2_Wf over the longitudinal forces, the F_y row, reachable only
 through sin(delta) at the front wheels, makes the front wheels drive and the rear ones brake
-whenever the lateral force lags M v r_ref (W_f = 0.01 hardly resists it): at the default
-w_error_fy = 1 that split reached ~+-1000 N m and cost up to 0.4 m/s of speed tracking. With
-w_error_fy = 0 the yaw tracking was better (rms yaw-rate error 0.051 against 0.063 rad/s at
-mu 0.4) with a third of the torque effort; the F_y row is kept because the paper has it.
+whenever the lateral force lags M v r_ref (W_f = 0.01 hardly resists it), at a cost in speed
+tracking; hence TVParams.w_error_fy = 0 by default (better yaw tracking with less torque effort). The
+F_y row is kept because the paper has it.
 
 With TVParams.enabled False (the paper's "without torque vectoring" runs): T_ff split equally,
 actuator limits only, no correction, mz_nm = 0. The CIM's F_des is still reported for logs.

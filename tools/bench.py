@@ -422,7 +422,7 @@ class CvxpyMPC:
 
 # ------------------------------------------------------------------------ bench planner
 def _make(name: str, solver: str, vehicle: VehicleParams, mpc: MPCParams):
-    from ecas.ego_controller.mpc.base import make_planner
+    from ecas.ego_controller.mpc.registry import make_planner
 
     return make_planner(name, solver=solver, vehicle=vehicle, mpc=mpc)
 

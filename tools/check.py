@@ -305,7 +305,7 @@ def install_planner_fault(kind: str | None, first: int = 0, count: int = 10**9, 
     """Make `ecas run` (ecas.tools.run.build_stack) build an InjectedPlanner; returns a dict that holds it
     after the run ("planner"). For the child process of one case only."""
     import ecas.tools.run as run_mod
-    from ecas.ego_controller.mpc.base import make_planner
+    from ecas.ego_controller.mpc.registry import make_planner
 
     orig = run_mod.build_stack
     holder: dict = {}

@@ -24,8 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.mpc.base import PLANNERS, make_planner
+from ecas.ego_controller.mpc.registry import available_planners
 from ecas.sumo_nets import data_path
 from ecas.tools.sweep import Case, Sweep, run_sweep
 
@@ -33,17 +32,6 @@ SCENARIOS = data_path("scenarios")
 PAPER = data_path("paper")
 SPEEDS = (60.0, 65.0, 70.0, 75.0, 80.0)
 RADII = (500, 550, 600, 650, 700, 750)
-
-
-def available_planners() -> tuple[str, ...]:
-    out = []
-    for name in PLANNERS:
-        try:
-            make_planner(name)
-            out.append(name)
-        except ConfigError:
-            pass
-    return tuple(out)
 
 
 def _read_paper(name: str) -> list[dict]:

@@ -24,9 +24,8 @@ the nominal planner's. What changes:
   augmented model when the state itself is measured. The estimation error obeys e+ = (I - L G_lat) e;
   with the default noise levels its eigenvalues are 0.80 / 0.76 at 80 km/h (`observer_poles`): a time
   constant of ~0.45 s, fast against a curve entry (~3 s) and slow enough not to pass the plant's
-  intra-period transients (50 ms steering lag, yaw dynamics) into the steering: poles at 0.4 (sigma_w
-  four times larger) gave a limit cycle without torque vectoring (mean |e_y| 0.09 m on R = 500 m),
-  a deadbeat gain (L = G_lat^-1) worse still.
+  intra-period transients (50 ms steering lag, yaw dynamics) into the steering (much faster poles, and
+  a deadbeat gain L = G_lat^-1 more so, make a limit cycle without torque vectoring).
   The detectability condition of Pannocchia & Rawlings (rank [[I - A, -G], [C, 0]] = n + n_d) holds
   because C = I and G has full column rank.
 * Target calculation (Maeder et al. 2009, sec. 3, in closed form for this model). Offset-free
@@ -52,7 +51,8 @@ from scipy.linalg import solve_discrete_are
 
 from ..angles import wrap_angle
 from ..params import OffsetFreeParams
-from .nominal import NominalMPC, Step
+from .frame import Step
+from .nominal import NominalMPC
 
 
 def disturbance_matrix(v_nom_mps: float, ts_s: float) -> np.ndarray:

@@ -50,8 +50,8 @@ from .solvers import INF, QPResult, make_solver
 
 BIG = 1e6  # bound of an inactive half-plane row (finite: PIQP warns on rows with two infinite bounds)
 # Slack variables in units of SLACK_UNIT_M metres (1: plain metres). Scaling them down to bring their
-# L1 cost coefficient near 1 made OSQP report spurious infeasibility and hit max_iter (measured), so
-# the accuracy problem of the large slack weight is met by OSQP's tolerances instead (solvers.py).
+# L1 cost coefficient near 1 makes OSQP report spurious infeasibility and hit max_iter, so the accuracy
+# problem of the large slack weight is met by OSQP's tolerances instead (solvers.py).
 SLACK_UNIT_M = 1.0  # m
 
 

@@ -34,7 +34,9 @@ import numpy as np
 from ..angles import wrap_angle
 from ..params import RobustParams
 from ..robust_sets import TubeKey, TubeSets, band_centres, tube_sets
-from .nominal import NominalMPC, Step, bound_rows
+from .frame import Step
+from .input_bounds import bound_rows
+from .nominal import NominalMPC
 
 PSI_ROW_SCALE_M_PER_RAD = 10.0  # m/rad: the psi rows' slack is the road slack, in metres
 
@@ -107,7 +109,7 @@ class RobustMPC(NominalMPC):
         self._xbar_next = None  # set again by _finish when this step is solved
         qa["Ad"], qa["Bd"] = ts.A_bar, ts.B_bar  # label RMPC-model_nom
         qa["xi0"] = xbar0
-        qa["terminal"] = self._terminal(band)
+        qa["terminal"] = self.prediction.terminal(band)
         # inputs: U_bar = U (-) K Z, inside the step's (friction) bounds shrunk by K Z
         d_step = min(st.d_max, ts.u_hi[0])
         d_bar = d_step - ts.kz_hi[0]

@@ -48,10 +48,9 @@ class OSQPSolver(QPSolver):
     """OSQP 1.x (ADMM), warm-started from the caller's guess.
 
     Tolerances: eps_abs 1e-5, eps_rel 1e-6. OSQP scales its relative dual tolerance by the largest
-    |q| entry, which the constraints' L1 slack weight (1e4) dominates: at eps 1e-4 the optimality
-    check held only to ~1 and delta_0 came out 1.2 % off the exact (PIQP, LQR-oracle) answer, a_x
-    0.05 m/s^2 off (measured). At these settings the first input agrees with PIQP within
-    1e-3 rad / 1e-2 m/s^2 (tests), at about twice the iterations (median 110 against 50)."""
+    |q| entry, which the constraints' L1 slack weight (1e4) dominates: at looser tolerances the
+    optimality check holds only to ~1 and the first input is visibly off the exact (PIQP, LQR-oracle)
+    answer. At these settings it agrees with PIQP within 1e-3 rad / 1e-2 m/s^2 (tests)."""
 
     name = "osqp"
 

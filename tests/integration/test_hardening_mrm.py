@@ -56,7 +56,7 @@ def test_mrm_starts_after_exactly_k_consecutive_failures(count):
 def test_mrm_stops_in_lane_on_the_curve_and_holds_the_ego():
     """OSQP max_iter = 1 from the start, no backup solver: every period fails, the MRM brakes from 80 km/h to
     a stop in the ego's lane of the R = 750 m arc at the road's limit, and holds it there."""
-    from ecas.ego_controller.mpc.base import make_planner
+    from ecas.ego_controller.mpc.registry import make_planner
 
     def one_iteration(p):
         return InjectedPlanner(

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import csv
 
-from ecas.tools.paper import available_planners, run_paper
+from ecas.ego_controller.mpc.registry import available_planners
+from ecas.tools.paper import run_paper
 
 SPEED_COLS = [
     "planner",
@@ -33,17 +34,19 @@ RADIUS_COLS = [
 
 
 def test_paper_quick_writes_tables_claims_and_figures(tmp_path):
-    """The reduced grid (60/80 km/h; R = 500/750 m, TV on/off) runs every available planner: the tables
-    have the issue's columns and one row per (planner, speed) / (planner, radius, TV), the paper's values
-    sit beside ours, claims.md lists C1..C9 with a verdict each, and C1 (no collision at high friction)
-    holds."""
+    """The reduced grid (60/80 km/h; R = 500/750 m, TV on/off) runs every registered planner (one that
+    fails to build fails its cases, and this test): the tables have the issue's columns and one row per
+    (planner, speed) / (planner, radius, TV), the paper's values sit beside ours, claims.md lists C1..C9
+    with a verdict each, and C1 (no collision at high friction) holds."""
     res = run_paper(tmp_path, quick=True, workers=2, progress=False)
     planners = available_planners()
+    assert planners == ("nominal", "offset_free", "robust")
     assert res["failed"] == 0
     with (tmp_path / "table_speed.csv").open() as f:
         rows = list(csv.DictReader(f))
     assert all(c in rows[0] for c in SPEED_COLS)
     assert len(rows) == 2 * len(planners)
+    assert {r["planner"] for r in rows} == set(planners)
     assert all(r["paper_iaca_delta_rad"] and r["iaca_delta_rad"] for r in rows)
     with (tmp_path / "table_radius.csv").open() as f:
         rows_r = list(csv.DictReader(f))

@@ -1,5 +1,7 @@
 """Convex constraints (ego_controller/constraints.py): road half-planes, footprint inflation,
-FCC/RCC/side/behind half-planes against the real footprints, and the passing-side rule."""
+FCC/RCC/side/behind half-planes against the real footprints, and the passing-side rule. The row
+builders tested here are the ones the planner calls (ego_controller/mpc/obstacle_rows.py, nominal.py);
+the scalar conveniences (road_halfplanes, collision_halfplane, step_mode) are built on them."""
 
 from __future__ import annotations
 
@@ -13,13 +15,20 @@ from hypothesis import strategies as st
 
 from ecas.ego_controller.constraints import (
     SideDecision,
+    behind_arcs,
+    behind_rows,
     choose_side,
     collision_halfplane,
     collision_rows,
     ego_extent,
+    fcc_steps,
     inflate,
+    p3_arcs,
     road_halfplanes,
+    road_rows,
     safety_radius,
+    side_active,
+    side_rows,
     step_mode,
 )
 from ecas.ego_controller.kpi import footprint, rect_gap
@@ -76,6 +85,21 @@ def test_road_halfplanes_shift_inwards_by_extent_and_margin():
     assert hl.value(55.0, 1.9) == pytest.approx(0.0, abs=1e-12)
     assert hr.value(-5.0, -0.9) == pytest.approx(0.0, abs=1e-12)
     assert not hl.contains(0.0, 1.95) and not hr.contains(0.0, -0.95)
+
+
+def test_road_rows_over_steps_are_road_halfplanes_at_each_step():
+    """The planner's road rows over a horizon (arrays of steps) are, step by step, the half-planes of
+    road_halfplanes at that step (to 1e-12: math.sin against np.sin)."""
+    rng = np.random.default_rng(3)
+    n = 14
+    xr, yr = rng.uniform(-200.0, 200.0, n), rng.uniform(-200.0, 200.0, n)
+    psi = rng.uniform(-math.pi, math.pi, n)
+    lw, rw, ext = rng.uniform(0.5, 15.0, n), rng.uniform(0.5, 15.0, n), rng.uniform(0.8, 1.2, n)
+    left, right = road_rows(xr, yr, psi, lw, rw, ext, 0.2)
+    for k in range(n):
+        hl, hr = road_halfplanes(xr[k], yr[k], psi[k], lw[k], rw[k], ext[k], 0.2)
+        assert (left.ax[k], left.ay[k], left.b[k]) == pytest.approx((hl.ax, hl.ay, hl.b), abs=1e-12 * 300)
+        assert (right.ax[k], right.ay[k], right.b[k]) == pytest.approx((hr.ax, hr.ay, hr.b), abs=1e-12 * 300)
 
 
 # ---------------------------------------------------------------------------------- obstacle half-planes
@@ -247,6 +271,74 @@ def test_collision_rows_p3_displaced_beyond_half_across_towards_passing_side():
     assert _gap(zx, zy, 0.0, front, rear, half_w, 0.0, 0.0, 0.0, 3.0, 2.0) > 0.0
 
 
+@settings(max_examples=200, deadline=None)
+@given(
+    xr=coords,
+    yr=coords,
+    psi=angles,
+    obs_ey=st.floats(-10.0, 10.0),
+    side=st.sampled_from([1, -1]),
+    hc=st.floats(0.5, 5.0),
+    e_y=st.floats(-15.0, 15.0),
+    along=st.floats(-50.0, 50.0),
+)
+def test_side_rows_are_the_lateral_offset_rule_in_road_coordinates(xr, yr, psi, obs_ey, side, hc, e_y, along):
+    """The planner's "side" row at a step, for the reference pose (x_ref, y_ref, psi_ref) at the ego's
+    predicted arc length: at a point with lateral offset e_y from that reference point (anywhere along
+    the tangent) its violation is side (e_y,obs - e_y) + h_across, i.e. the row holds exactly when
+    side (e_y - e_y,obs) >= h_across. Two steps at once (the planner's (obstacles, steps) arrays):
+    the second one at the mirrored pose, the same property. Tolerance 1e-9 m x 300 m (rounding)."""
+    pose = np.array([xr, -xr]), np.array([yr, -yr]), np.array([psi, psi + math.pi])
+    r = side_rows(*pose, np.full(2, obs_ey), np.full(2, float(side)), np.full(2, hc))
+    for k in range(2):
+        x0, y0, p0 = pose[0][k], pose[1][k], pose[2][k]
+        px = x0 - e_y * math.sin(p0) + along * math.cos(p0)
+        py = y0 + e_y * math.cos(p0) + along * math.sin(p0)
+        value = r.ax[k] * px + r.ay[k] * py - r.b[k]
+        assert value == pytest.approx(side * (obs_ey - e_y) + hc, abs=1e-9 * 300)
+    gap = np.array([-5.0, 5.0, 7.0])
+    assert side_active(gap, np.full(3, 4.0), np.full(3, 2.0)).tolist() == [True, True, False]
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    s_obs=st.floats(-100.0, 100.0),
+    radius=st.floats(0.0, 80.0),
+    half_along=st.floats(0.5, 12.0),
+    psi=angles,
+    lateral=st.floats(-10.0, 10.0),
+    ahead=st.floats(-50.0, 50.0),
+)
+def test_behind_rows_stop_the_ego_max_r_h_along_behind_the_obstacle(s_obs, radius, half_along, psi, lateral, ahead):
+    """On a straight road with heading psi: the behind line sits max(R, h_along) behind the obstacle's
+    centre along the road, across the road; a point `ahead` metres along the road past the line (any
+    lateral offset) violates it by exactly `ahead`. Tolerance 1e-9 m x 300 m."""
+    s_line = behind_arcs(np.array([s_obs]), np.array([radius]), np.array([half_along]))
+    assert s_line[0] == pytest.approx(s_obs - max(radius, half_along), abs=1e-12)
+    c, s = math.cos(psi), math.sin(psi)
+    r = behind_rows(s_line * c, s_line * s, np.array([psi]))
+    px = (s_line[0] + ahead) * c - lateral * s
+    py = (s_line[0] + ahead) * s + lateral * c
+    assert r.ax[0] * px + r.ay[0] * py - r.b[0] == pytest.approx(ahead, abs=1e-9 * 300)
+
+
+def test_planner_p3_on_a_straight_road_is_collision_rows_default_p3():
+    """The planner puts P3 at p3_arcs (R behind the obstacle's centre for FCC, ahead for RCC) on the
+    obstacle's lane line; on a straight road along the obstacle's axis that is the P3 of collision_rows'
+    default (the one the footprint property tests above check) whenever R >= h_along + 0.5: the same
+    rows to 1e-9."""
+    cx, cy, psi = np.array([30.0, -20.0]), np.array([4.0, 1.0]), np.array([0.3, -2.5])
+    ha, hc = np.array([4.75, 8.5]), np.array([2.1, 2.6])
+    radius, fcc = np.array([46.0, 9.0]), np.array([True, False])
+    for side in (1, -1):
+        along = p3_arcs(np.zeros(2), radius, fcc)  # along the axis, from the centre
+        p3x, p3y = cx + along * np.cos(psi), cy + along * np.sin(psi)
+        explicit = collision_rows(cx, cy, psi, ha, hc, side, fcc, radius, 3.0, p3x, p3y)
+        default = collision_rows(cx, cy, psi, ha, hc, side, fcc, radius, 3.0)
+        for a, b in zip(explicit, default, strict=True):
+            assert a == pytest.approx(b, abs=1e-9)
+
+
 def test_ego_extent_holds_the_rotated_footprint_within_the_planner_cap():
     """For the default vehicle and every heading |phi| <= theta <= the planner's cap (0.2 rad),
     the footprint rotated about the CG, and reflected (front/rear reach max(front, rear)), lies
@@ -279,11 +371,12 @@ def test_ego_extent_holds_the_rotated_footprint_for_larger_headings():
 def test_step_mode_and_safety_radius():
     """FCC while the ego's CG is behind the obstacle's centre, RCC once past; side/behind kept.
     The safety radius is max(v_ego, v_obs, 0) t + L + l_r (exact arithmetic, 1e-12)."""
-    geo = inflate(10.0, 0.0, 0.0, 4.5, 1.8, 2.4, 1.0, 0.3)
-    assert step_mode(geo, 5.0, 3.0, "fcc") == "fcc"
-    assert step_mode(geo, 15.0, 3.0, "fcc") == "rcc"
-    assert step_mode(geo, 15.0, 3.0, "side") == "side"
-    assert step_mode(geo, 15.0, 3.0, "behind") == "behind"
+    s_obs = 10.0  # along the road; step_mode takes the ego's arc length minus the obstacle's
+    assert step_mode(5.0 - s_obs, "fcc") == "fcc"
+    assert step_mode(15.0 - s_obs, "fcc") == "rcc"
+    assert step_mode(15.0 - s_obs, "side") == "side"
+    assert step_mode(15.0 - s_obs, "behind") == "behind"
+    assert fcc_steps(np.array([-5.0, -1e-12, 0.0, 5.0])).tolist() == [True, True, False, False]
     assert safety_radius(20.0, 5.0, 1.8, 4.5, 1.7) == pytest.approx(20.0 * 1.8 + 6.2, abs=1e-12)
     assert safety_radius(5.0, 25.0, 1.8, 4.5, 1.7) == pytest.approx(25.0 * 1.8 + 6.2, abs=1e-12)
     assert safety_radius(-3.0, -1.0, 1.8, 4.5, 1.7) == pytest.approx(6.2, abs=1e-12)

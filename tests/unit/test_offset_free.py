@@ -17,8 +17,8 @@ from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticWorld
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.models import kinematic_bicycle_exact, lti_discrete, lti_matrices, zoh
-from ecas.ego_controller.mpc.base import make_planner
 from ecas.ego_controller.mpc.offset_free import OffsetFreeMPC, disturbance_matrix, observer_gain, observer_poles
+from ecas.ego_controller.mpc.registry import make_planner
 from ecas.ego_controller.params import MPCParams, OffsetFreeParams, VehicleParams
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.types import EgoState

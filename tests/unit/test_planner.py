@@ -14,7 +14,8 @@ from hypothesis import strategies as st
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.kpi import footprint, rect_gap
 from ecas.ego_controller.models import lti_discrete, terminal_lqr_weights
-from ecas.ego_controller.mpc.base import PLANNERS, Plan, make_planner
+from ecas.ego_controller.mpc.base import Plan
+from ecas.ego_controller.mpc.registry import PLANNERS, make_planner
 from ecas.ego_controller.mpc.solvers import SOLVERS, QPResult
 from ecas.ego_controller.params import MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
@@ -26,20 +27,7 @@ MPC = MPCParams()
 LIM = 1e-9  # tolerance on the input limits: the planner clips the solver's output to them
 
 
-def available_planners() -> list[str]:
-    out = []
-    for name in PLANNERS:
-        try:
-            make_planner(name)
-        except ConfigError as exc:
-            if "not available" in str(exc):
-                continue
-            raise
-        out.append(name)
-    return out
-
-
-AVAILABLE = available_planners()
+AVAILABLE = list(PLANNERS)  # every registered planner: one that fails to build fails its tests
 
 # Straight two-lane road along +x: the ego's lane centre is the reference (e_y = 0), its right
 # edge 2.5 m to the right, the adjacent (left) lane centred at e_y = 5 m, the left edge at 7.5 m.
@@ -475,27 +463,27 @@ def test_obstacle_halfplanes_of_a_batch_equal_those_of_each_obstacle_alone():
     for obs in scenes:
         pl = make_planner("nominal")
         calls = []
-        orig = pl._obstacle_halfplanes
+        orig = pl.obstacle_rows.halfplanes
 
         def spy(*args, calls=calls, orig=orig):
             calls.append(args)
             return orig(*args)
 
-        pl._obstacle_halfplanes = spy
+        pl.obstacle_rows.halfplanes = spy
         ego = ego_on(TWO_LANES, 100.0, 0.0, 20.0)
         for _ in range(3):
             plan = pl.plan(ego, TWO_LANES, obs)
             x, y, v, psi = (float(c) for c in plan.states[1])
             ego = EgoState(x, y, psi, v)
         for args in calls:
-            frame, ref, pred, s_pred, rx, ry, rpsi, sel, hp, active = args
-            modes |= {c[4].mode for c in sel}
-            batches += len({c[4].mode for c in sel}) > 1
+            hz, ref, sel, hp, active = args
+            modes |= {c.decision.mode for c in sel}
+            batches += len({c.decision.mode for c in sel}) > 1
             for c in sel:
                 hp1, act1 = np.zeros_like(hp), np.zeros_like(active)
-                orig(frame, ref, pred, s_pred, rx, ry, rpsi, [c], hp1, act1)
-                assert np.array_equal(hp1[:, c[0]], hp[:, c[0]])
-                assert np.array_equal(act1[:, c[0]], active[:, c[0]])
+                orig(hz, ref, [c], hp1, act1)
+                assert np.array_equal(hp1[:, c.row], hp[:, c.row])
+                assert np.array_equal(act1[:, c.row], active[:, c.row])
     assert modes == {"side", "behind", "fcc"}
     assert batches > 0
 

@@ -8,7 +8,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ecas.ego_controller.mpc.base import make_planner
+from ecas.ego_controller.mpc.input_bounds import input_bounds
+from ecas.ego_controller.mpc.registry import make_planner
 from ecas.ego_controller.mpc.robust import RobustMPC
 from ecas.ego_controller.params import MPCParams, RobustParams, VehicleParams
 from ecas.ego_controller.reference import Reference
@@ -115,7 +116,7 @@ def test_input_bounds_are_tightened():
     """The nominal input is bounded by U_bar (|delta_bar| <= U's bound minus h_KZ at 80 km/h, mu = 1)."""
     pl = make_planner("robust")
     plan = pl.plan(EgoState(100.0, 2.0, 0.0, RP.v_nom_mps), STRAIGHT, [])
-    d_step = min(pl._input_bounds(RP.v_nom_mps, 1.0)[0], TS.u_hi[0])
+    d_step = min(input_bounds(RP.v_nom_mps, 1.0, pl.p, pl.vehicle).delta_max, TS.u_hi[0])
     assert plan.info["delta_bar_max"] == pytest.approx(d_step - TS.kz_hi[0])
     assert abs(plan.info["u_bar_0"][0]) <= plan.info["delta_bar_max"] + 1e-9
 

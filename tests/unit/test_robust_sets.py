@@ -199,7 +199,7 @@ def test_a_bad_parameter_set_raises_infeasible_error_naming_the_bound():
     bad = RobustParams(speed_spread=0.5, band_ratio=1.25, max_lat_accel_mps2=15.0)
     with pytest.raises(InfeasibleError, match=r"robust sets at v_c = 22\.22 m/s .*U_bar delta: .* is empty"):
         tube_sets(TubeKey(22.222, VEH, MPC, bad))
-    from ecas.ego_controller.mpc.base import make_planner
+    from ecas.ego_controller.mpc.registry import make_planner
 
     with pytest.raises(InfeasibleError, match="speed_spread"):
         make_planner("robust", robust=bad)

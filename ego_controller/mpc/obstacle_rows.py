@@ -1,0 +1,305 @@
+"""The obstacle rows of a planner step: which obstacles get rows, the passing-side decisions, and their
+half-planes over the horizon.
+
+The rules are module constraints' (its docstring: the passing-side rules 1..7); this module applies
+them to a step: it projects the obstacles on the reference, keeps the nearest MPCParams.max_obstacles
+within reach, decides each one's mode (sticky per obstacle id, with rule 7's follow distances), and
+fills the QP's obstacle rows with constraints' array builders, all obstacles and steps at once.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from ..angles import wrap_angle
+from ..constraints import (
+    Rows,
+    SideDecision,
+    behind_arcs,
+    behind_rows,
+    choose_side,
+    closing_from_behind,
+    collision_rows,
+    ego_extent,
+    fcc_steps,
+    inflated_extents,
+    p3_arcs,
+    safety_radius,
+    side_active,
+    side_rows,
+)
+from ..params import LeadVehicleParams, MPCParams, VehicleParams
+from ..reference import Projection, Reference
+from ..types import Obstacle
+from .frame import Horizon
+
+FOLLOW_BACKOFF_M = 0.5  # m, rule 7: the behind line starts this far ahead of the ego's CG (satisfied now)
+PROJECT_WINDOW_M = 40.0  # m, search window of an obstacle's projection on the reference around its guess
+REACH_MARGIN_M = 10.0  # m, obstacles this far beyond R ahead of the horizon or behind the ego get no row
+LATERAL_REACH_M = 3.0  # m, ... nor those this far beyond a road edge
+
+
+class Candidate(NamedTuple):
+    """An obstacle within reach of the horizon."""
+
+    dist_m: float  # |s_obs - s_ego| along the road
+    obstacle: Obstacle
+    proj: Projection
+    radius_m: float  # R, `constraints.safety_radius`
+    left_width_m: float  # road edges at the obstacle
+    right_width_m: float
+
+
+class Span(NamedTuple):
+    """A candidate's lateral interval and motion, for the room check of the passing-side rule."""
+
+    s_m: float
+    ey_min_m: float
+    ey_max_m: float
+    id: str
+    v_along_mps: float  # speed along the road
+    length_m: float
+
+
+class Selected(NamedTuple):
+    """An obstacle that gets a row: its QP row slot, its projection, R and its decision."""
+
+    row: int
+    obstacle: Obstacle
+    proj: Projection
+    radius_m: float
+    decision: SideDecision
+
+
+class ObstacleRows:
+    """The obstacle rows of a planner with these parameters; keeps the sticky decisions between steps."""
+
+    def __init__(self, mpc: MPCParams, lead: LeadVehicleParams, vehicle: VehicleParams, horizon: int):
+        self.p = mpc
+        self.lead = lead
+        self.vehicle = vehicle
+        self.horizon = horizon
+        self.front = vehicle.cg_to_front_bumper_m
+        self.rear = vehicle.length_m - self.front
+        self.half_w = 0.5 * vehicle.width_m
+        self.tk = mpc.ts_s * np.arange(1, horizon + 1)  # s, prediction times of steps 1..N
+        self.reset()
+
+    def reset(self) -> None:
+        self.sides: dict[str, SideDecision] = {}  # the last decision per obstacle id (rule 4)
+        self.follow_m: dict[str, float] = {}  # rule 7: the behind distance of each followed lead [m]
+
+    def fill(
+        self,
+        hz: Horizon,
+        ref: Reference,
+        ey0: float,
+        obstacles: list[Obstacle],
+        hp: np.ndarray,
+        active: np.ndarray,
+    ) -> tuple[int, bool]:
+        """Fill the obstacle rows of hp (N, H, 3) / active (N, H) (rows 2..). Returns (obstacles with rows,
+        engaged): engaged while an obstacle is being passed or stayed behind of (FCC/RCC or behind mode,
+        not yet R past it): the manoeuvre window of the IACA indicators. ey0: the ego's e_y."""
+        p, frame, s0 = self.p, hz.frame, hz.s0
+        vx = float(hz.xi0[2])
+        horizon_m = float(hz.s_pred[-1] - s0)
+        prs = [
+            ref.project(
+                ob.x,
+                ob.y,
+                ob.psi,
+                s_hint=s0 + (ob.x - frame.ox) * frame.c + (ob.y - frame.oy) * frame.s,
+                window_m=PROJECT_WINDOW_M,
+            )
+            for ob in obstacles
+        ]
+        if not prs:
+            return 0, False
+        s_all = np.array([pr.s for pr in prs])
+        lws = np.interp(s_all, ref.s, ref.left_width).tolist()
+        rws = np.interp(s_all, ref.s, ref.right_width).tolist()
+        cand: list[Candidate] = []
+        for ob, pr, lw, rw in zip(obstacles, prs, lws, rws, strict=True):
+            ds = pr.s - s0
+            R = safety_radius(vx, ob.v, p.t_gap_s, ob.length, self.lead.lr_m)
+            if not (-R - ob.length - REACH_MARGIN_M <= ds <= horizon_m + R + REACH_MARGIN_M):
+                continue
+            if not (-rw - LATERAL_REACH_M <= pr.e_y <= lw + LATERAL_REACH_M):
+                continue
+            cand.append(Candidate(abs(ds), ob, pr, R, lw, rw))
+        cand.sort(key=lambda c: c.dist_m)
+        cand = cand[: p.max_obstacles]
+        if not cand:
+            return 0, False
+        spans = [
+            Span(
+                c.proj.s,
+                c.proj.e_y - 0.5 * c.obstacle.width,
+                c.proj.e_y + 0.5 * c.obstacle.width,
+                c.obstacle.id,
+                c.obstacle.v * math.cos(c.proj.e_psi),
+                c.obstacle.length,
+            )
+            for c in cand
+        ]
+        t_min = self.horizon * p.ts_s
+        th_now = min(abs(float(hz.xi0[3])), p.max_planning_heading_rad)
+        _, across0 = ego_extent(self.front, self.rear, self.half_w, th_now)
+        engaged = False
+        sel: list[Selected] = []
+        for j, (_, ob, pr, R, lw, rw) in enumerate(cand):
+            hc_now = 0.5 * ob.width + across0 + p.lateral_margin_m
+            v_t = spans[j].v_along_mps
+            key = ob.id or f"#{j}"
+            prev = self.sides.get(key)
+            ds = pr.s - s0
+            if ds > 0.0 and abs(ey0 - pr.e_y) < hc_now and v_t >= vx and not (prev is not None and prev.mode == "fcc"):
+                # rule 7 (constraints docstring): a lead in the ego's lane that is not slower than the ego
+                # (e.g. a faster car cutting in inside R) is followed, not passed: the "behind" line at the
+                # distance it had when the rule began (never closer, up to R as it pulls away), so that
+                # the plan keeps the gap instead of swerving out of a circle it cannot leave by braking
+                dec = SideDecision(1 if ey0 >= pr.e_y else -1, "behind")
+                R = min(R, max(self.follow_m.get(key, -math.inf), ds - FOLLOW_BACKOFF_M))
+                self.follow_m[key] = R
+            else:
+                self.follow_m.pop(key, None)
+                blocked = [
+                    (o.ey_min_m, o.ey_max_m)
+                    for o in spans
+                    if o.id != ob.id
+                    and (
+                        abs(o.s_m - pr.s) < R
+                        or closing_from_behind(
+                            o.s_m,
+                            o.v_along_mps,
+                            o.length_m,
+                            s0,
+                            vx,
+                            self.vehicle.length_m,
+                            pr.s,
+                            v_t,
+                            R,
+                            p.behind_headway_s,
+                            p.pass_window_max_s,
+                            t_min,
+                        )
+                    )
+                ]
+                dec = choose_side(
+                    ey0,
+                    pr.e_y,
+                    ob.width,
+                    hc_now,
+                    lw,
+                    -rw,
+                    2 * self.half_w,
+                    p.lateral_margin_m,
+                    blocked,
+                    prev,
+                    obstacle_behind=pr.s < s0,
+                )
+            self.sides[key] = dec
+            if dec.mode == "follower":
+                continue
+            if dec.mode != "side" and pr.s - s0 > -R:
+                engaged = True
+            sel.append(Selected(2 + j, ob, pr, R, dec))
+        if sel:
+            self.halfplanes(hz, ref, sel, hp, active)
+        return len(cand), engaged
+
+    def halfplanes(self, hz: Horizon, ref: Reference, sel: list[Selected], hp: np.ndarray, active: np.ndarray) -> None:
+        """The half-planes of the obstacles in `sel` over the horizon, all obstacles at once: (J, N) arrays,
+        row j for obstacle j, column k for step k + 1 (elementwise the same arithmetic as one obstacle at a
+        time). The obstacle moves along its lane (constant speed along the reference); every line below is
+        built in road coordinates so that it bends with the curve."""
+        p, N, frame = self.p, self.horizon, hz.frame
+        J = len(sel)
+        # per obstacle: e_y, e_psi, R, side, s, speed along the road, half length, half width, each repeated
+        # over the horizon as a (J, N) array (same-shape operands: numpy's fast path, no broadcasting)
+        sc = np.array(
+            [
+                (
+                    c.proj.e_y,
+                    c.proj.e_psi,
+                    c.radius_m,
+                    c.decision.side,
+                    c.proj.s,
+                    c.obstacle.v * math.cos(c.proj.e_psi),
+                    0.5 * c.obstacle.length,
+                    0.5 * c.obstacle.width,
+                )
+                for c in sel
+            ]
+        ).T
+        sc = np.repeat(sc[:, :, None], N, axis=2)
+        ey, epsi, R, side = sc[0], sc[1], sc[2], sc[3]
+        s_ob = sc[4] + sc[5] * self.tk
+        gap_s = hz.s_pred[1:] - s_ob  # ego ahead of the obstacle along the road (> 0: passed)
+        groups: dict[str, list[int]] = {"side": [], "behind": [], "fcc": []}
+        for j, c in enumerate(sel):
+            m = c.decision.mode
+            groups[m if m in ("side", "behind") else "fcc"].append(j)
+        # row selectors of the mode groups (a slice when one group holds every obstacle: views, no copies)
+        i_side, i_behind, i_fcc = (
+            slice(None) if len(g) == J else (np.array(g) if g else None)
+            for g in (groups["side"], groups["behind"], groups["fcc"])
+        )
+        n_fcc = len(groups["fcc"])
+        # FCC while behind the obstacle's centre, RCC once past it; P3 on the obstacle's lane line R behind /
+        # ahead of it: one reference lookup for those and the obstacles' own points
+        if i_fcc is not None:
+            fcc = fcc_steps(gap_s[i_fcc])
+            s3 = p3_arcs(s_ob[i_fcc], R[i_fcc], fcc)
+            tab, _ = ref.sample_rows(np.concatenate([s_ob.ravel(), s3.ravel()]))
+            ey_pts = np.concatenate([ey.ravel(), ey[i_fcc].ravel()])
+        else:
+            tab, _ = ref.sample_rows(s_ob.ravel())
+            ey_pts = ey.ravel()
+        # table columns: Reference._COLUMNS (x, y, psi, ...). The obstacles' centres and the P3 points both
+        # lie on the obstacle's lane line (offset e_y from the reference, normal (-sin, cos)): one conversion
+        # into the local frame for both
+        lx, ly = frame.to_local(tab[:, 0] - ey_pts * np.sin(tab[:, 2]), tab[:, 1] + ey_pts * np.cos(tab[:, 2]))
+        cx, cy = lx[: J * N].reshape(J, N), ly[: J * N].reshape(J, N)
+        psi_l = tab[: J * N, 2].reshape(J, N) + epsi - frame.th
+        rel = np.minimum(np.abs(wrap_angle(hz.pred[1:, 3] - psi_l)), p.max_planning_heading_rad)
+        along, across = ego_extent(self.front, self.rear, self.half_w, rel)
+        ha, hc = inflated_extents(sc[6], sc[7], along, across, p.lateral_margin_m)
+        if i_side is not None and i_fcc is None and i_behind is None:  # every obstacle laterally clear
+            on = side_active(gap_s, R, ha)
+            ax, ay, b = side_rows(hz.rx[1:], hz.ry[1:], hz.rpsi[1:], ey, side, hc)
+        else:
+            ax, ay, b = np.empty((J, N)), np.empty((J, N)), np.empty((J, N))
+            on = np.ones((J, N), dtype=bool)
+            if i_side is not None:  # keep the ego's own side
+                k = i_side
+                on[k] = side_active(gap_s[k], R[k], ha[k])
+                ax[k], ay[k], b[k] = side_rows(hz.rx[1:], hz.ry[1:], hz.rpsi[1:], ey[k], side[k], hc[k])
+            if i_behind is not None:  # stay behind the line across the road at R behind the obstacle
+                k = i_behind
+                bd, _ = ref.sample_rows(behind_arcs(s_ob[k], R[k], ha[k]).ravel())
+                bd = bd.reshape(-1, N, bd.shape[1])
+                bx, by = frame.to_local(bd[..., 0], bd[..., 1])
+                ax[k], ay[k], b[k] = behind_rows(bx, by, bd[..., 2] - frame.th)
+            if i_fcc is not None:
+                k = i_fcc
+                p3x, p3y = lx[J * N :].reshape(n_fcc, N), ly[J * N :].reshape(n_fcc, N)
+                ax[k], ay[k], b[k] = collision_rows(
+                    cx[k], cy[k], psi_l[k], ha[k], hc[k], side[k], fcc, R[k], p.lateral_safety_w_m, p3x, p3y
+                )
+        _put(hp, active, [c.row for c in sel], Rows(ax, ay, b), on)
+
+
+def _put(hp: np.ndarray, active: np.ndarray, rows: list[int], r: Rows, on: np.ndarray) -> None:
+    """Write (J, N) rows into the QP's (N, H, 3) half-planes and (N, H) activity at the row slots `rows`."""
+    J = len(rows)
+    if rows == list(range(2, 2 + J)):  # the usual case: consecutive slots from the first one
+        hp[:, 2 : 2 + J, 0], hp[:, 2 : 2 + J, 1], hp[:, 2 : 2 + J, 2] = r.ax.T, r.ay.T, r.b.T
+        active[:, 2 : 2 + J] = on.T
+    else:
+        hp[:, rows, 0], hp[:, rows, 1], hp[:, rows, 2] = r.ax.T, r.ay.T, r.b.T
+        active[:, rows] = on.T
