@@ -10,13 +10,12 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-import numpy.typing as npt
 from scipy.linalg import expm
 
 from .params import VehicleParams
 
 
-def kinematic_bicycle(xi: npt.ArrayLike, u: npt.ArrayLike, vehicle: VehicleParams = VehicleParams()) -> np.ndarray:
+def kinematic_bicycle(xi: Sequence[float], u: Sequence[float], vehicle: VehicleParams = VehicleParams()) -> np.ndarray:
     """Paper eq. (label system_model), the small-angle kinematic single-track model:
     x' = v_x, y' = v_x psi + lr/(lf+lr) v_x delta, v_x' = a_x, psi' = v_x delta / (lf+lr)."""
     x, y, vx, psi = xi
@@ -26,7 +25,7 @@ def kinematic_bicycle(xi: npt.ArrayLike, u: npt.ArrayLike, vehicle: VehicleParam
 
 
 def kinematic_bicycle_exact(
-    xi: npt.ArrayLike, u: npt.ArrayLike, vehicle: VehicleParams = VehicleParams()
+    xi: Sequence[float], u: Sequence[float], vehicle: VehicleParams = VehicleParams()
 ) -> np.ndarray:
     """The same model without the small-angle approximation (slip angle beta = atan(lr tan(delta)/L)),
     used by tests and for rolling plans forward in the fixed frame."""

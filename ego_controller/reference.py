@@ -18,16 +18,21 @@ left / right road edge (the whole carriageway, not the lane), scalars or one per
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
+from typing import Any, cast
 
 import numpy as np
+import numpy.typing as npt
 from scipy.linalg import solve_banded
 
 from .angles import wrap_angle
 from .errors import ConfigError
 
 
-def _natural_cubic(t: np.ndarray, y: np.ndarray, tt: np.ndarray):
+def _natural_cubic(
+    t: np.ndarray, y: np.ndarray, tt: np.ndarray
+) -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...], tuple[np.ndarray, ...]]:
     """Natural cubic spline through (t, y) (t increasing, y (n, k) with k curves), evaluated at tt:
     (values, first derivatives, second derivatives), each a tuple of k arrays. The second derivatives
     M at the knots solve the tridiagonal system h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} =
@@ -66,7 +71,7 @@ class Projection:
     e_psi: float
 
 
-def _per_point(value, n: int, name: str) -> np.ndarray:
+def _per_point(value: npt.ArrayLike, n: int, name: str) -> np.ndarray:
     arr = np.asarray(value, dtype=float)
     if arr.ndim == 0:
         arr = np.full(n, float(arr))
@@ -80,7 +85,17 @@ def _per_point(value, n: int, name: str) -> np.ndarray:
 class Reference:
     """Dense arrays s, x, y, psi, kappa, left_width, right_width, friction (one per `ds_m`)."""
 
-    def __init__(self, s, x, y, psi, kappa, left_width, right_width, friction=None):
+    def __init__(
+        self,
+        s: npt.ArrayLike,
+        x: npt.ArrayLike,
+        y: npt.ArrayLike,
+        psi: npt.ArrayLike,
+        kappa: npt.ArrayLike,
+        left_width: npt.ArrayLike,
+        right_width: npt.ArrayLike,
+        friction: npt.ArrayLike | None = None,
+    ):
         self.s = np.asarray(s, dtype=float)
         self.x = np.asarray(x, dtype=float)
         self.y = np.asarray(y, dtype=float)
@@ -114,7 +129,7 @@ class Reference:
     @classmethod
     def from_polyline(
         cls,
-        xy,
+        xy: npt.ArrayLike,
         left_width: float | np.ndarray = 2.5,
         right_width: float | np.ndarray = 2.5,
         friction: float | np.ndarray = 1.0,
@@ -171,7 +186,16 @@ class Reference:
 
     @classmethod
     def from_curvature(
-        cls, segments, *, x0=0.0, y0=0.0, psi0=0.0, left_width=2.5, right_width=2.5, friction=1.0, ds_m: float = 0.5
+        cls,
+        segments: Iterable[tuple[float, float, float]],
+        *,
+        x0: float = 0.0,
+        y0: float = 0.0,
+        psi0: float = 0.0,
+        left_width: float = 2.5,
+        right_width: float = 2.5,
+        friction: float = 1.0,
+        ds_m: float = 0.5,
     ) -> Reference:
         """Analytic reference from (length_m, kappa_start, kappa_end) segments: curvature linear in s
         within each segment (straight: 0, 0; arc: k, k; clothoid: k0, k1). Integrated with the
@@ -214,7 +238,7 @@ class Reference:
 
     _COLUMNS = ("x", "y", "psi", "kappa", "left_width", "right_width", "friction")
 
-    def sample(self, s) -> dict[str, np.ndarray]:
+    def sample(self, s: npt.ArrayLike) -> dict[str, Any]:
         """x, y, psi, kappa, left_width, right_width, friction at arc lengths s (clamped to the line),
         linear between the grid points; one gather for all columns."""
         scalar = np.ndim(s) == 0
@@ -249,12 +273,12 @@ class Reference:
         xl, yl, pl = self._xl, self._yl, self._pl
         return (xl[i] + (xl[i + 1] - xl[i]) * f, yl[i] + (yl[i + 1] - yl[i]) * f, pl[i] + (pl[i + 1] - pl[i]) * f)
 
-    def sample_horizon(self, s0: float, speeds_mps, ts_s: float) -> dict[str, np.ndarray]:
+    def sample_horizon(self, s0: float, speeds_mps: npt.ArrayLike, ts_s: float) -> dict[str, Any]:
         """Reference at the N+1 predicted arc lengths s_k = s0 + ts * sum_{j<k} v_j (speeds: N values)."""
         return self.sample(self.horizon_arcs(s0, speeds_mps, ts_s))
 
     @staticmethod
-    def horizon_arcs(s0: float, speeds_mps, ts_s: float) -> np.ndarray:
+    def horizon_arcs(s0: float, speeds_mps: npt.ArrayLike, ts_s: float) -> np.ndarray:
         """The N+1 arc lengths of `sample_horizon` (the first one is s0 itself)."""
         v = np.maximum(np.asarray(speeds_mps, dtype=float), 0.0)
         return s0 + np.concatenate([[0.0], np.cumsum(v) * ts_s])
@@ -271,17 +295,17 @@ class Reference:
             s_lo, s_hi = self._s0, float(self.s[-1])
             pose = self._pose
             s = min(max(s_hint, s_lo), s_hi)
+            converged = False
             for _ in range(6):
                 xr, yr, pr = pose(s)
                 step = math.cos(pr) * (x - xr) + math.sin(pr) * (y - yr)
                 s_new = min(max(s + step, s_lo), s_hi)
                 if abs(s_new - s) < 1e-6:
                     s = s_new
+                    converged = True
                     break
                 s = s_new
-            else:
-                s = None
-            if s is not None and s_lo < s < s_hi and abs(s - s_hint) < window_m:
+            if converged and s_lo < s < s_hi and abs(s - s_hint) < window_m:
                 xr, yr, pr = pose(s)
                 e_y = -math.sin(pr) * (x - xr) + math.cos(pr) * (y - yr)
                 return Projection(s, e_y, float(wrap_angle(psi - pr)))
@@ -293,11 +317,11 @@ class Reference:
         proj = self._project_range(x, y, i0, i1)
         if proj is None or (proj[2] == 0 and i0 > 0) or (proj[2] == i1 - i0 - 2 and i1 < self.s.size):
             proj = self._project_range(x, y, 0, self.s.size)  # the hit is on the window's border
-        s, e_y, _ = proj
+        s, e_y, _ = cast("tuple[float, float, int]", proj)  # the whole line has >= 2 points
         psi_ref = float(np.interp(s, self.s, self.psi))
         return Projection(s=s, e_y=e_y, e_psi=float(wrap_angle(psi - psi_ref)))
 
-    def _project_range(self, x: float, y: float, i0: int, i1: int):
+    def _project_range(self, x: float, y: float, i0: int, i1: int) -> tuple[float, float, int] | None:
         xy = self._xy[i0:i1]
         if xy.shape[0] < 2:
             return None
@@ -319,7 +343,7 @@ class Reference:
         d = self.sample(s)
         return (float(d["x"] - e_y * math.sin(d["psi"])), float(d["y"] + e_y * math.cos(d["psi"])))
 
-    def edges(self, s=None) -> tuple[np.ndarray, np.ndarray]:
+    def edges(self, s: npt.ArrayLike | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Left and right road edges as (n, 2) polylines (at the dense samples, or at s)."""
         if s is None:
             x, y, psi, lw, rw = self.x, self.y, self.psi, self.left_width, self.right_width

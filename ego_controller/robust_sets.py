@@ -39,9 +39,12 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import Any, cast
 
 import numpy as np
+import numpy.typing as npt
 from scipy.linalg import solve_discrete_are
 
 from .errors import InfeasibleError
@@ -55,7 +58,7 @@ INPUT_UNITS = ("rad", "m/s^2")
 
 
 # ------------------------------------------------------------------------------ geometry helpers
-def box_vertices(lo, hi) -> np.ndarray:
+def box_vertices(lo: npt.ArrayLike, hi: npt.ArrayLike) -> np.ndarray:
     """(2^n, n) vertices of the box [lo, hi]."""
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     n = lo.size
@@ -63,7 +66,7 @@ def box_vertices(lo, hi) -> np.ndarray:
     return np.where(idx == 1, hi, lo)
 
 
-def support(vertices: np.ndarray, directions) -> np.ndarray:
+def support(vertices: np.ndarray, directions: npt.ArrayLike) -> np.ndarray:
     """Support function h_P(a) = max_i a.v_i of the polytope co{v_i}, for (..., n) directions."""
     d = np.asarray(directions, float)
     return np.max(d @ vertices.T, axis=-1)
@@ -120,13 +123,22 @@ def lpv_models(
     """(speeds (J,), [(A_j, B_j)], A_bar, B_bar): paper labels RMPC-dmodel, Pset, RMPC-model_nom."""
     speeds = v_c_mps * np.linspace(1.0 - spread, 1.0 + spread, n_vertices)
     models = [lti_discrete(float(v), ts_s, vehicle) for v in speeds]
-    A_bar = sum(m[0] for m in models) / n_vertices
-    B_bar = sum(m[1] for m in models) / n_vertices
+    A_bar = cast(np.ndarray, sum(m[0] for m in models)) / n_vertices  # sum of arrays (start 0: an array)
+    B_bar = cast(np.ndarray, sum(m[1] for m in models)) / n_vertices
     return speeds, models, A_bar, B_bar
 
 
 # ------------------------------------------------------------------------------ 2. disturbance set
-def disturbance_vertices(models, A_bar, B_bar, x_lo, x_hi, u_lo, u_hi, chord_y_m: float = 0.0) -> np.ndarray:
+def disturbance_vertices(
+    models: Sequence[tuple[np.ndarray, np.ndarray]],
+    A_bar: np.ndarray,
+    B_bar: np.ndarray,
+    x_lo: np.ndarray,
+    x_hi: np.ndarray,
+    u_lo: np.ndarray,
+    u_hi: np.ndarray,
+    chord_y_m: float = 0.0,
+) -> np.ndarray:
     """Vertices of W (labels w, W): the images (A_j - A_bar) xi + (B_j - B_bar) u of the vertices of
     X x U under every vertex model, plus +-chord_y_m along y (the v^2 term between the vertices).
     Returned in R^n (n = 4); W's extreme points only."""
@@ -184,7 +196,7 @@ class MRPI:
     F: np.ndarray = field(repr=False)  # (q, r) H-representation of Z in span(W) coordinates
     g: np.ndarray = field(repr=False)
 
-    def support(self, directions) -> np.ndarray:
+    def support(self, directions: npt.ArrayLike) -> np.ndarray:
         """h_Z(a) for (..., n) directions, from the sum formula (exact for the Minkowski sum)."""
         d = np.asarray(directions, float)
         # h_{A^i W}(a) = h_W((A^i)^T a)
@@ -193,11 +205,11 @@ class MRPI:
             tot = tot + support(self.W, d @ Ai)
         return tot / (1.0 - self.alpha)
 
-    def support_fast(self, directions) -> np.ndarray:
+    def support_fast(self, directions: npt.ArrayLike) -> np.ndarray:
         """h_Z(a) from Z's vertices (same values as `support`, cheaper: one max over the vertices)."""
         return support(self.vertices, directions)
 
-    def contains(self, e, tol: float = 1e-9) -> bool:
+    def contains(self, e: npt.ArrayLike, tol: float = 1e-9) -> bool:
         """e in Z (e: (n,)); tol is absolute, in state units."""
         e = np.asarray(e, float)
         er = self.basis.T @ e
@@ -305,7 +317,7 @@ class TubeSets:
     def w_hi(self) -> np.ndarray:
         return support(self.W, np.eye(4))
 
-    def tighten(self, directions) -> np.ndarray:
+    def tighten(self, directions: npt.ArrayLike) -> np.ndarray:
         """h_Z(a) for half-planes a.xi <= b (directions (..., 4)): the tightened bound is b - h_Z(a)."""
         return self.Z.support_fast(directions)
 
@@ -320,15 +332,15 @@ class TubeSets:
             return pts[np.unique([i, j, k, m])]
         return hull_vertices(pts)
 
-    def tighten_xy(self, ax, ay) -> np.ndarray:
+    def tighten_xy(self, ax: np.ndarray, ay: np.ndarray) -> np.ndarray:
         """h_Z((a_x, a_y, 0, 0)) for arrays of position-only directions (road and collision rows)."""
         v = self.xy_vertices
         return np.max(np.multiply.outer(ax, v[:, 0]) + np.multiply.outer(ay, v[:, 1]), axis=-1)
 
-    def summary(self) -> dict:
+    def summary(self) -> dict[str, Any]:
         """JSON-able figures of the sets (`ecas sets`)."""
 
-        def lst(a):
+        def lst(a: npt.ArrayLike) -> list[float]:
             return [float(x) for x in np.asarray(a).ravel()]
 
         return {

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 import time
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -220,7 +220,7 @@ class NominalMPC:
         v_nom = st.v_nom
         Ad, Bd, b1, affine = self.prediction.matrices(st, self._fresh())
         refm = np.empty((N, 4))
-        v_steps = self.v_ref if self.v_ref_steps is None else self.v_ref_steps
+        v_steps = cast(float, self.v_ref) if self.v_ref_steps is None else self.v_ref_steps  # set by _front_end
         refm[:, 0], refm[:, 1], refm[:, 2], refm[:, 3] = st.rx[1:], st.ry[1:], v_steps, st.rpsi[1:]
         u_lo = bound_rows(N, -st.d_max, st.a_min)
         u_hi = bound_rows(N, st.d_max, st.a_max)

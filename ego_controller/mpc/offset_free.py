@@ -46,13 +46,35 @@ disturbance); clamped to |d_y| <= d_y_max, |d_psi| <= d_psi_max.
 
 from __future__ import annotations
 
+from typing import Any, NamedTuple
+
 import numpy as np
 from scipy.linalg import solve_discrete_are
 
 from ..angles import wrap_angle
 from ..params import OffsetFreeParams
-from .frame import Step
+from ..reference import Projection, Reference
+from ..types import EgoState
+from .base import Plan
+from .frame import Frame, Step
 from .nominal import NominalMPC
+
+
+class StepModel(NamedTuple):
+    """A solved step's one-step prediction model, in that step's local frame."""
+
+    frame: Frame
+    xi0: np.ndarray
+    Ad: np.ndarray
+    Bd: np.ndarray
+    G: np.ndarray  # disturbance_matrix
+
+
+class LastStep(NamedTuple):
+    """A solved step's model and the input applied: what the next step's observer compares with."""
+
+    model: StepModel
+    u0: np.ndarray
 
 
 def disturbance_matrix(v_nom_mps: float, ts_s: float) -> np.ndarray:
@@ -85,7 +107,7 @@ class OffsetFreeMPC(NominalMPC):
     MODEL_OPTIONS = False
     STATE_ROWS = 4  # e_y <= max, -e_y <= max, e_psi <= max, -e_psi <= max (paper off:const)
 
-    def __init__(self, solver: str = "osqp", offset_free: OffsetFreeParams | None = None, **kwargs):
+    def __init__(self, solver: str = "osqp", offset_free: OffsetFreeParams | None = None, **kwargs: Any):
         self.of = offset_free or OffsetFreeParams()
         self._gain_cache: dict[float, np.ndarray] = {}
         super().__init__(solver=solver, **kwargs)
@@ -94,7 +116,7 @@ class OffsetFreeMPC(NominalMPC):
     def reset(self) -> None:
         super().reset()
         self.d_hat = np.zeros(2)  # [d_y m/s, d_psi rad/s]
-        self._last = None  # (frame, xi0, Ad, Bd, G, u_0 applied) of the previous solved step
+        self._last: LastStep | None = None  # the previous solved step's model and applied input
         self.counters.update(observer_updates=0, observer_outliers=0, observer_held=0)
 
     # ------------------------------------------------------------------ observer
@@ -109,7 +131,7 @@ class OffsetFreeMPC(NominalMPC):
         last, self._last = self._last, None
         if last is None:
             return
-        frame, xi0, Ad, Bd, G, u0 = last
+        (frame, xi0, Ad, Bd, G), u0 = last
         pred = Ad @ xi0 + Bd @ u0 + G @ self.d_hat
         ego = st.ego
         _, ly = frame.to_local(ego.x, ego.y)
@@ -127,7 +149,7 @@ class OffsetFreeMPC(NominalMPC):
         self.counters["observer_updates"] += 1
 
     # ------------------------------------------------------------------ QP hooks
-    def _customise(self, st: Step, qa: dict) -> None:
+    def _customise(self, st: Step, qa: dict[str, Any]) -> None:
         self._observe(st)
         N, ts = self.horizon, self.p.ts_s
         Ad, Bd = qa["Ad"], qa["Bd"]
@@ -157,17 +179,17 @@ class OffsetFreeMPC(NominalMPC):
         rows[:, 2, 2], rows[:, 2, 3] = sc, sc * (pmax + rpsi)
         rows[:, 3, 2], rows[:, 3, 3] = -sc, sc * (pmax - rpsi)
         qa["state_rows"] = rows
-        self._step_model = (st.frame, st.xi0.copy(), Ad, Bd, G)
+        self._step_model = StepModel(st.frame, st.xi0.copy(), Ad, Bd, G)
 
-    def _finish(self, st: Step, qa: dict, u: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _finish(self, st: Step, qa: dict[str, Any], u: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         u, xi = super()._finish(st, qa, u, xi)
-        self._last = (*self._step_model, u[0].copy())
+        self._last = LastStep(self._step_model, u[0].copy())
         return u, xi
 
-    def _plan_info(self, st: Step) -> dict:
+    def _plan_info(self, st: Step) -> dict[str, Any]:
         return {"d_hat": [float(x) for x in self.d_hat]}
 
-    def _fallback(self, ego, ref, status, proj=None):
+    def _fallback(self, ego: EgoState, ref: Reference, status: str, proj: Projection | None = None) -> Plan:
         self._last = None  # the applied input is not the model's: no prediction to compare with
         return super()._fallback(ego, ref, status, proj)
 

@@ -43,10 +43,13 @@ Hooks of the other planners (all optional; without them `update` does exactly wh
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
+import numpy.typing as npt
 import scipy.sparse as sp
 
-from .solvers import INF, QPResult, make_solver
+from .solvers import INF, QPResult, QPSolver, make_solver
 
 BIG = 1e6  # bound of an inactive half-plane row (finite: PIQP warns on rows with two infinite bounds)
 # Slack variables in units of SLACK_UNIT_M metres (1: plain metres). Scaling them down to bring their
@@ -55,7 +58,7 @@ BIG = 1e6  # bound of an inactive half-plane row (finite: PIQP warns on rows wit
 SLACK_UNIT_M = 1.0  # m
 
 
-def _as_slice(ids):
+def _as_slice(ids: npt.ArrayLike) -> slice | np.ndarray:
     """A slice for index arrays that cover one contiguous range in order (C order), else the flat array."""
     flat = np.asarray(ids).ravel()
     if flat.size and np.all(np.diff(flat) == 1):
@@ -73,7 +76,7 @@ class SparsePattern:
         self._cols: list[np.ndarray] = []
         self.n = 0
 
-    def add(self, rows, cols) -> np.ndarray:
+    def add(self, rows: npt.ArrayLike, cols: npt.ArrayLike) -> np.ndarray:
         rows = np.atleast_1d(np.asarray(rows, dtype=np.int64))
         cols = np.atleast_1d(np.asarray(cols, dtype=np.int64))
         rows, cols = np.broadcast_arrays(rows, cols)
@@ -115,7 +118,7 @@ class TrackingQP:
         ltv: bool = False,
         steer_delay: bool = False,
         nx: int = 4,
-        **solver_settings,
+        **solver_settings: Any,
     ):
         """ltv: the dynamics rows also hold the entries that a model linearised about a heading other
         than the frame's needs (models.heading_ltv_matrices: x_{k+1} on psi_k, y_{k+1} on v_k, x on delta,
@@ -190,7 +193,7 @@ class TrackingQP:
         self.e_u = A.add(self.r_u, self.iu)
         self.e_s = A.add(self.r_s, self.isl)
         self.e_v = A.add(self.r_v, self.ix[:, 2])
-        if E:
+        if self.r_st is not None:  # E > 0
             # state rows: cx x_k + cy y_k + cpsi psi_k - s_road,k
             self.e_st = [A.add(self.r_st, self.ix[:, [j]]) for j in (0, 1, 3)]
             self.e_st_s = A.add(self.r_st, self.isl[:, [0]])
@@ -245,7 +248,9 @@ class TrackingQP:
         self._q_u = self.q[: nu * N].reshape(N, nu)  # views of q: q[iu], q[ix], q[isl]
         self._q_x = self.q[nu * N : (nu + nx) * N].reshape(N, nx)
         self._q_s = self.q[(nu + nx) * N :].reshape(N, 2)
-        self._input_key = None  # the input weights last written into P (those entries change with nothing else)
+        self._input_key: tuple[float, float, float, float] | None = (
+            None  # the input weights last written into P (those entries change with nothing else)
+        )
         self.solver = make_solver(solver, **solver_settings)
         self.solver_name = solver
         # a second solver of another method, asked only when the first does not return "solved" (e.g. OSQP's
@@ -261,26 +266,26 @@ class TrackingQP:
     # ------------------------------------------------------------------
     def update(
         self,
-        Ad,
-        Bd,
-        xi0,
-        ref,
-        psi_ref,
-        weights,
-        hp,
-        hp_active,
-        u_lo,
-        u_hi,
-        rate_max,
-        u_prev,
-        v_max,
-        q_w: dict,
+        Ad: np.ndarray,
+        Bd: np.ndarray,
+        xi0: np.ndarray,
+        ref: np.ndarray,
+        psi_ref: np.ndarray,
+        weights: np.ndarray,
+        hp: np.ndarray,
+        hp_active: np.ndarray,
+        u_lo: np.ndarray,
+        u_hi: np.ndarray,
+        rate_max: float,
+        u_prev: np.ndarray,
+        v_max: float,
+        q_w: dict[str, float],
         terminal: tuple[float, float, float, float] | None = None,
-        affine=None,
-        u_target=None,
-        state_rows=None,
-        state_active=None,
-        b1=None,
+        affine: np.ndarray | None = None,
+        u_target: np.ndarray | None = None,
+        state_rows: np.ndarray | None = None,
+        state_active: np.ndarray | None = None,
+        b1: np.ndarray | None = None,
     ) -> None:
         """Write this step's values into the fixed pattern.
 
@@ -337,6 +342,8 @@ class TrackingQP:
         lv["v"][:] = 0.0
         uv["v"][:] = v_max
         if self.E:
+            if state_rows is None:
+                raise ValueError(f"state_rows: TrackingQP(state_rows={self.E}) needs them at every update")
             act = np.ones((N, self.E), dtype=bool) if state_active is None else state_active
             for c, j in enumerate((0, 1, 2)):
                 A.vals[self.e_st[c].ravel()] = np.where(act, state_rows[..., j], 0.0).ravel()
@@ -407,7 +414,7 @@ class TrackingQP:
         self._q_u[0] += -2 * rd * np.asarray(u_prev)
         self._q_s[:] = q_w["slack_weight"] * SLACK_UNIT_M
 
-    def _load(self, solver, ready: bool) -> None:
+    def _load(self, solver: QPSolver, ready: bool) -> None:
         """This step's data into `solver`: set up on first use (the pattern), afterwards values only."""
         if not ready:
             self._A_csc.data = self.A.data()
@@ -416,7 +423,7 @@ class TrackingQP:
         else:
             solver.update(self.P.data(), self.q, self.A.data(), self.l, self.u)
 
-    def solve(self, warm_z=None) -> QPResult:
+    def solve(self, warm_z: np.ndarray | None = None) -> QPResult:
         self._load(self.solver, self._is_setup)
         self._is_setup = True
         res = self.solver.solve(warm_z)
@@ -424,9 +431,11 @@ class TrackingQP:
             return res
         return self._solve_backup(res, warm_z)
 
-    def _solve_backup(self, first: QPResult, warm_z) -> QPResult:
+    def _solve_backup(self, first: QPResult, warm_z: np.ndarray | None) -> QPResult:
         """The backup solver on this step's data; its answer if "solved" (iterations and time of both), else
         the first solver's result."""
+        if self.backup is None:  # solve() asks only with a backup
+            return first
         self.backup_solves += 1
         self._load(self.backup, self._backup_setup)
         self._backup_setup = True
@@ -437,7 +446,7 @@ class TrackingQP:
         return QPResult("solved", res.x, first.iterations + res.iterations, first.solve_time_s + res.solve_time_s)
 
     # ------------------------------------------------------------------
-    def unpack(self, z) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def unpack(self, z: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(u (N, 2), xi (N, nx) for steps 1..N, slacks (N, 2): road, obstacles); copies, not views of z."""
         N, nu, nx = self.N, self.NU, self.NX
         z = np.asarray(z)
@@ -447,7 +456,7 @@ class TrackingQP:
             z[(nu + nx) * N :].reshape(N, 2) * SLACK_UNIT_M,
         )
 
-    def pack(self, u, xi, s) -> np.ndarray:
+    def pack(self, u: npt.ArrayLike, xi: npt.ArrayLike, s: npt.ArrayLike) -> np.ndarray:
         N, nu, nx = self.N, self.NU, self.NX
         z = np.empty(self.n)
         z[: nu * N].reshape(N, nu)[:] = u  # the blocks of iu, ix, isl

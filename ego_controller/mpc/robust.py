@@ -28,17 +28,37 @@ Per step:
 from __future__ import annotations
 
 import math
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from ..angles import wrap_angle
 from ..params import RobustParams
+from ..reference import Projection, Reference
 from ..robust_sets import TubeKey, TubeSets, band_centres, tube_sets
-from .frame import Step
+from ..types import EgoState
+from .base import Plan
+from .frame import Frame, Step
 from .input_bounds import bound_rows
 from .nominal import NominalMPC
 
 PSI_ROW_SCALE_M_PER_RAD = 10.0  # m/rad: the psi rows' slack is the road slack, in metres
+
+
+class TubeStep(NamedTuple):
+    """This step's speed band, its sets and the nominal start xi_bar_0 (local frame)."""
+
+    band: float
+    sets: TubeSets
+    xbar0: np.ndarray
+
+
+class NominalSolution(NamedTuple):
+    """A solved QP's nominal inputs and states (steps 1..N) in its step's local frame."""
+
+    frame: Frame
+    u_bar: np.ndarray
+    xi_bar: np.ndarray
 
 
 class RobustMPC(NominalMPC):
@@ -46,7 +66,7 @@ class RobustMPC(NominalMPC):
     MODEL_OPTIONS = False
     STATE_ROWS = 4  # e_y <= max, -e_y <= max, e_psi <= max, -e_psi <= max (X_bar of label const:Robsut)
 
-    def __init__(self, solver: str = "osqp", robust: RobustParams | None = None, **kwargs):
+    def __init__(self, solver: str = "osqp", robust: RobustParams | None = None, **kwargs: Any):
         self.rp = robust or RobustParams()
         super().__init__(solver=solver, **kwargs)
         self._qw["slack_weight"] = self.rp.slack_weight
@@ -69,7 +89,7 @@ class RobustMPC(NominalMPC):
         self._band: float | None = None
         self._xbar_next: tuple[float, float, float] | None = None  # nominal successor (x, y, psi), fixed frame
         self._ubar_prev = np.zeros(2)
-        self._last_nominal = None  # (frame, u_bar, xi_bar) of the last solved QP, for the warm start
+        self._last_nominal: NominalSolution | None = None  # of the last solved QP, for the warm start
         self.counters.update(tube_resets=0, band_changes=0, input_floor=0)
 
     # ------------------------------------------------------------------ helpers
@@ -101,7 +121,7 @@ class RobustMPC(NominalMPC):
         return xbar
 
     # ------------------------------------------------------------------ QP hooks
-    def _customise(self, st: Step, qa: dict) -> None:
+    def _customise(self, st: Step, qa: dict[str, Any]) -> None:
         N = self.horizon
         band = self._select_band(st.ego.vx)
         ts = self.sets[band]
@@ -146,9 +166,9 @@ class RobustMPC(NominalMPC):
         rows[:, 2, 2], rows[:, 2, 3] = sc, sc * (pmax_hi + rpsi)
         rows[:, 3, 2], rows[:, 3, 3] = -sc, -sc * (pmax_lo + rpsi)
         qa["state_rows"] = rows
-        self._step = (band, ts, xbar0)
+        self._step = TubeStep(band, ts, xbar0)
 
-    def _finish(self, st: Step, qa: dict, u: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _finish(self, st: Step, qa: dict[str, Any], u: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         band, ts, xbar0 = self._step
         u_bar = np.clip(u, qa["u_lo"], qa["u_hi"])
         N = self.horizon
@@ -157,7 +177,7 @@ class RobustMPC(NominalMPC):
         gx, gy = st.frame.to_global(x1[0], x1[1])
         self._xbar_next = (float(gx), float(gy), float(x1[3] + st.frame.th))
         self._ubar_prev = u_bar[0].copy()
-        self._last_nominal = (st.frame, u_bar, xi.copy())
+        self._last_nominal = NominalSolution(st.frame, u_bar, xi.copy())
         # ancillary feedback, label RMPC-controlaction: u = u_bar + K e, e_k = A_K^k e_0
         e0 = st.xi0 - xbar0
         Ek = self._powers[band] @ e0  # (N+1, 4)
@@ -189,10 +209,10 @@ class RobustMPC(NominalMPC):
         u[-1] = u_bar[-1]
         return self.qp.pack(u, xi[1:], 0.0)  # shifted by one step
 
-    def _plan_info(self, st: Step) -> dict:
+    def _plan_info(self, st: Step) -> dict[str, Any]:
         return getattr(self, "_info", {})
 
-    def _fallback(self, ego, ref, status, proj=None):
+    def _fallback(self, ego: EgoState, ref: Reference, status: str, proj: Projection | None = None) -> Plan:
         self._xbar_next = None  # the tube restarts from the measured state
         plan = super()._fallback(ego, ref, status, proj)
         self._ubar_prev = plan.u[0].copy()

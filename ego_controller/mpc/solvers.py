@@ -10,6 +10,7 @@ Every solve returns a status word; the caller always checks it.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import scipy.sparse as sp
@@ -34,13 +35,13 @@ class QPSolver:
 
     name = ""
 
-    def setup(self, P: sp.csc_matrix, q, A: sp.csc_matrix, l, u, n_eq: int) -> None:
+    def setup(self, P: sp.csc_matrix, q: np.ndarray, A: sp.csc_matrix, l: np.ndarray, u: np.ndarray, n_eq: int) -> None:
         raise NotImplementedError
 
-    def update(self, P_data, q, A_data, l, u) -> None:
+    def update(self, P_data: np.ndarray, q: np.ndarray, A_data: np.ndarray, l: np.ndarray, u: np.ndarray) -> None:
         raise NotImplementedError
 
-    def solve(self, warm_x=None) -> QPResult:
+    def solve(self, warm_x: np.ndarray | None = None) -> QPResult:
         raise NotImplementedError
 
 
@@ -60,12 +61,12 @@ class OSQPSolver(QPSolver):
         eps_rel: float = OSQP_EPS_REL,
         max_iter: int = 4000,
         time_limit_s: float = 0.0,
-        **osqp_settings,
+        **osqp_settings: Any,
     ):
         import osqp
 
         self._osqp = osqp
-        self._settings = dict(
+        self._settings: dict[str, Any] = dict(
             eps_abs=eps,
             eps_rel=eps_rel,
             max_iter=max_iter,
@@ -78,7 +79,7 @@ class OSQPSolver(QPSolver):
         if time_limit_s > 0:
             self._settings["time_limit"] = time_limit_s
         self._settings.update(osqp_settings)  # any other OSQP setting by its own name (rho, sigma, ...)
-        self._solver = None
+        self._solver: Any = None  # the backend's solver object (set up on first use)
         self._ok = {
             int(osqp.SolverStatus.OSQP_SOLVED): "solved",
             int(osqp.SolverStatus.OSQP_SOLVED_INACCURATE): "solved_inaccurate",
@@ -92,14 +93,14 @@ class OSQPSolver(QPSolver):
             int(osqp.SolverStatus.OSQP_TIME_LIMIT_REACHED): "time_limit",
         }
 
-    def setup(self, P, q, A, l, u, n_eq):
+    def setup(self, P: sp.csc_matrix, q: np.ndarray, A: sp.csc_matrix, l: np.ndarray, u: np.ndarray, n_eq: int) -> None:
         self._solver = self._osqp.OSQP()
         self._solver.setup(P, np.asarray(q, float), A, np.asarray(l, float), np.asarray(u, float), **self._settings)
 
-    def update(self, P_data, q, A_data, l, u):
+    def update(self, P_data: np.ndarray, q: np.ndarray, A_data: np.ndarray, l: np.ndarray, u: np.ndarray) -> None:
         self._solver.update(q=q, l=l, u=u, Px=P_data, Ax=A_data)
 
-    def solve(self, warm_x=None):
+    def solve(self, warm_x: np.ndarray | None = None) -> QPResult:
         if warm_x is not None:
             self._solver.warm_start(x=warm_x)
         res = self._solver.solve(raise_error=False)
@@ -123,9 +124,9 @@ class PIQPSolver(QPSolver):
 
         self._piqp = piqp
         self._eps, self._max_iter = eps, max_iter
-        self._solver = None
+        self._solver: Any = None  # the backend's solver object (set up on first use)
 
-    def setup(self, P, q, A, l, u, n_eq):
+    def setup(self, P: sp.csc_matrix, q: np.ndarray, A: sp.csc_matrix, l: np.ndarray, u: np.ndarray, n_eq: int) -> None:
         piqp = self._piqp
         self._n_eq = n_eq
         A = sp.csc_matrix(A)
@@ -162,14 +163,14 @@ class PIQPSolver(QPSolver):
         return idx, sp.csc_matrix((A.data[idx], A.indices[idx] - r0, indptr), shape=(r1 - r0, A.shape[1]))
 
     @staticmethod
-    def _lo(v):
+    def _lo(v: np.ndarray) -> np.ndarray:
         return np.where(v <= -INF, -np.inf, v)
 
     @staticmethod
-    def _hi(v):
+    def _hi(v: np.ndarray) -> np.ndarray:
         return np.where(v >= INF, np.inf, v)
 
-    def update(self, P_data, q, A_data, l, u):
+    def update(self, P_data: np.ndarray, q: np.ndarray, A_data: np.ndarray, l: np.ndarray, u: np.ndarray) -> None:
         self._P.data[:] = P_data
         self._Aeq.data[:] = A_data[self._eq_idx]
         self._G.data[:] = A_data[self._g_idx]
@@ -178,7 +179,7 @@ class PIQPSolver(QPSolver):
             P=self._P, c=q, A=self._Aeq, b=l[:n_eq], G=self._G, h_l=self._lo(l[n_eq:]), h_u=self._hi(u[n_eq:])
         )
 
-    def solve(self, warm_x=None):
+    def solve(self, warm_x: np.ndarray | None = None) -> QPResult:
         piqp = self._piqp
         st = self._solver.solve()
         res = self._solver.result
@@ -196,7 +197,7 @@ class PIQPSolver(QPSolver):
         return QPResult(status, x, int(res.info.iter), float(res.info.run_time))
 
 
-def make_solver(name: str, **settings) -> QPSolver:
+def make_solver(name: str, **settings: Any) -> QPSolver:
     """A backend by name: "osqp" or "piqp"."""
     if name == "osqp":
         return OSQPSolver(**settings)
