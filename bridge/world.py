@@ -172,8 +172,8 @@ class SumoAdapter:
         checked now, so that a bad scenario fails before the run."""
         sw = self.sw
         key = f"obstacle[{index}]" if index is not None else f"obstacle[{vid!r}]"
-        sw._check_edge(f"{key}.edge", edge)
-        sw._check_lane_pos(key, edge, lane, pos_m, "pos")
+        sw.network.check_edge(f"{key}.edge", edge)
+        sw.network.check_lane_pos(key, edge, lane, pos_m, "pos")
         self._schedule.append(
             _Scheduled(
                 float(t_s),

@@ -1,4 +1,4 @@
-"""bridge/sumo.py against the real libsumo 1.28 on small networks built here with netconvert.
+"""bridge/sumo/ against the real libsumo 1.28 on small networks built here with netconvert.
 
 Network "curve" (2 lanes of 3.2 m, speed 30 m/s, coordinates as given: no offset normalisation):
   a: straight (0, 0) -> (200, 0) heading east
@@ -511,11 +511,11 @@ def test_obstacles_and_push_ego_are_cheap_with_30_vehicles(world, capsys):
 def test_centre_line_spikes_from_backward_internal_lanes_are_dropped():
     """netconvert can leave a centimetre-long internal lane pointing backwards at a joint in a curve;
     the reference must not double back there (the heading would flip for one segment)."""
-    from ecas.bridge.sumo import _forward_points
+    from ecas.bridge.sumo.reference import forward_points
 
     pts = [(0.0, 0.0), (10.0, 0.0), (9.99, 0.001), (20.0, 0.0), (30.0, 0.0)]
-    keep = _forward_points(pts)
+    keep = forward_points(pts)
     kept = [pts[i] for i in keep]
     d = np.diff(np.asarray(kept), axis=0)
     assert ((d[:-1] * d[1:]).sum(axis=1) > 0).all() and kept[0] == pts[0] and kept[-1] == pts[-1]
-    assert _forward_points([(0.0, 0.0), (5.0, 0.0), (5.0, 5.0), (0.0, 5.0)]) == [0, 1, 2, 3]  # long: kept
+    assert forward_points([(0.0, 0.0), (5.0, 0.0), (5.0, 5.0), (0.0, 5.0)]) == [0, 1, 2, 3]  # long: kept

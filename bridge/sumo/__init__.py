@@ -1,0 +1,36 @@
+"""SUMO co-simulation boundary: the only package in ECAS that imports libsumo.
+
+`SumoWorld` owns one libsumo simulation (libsumo allows one per process). It inserts the ego
+(SUMO does not drive it: the plant does, and `push_ego` moves it every step so SUMO's traffic
+reacts to it), inserts scenario obstacles, converts SUMO vehicles to `Obstacle` records and
+builds the ego route's lane centre line with the road edges (`RouteGeometry`).
+
+  boundary.py   libsumo's exceptions -> EcasError; SUMO's angle <-> ECAS's heading
+  options.py    SUMO's options, the XML pre-validation of its input files, the argument checks
+  world.py      SumoWorld: start / attach / close, stepping, collisions, arrivals and teleports
+  network.py    SumoNetwork: typed, cached lane records (LaneInfo, Link) and the lane-level queries
+  vehicles.py   Fleet: egos and obstacles inserted or taken over, push_ego, obstacles read back
+  reference.py  RouteGeometry: one lane's centre line along a route, built from the network
+
+Conventions and error handling at this boundary: see boundary.py.
+"""
+
+from .boundary import psi_from_sumo_angle, sumo_angle_from_psi
+from .network import LaneInfo, Link, SumoNetwork
+from .options import read_sumocfg
+from .reference import RouteGeometry
+from .vehicles import EgoTakeover, SumoVehicleState
+from .world import SumoWorld
+
+__all__ = [
+    "EgoTakeover",
+    "LaneInfo",
+    "Link",
+    "RouteGeometry",
+    "SumoNetwork",
+    "SumoVehicleState",
+    "SumoWorld",
+    "psi_from_sumo_angle",
+    "read_sumocfg",
+    "sumo_angle_from_psi",
+]
