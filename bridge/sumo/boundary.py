@@ -17,6 +17,7 @@ from types import TracebackType
 
 import libsumo
 
+from ecas.ego_controller.angles import wrap_angle
 from ecas.ego_controller.errors import EcasError
 
 try:  # the TraCI client raises its own classes (plugin mode with a user's TraCI connection)
@@ -52,15 +53,12 @@ class Boundary:
         return False
 
 
-def _wrap_pi(a: float) -> float:
-    """Angle wrapped to (-pi, pi]."""
-    w = math.remainder(a, 2.0 * math.pi)
-    return w + 2.0 * math.pi if w <= -math.pi else w
-
-
 def psi_from_sumo_angle(angle_deg: float) -> float:
-    """SUMO angle (deg clockwise from north) -> psi (rad counter-clockwise from east), in (-pi, pi]."""
-    return _wrap_pi(math.radians(90.0 - angle_deg))
+    """SUMO angle (deg clockwise from north) -> psi (rad counter-clockwise from east), in [-pi, pi)."""
+    psi = math.radians(90.0 - angle_deg)
+    # wrap_angle's modulo moves an angle that is already in range by up to an ulp (4e-16 rad, enough to
+    # change the planner's result in the last printed digit): only an angle outside the range is wrapped
+    return psi if -math.pi <= psi < math.pi else float(wrap_angle(psi))
 
 
 def sumo_angle_from_psi(psi_rad: float) -> float:
