@@ -24,7 +24,7 @@ import pytest
 import sumolib
 import sumolib.geomhelper as gh
 
-from ecas.bridge.sumo import SumoWorld
+from ecas.bridge.sumo import SumoWorld, psi_from_sumo_angle, sumo_angle_from_psi
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.types import Obstacle
 
@@ -164,10 +164,25 @@ def test_obstacle_centre_and_heading_on_the_curve_match_the_lane_geometry(world,
             assert abs(off - expected_off) < 0.2, f"{vid}: centre at {off:.2f} m along the lane, not {expected_off:.2f}"
             _p, tangent = _lane_point_and_heading(shape, off)
             assert _angle_diff(o.psi, tangent) < 0.02
-            assert -math.pi < o.psi <= math.pi
+            assert -math.pi <= o.psi < math.pi
             assert o.v == pytest.approx(st.speed_mps)
             n_checked += 1
     assert n_checked > 100
+
+
+def test_sumo_angle_and_psi_convert_both_ways_in_the_project_range():
+    """psi in [-pi, pi) (the range of ego_controller.angles.wrap_angle): west is -pi; an angle that is
+    already in range comes back bit for bit; the round trip returns SUMO's angle."""
+    assert psi_from_sumo_angle(90.0) == 0.0 and psi_from_sumo_angle(0.0) == pytest.approx(math.pi / 2)
+    assert psi_from_sumo_angle(270.0) == -math.pi
+    assert psi_from_sumo_angle(315.0) == pytest.approx(0.75 * math.pi)
+    for deg in np.linspace(0.0, 359.9, 3600):
+        psi = psi_from_sumo_angle(float(deg))
+        assert -math.pi <= psi < math.pi
+        assert sumo_angle_from_psi(psi) == pytest.approx(deg, abs=1e-9)
+        raw = math.radians(90.0 - deg)
+        if -math.pi <= raw < math.pi:
+            assert psi == raw
 
 
 def test_obstacle_on_the_straight_heads_east_and_range_and_exclude_filter(world):
@@ -449,9 +464,11 @@ def test_add_ego_validation_names_the_key(world):
         world.add_ego("ego", ["a", "b"], 2, 10.0, 10.0)
     with pytest.raises(ConfigError, match=r"ego.depart_pos: 250 m is outside \[0, 19\d\.\d+\] m"):
         world.add_ego("ego", ["a", "b"], 0, 250.0, 10.0)
-    with pytest.raises(ConfigError, match=r"ego.speed"):
+    with pytest.raises(ConfigError, match=r"ego.speed: -1 m/s is outside \[0.0, 150.0\] m/s"):  # params.Limit
         world.add_ego("ego", ["a"], 0, 10.0, -1.0)
-    world.add_ego("ego", ["a", "b"], 0, 10.0, 10.0)
+    with pytest.raises(ConfigError, match=r"ego.width: 12 m is outside \[0.1, 10.0\] m"):
+        world.add_ego("ego", ["a"], 0, 10.0, 10.0, width_m=12.0)
+    world.add_ego("ego", ["a", "b"], 0, 10.0, np.int64(10), np.float32(4.5))  # numpy scalars are numbers
     with pytest.raises(ConfigError, match=r"ego.id: a vehicle 'ego' already exists"):
         world.add_ego("ego", ["a"], 1, 10.0, 10.0)
     world.step()
@@ -465,8 +482,10 @@ def test_add_obstacle_validation_names_the_key(world):
         world.add_obstacle("o", "x", 1, 10.0, 0.0, index=3)
     with pytest.raises(ConfigError, match=r"obstacle\[0\].pos: 120 m is outside"):
         world.add_obstacle("o", "x", 0, 120.0, 0.0, index=0)
-    with pytest.raises(ConfigError, match=r"obstacle\['o'\].length"):
+    with pytest.raises(ConfigError, match=r"obstacle\['o'\].length: 0 m is outside \[0.1, 50.0\] m"):
         world.add_obstacle("o", "a", 0, 10.0, 0.0, length_m=0.0)
+    with pytest.raises(ConfigError, match=r"obstacle\['o'\].speed: expected a finite number, got nan"):
+        world.add_obstacle("o", "a", 0, 10.0, math.nan)
     with pytest.raises(ConfigError, match=r"brake_at_s and brake_decel_mps2 go together"):
         world.add_obstacle("o", "a", 0, 10.0, 5.0, brake_at_s=1.0)
 
