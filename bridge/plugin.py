@@ -6,7 +6,11 @@
     while libsumo.simulation.getMinExpectedNumber() > 0:
         libsumo.simulationStep()
         plugin.step()                 # reads traffic, plans, runs torque vectoring and the plant, pushes the ego
-    summary = plugin.finish()         # the same summary as `ecas run` (and trace/plots if out= was given)
+    result = plugin.finish()          # result.summary: the same summary as `ecas run`; nothing is written
+
+    from pathlib import Path
+    from ecas.tools.output import write_run  # files, when wanted: summary.json, trace.csv, plots/
+    write_run(Path("runs/veh12"), result.loop, result.reference, result.title)
 
 The plugin never steps SUMO. It takes the vehicle over when it is first seen on the road (its
 route from there, its lane, its speed), and from then on, at every call:
@@ -26,15 +30,33 @@ CAN channel; each sees the others as road users.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
 
 from ecas.ego_controller.errors import ConfigError, EcasError
-from ecas.ego_controller.params import KMH, MPCParams, VehicleParams
+from ecas.ego_controller.mpc.base import PLANNERS
+from ecas.ego_controller.mpc.solvers import SOLVERS
+from ecas.ego_controller.params import FRICTION, KMH, MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
 
-from .cosim import EgoEngine
+from .cosim import EgoEngine, LoopResult
 from .stack import StackConfig, build_stack
 from .sumo import SumoWorld, psi_from_sumo_angle
+
+
+@dataclass(frozen=True, eq=False)
+class PluginResult:
+    """One ego's run: the loop's result (summary as `ecas run` writes it, trace, obstacle paths, plans),
+    the reference it drove along and a title ("<ego id>: <planner>/<solver>"): everything
+    ecas.tools.output.write_run needs to write the files and plots."""
+
+    loop: LoopResult
+    reference: Reference
+    title: str
+
+    @property
+    def summary(self) -> dict:
+        return self.loop.summary
 
 
 class EgoPlugin:
@@ -48,19 +70,22 @@ class EgoPlugin:
         solver: str = "osqp",
         torque_vectoring: bool = True,
         can: str = "none",
-        out: str | Path | None = None,
         friction: float | None = None,
         perception_range_m: float = 200.0,
         speed_kmh: float | None = None,
         mpc: MPCParams | None = None,
         vehicle: VehicleParams | None = None,
-        plots: bool = True,
         gui: bool = False,
-    ):
+    ) -> None:
         if not isinstance(ego_id, str) or not ego_id:
             raise ConfigError(f"ego.id: expected a vehicle id, got {ego_id!r}")
-        if friction is not None and not (0.0 < friction <= 1.5):
-            raise ConfigError(f"road.friction: {friction} is out of range: must be in (0, 1.5]")
+        if friction is not None:
+            FRICTION.check("road.friction", friction)
+        # the names fail here, at construction (the stack itself is built at take-over)
+        if solver not in SOLVERS:
+            raise ConfigError(f"solver: unknown solver {solver!r}; allowed: {', '.join(SOLVERS)}")
+        if planner not in PLANNERS:
+            raise ConfigError(f"planner: unknown planner {planner!r}; allowed: {', '.join(PLANNERS)}")
         self.api = sumo
         self.ego_id = ego_id
         self.cfg = StackConfig(
@@ -70,14 +95,10 @@ class EgoPlugin:
             mpc=mpc or MPCParams(),
             vehicle=vehicle or VehicleParams(),
         )
-        # build a planner once now, so that a bad planner/solver name fails at construction
-        build_stack(self.cfg, 0.0, 0.0, 0.0, 1.0)
         self.can_spec = can
-        self.out = Path(out) if out is not None else None
         self.friction = friction
         self.range_m = perception_range_m
         self.speed_kmh = speed_kmh
-        self.plots = plots
         self.gui = gui  # draw the planned path as a polygon and follow the ego (sumo-gui through TraCI)
         self._drawn = None
         self.world = SumoWorld.attach(sumo)
@@ -87,7 +108,7 @@ class EgoPlugin:
         self.takeover_time_s: float | None = None
         self.end_reason: str | None = None
         self._collision_pairs: set[tuple[str, str]] = set()
-        self._summary: dict | None = None
+        self._result: PluginResult | None = None
         self._t_last = float(self.world.time_s)
 
     # ------------------------------------------------------------------ the user's loop
@@ -97,7 +118,7 @@ class EgoPlugin:
 
     def step(self) -> None:
         """Call once after each of the user's SUMO steps."""
-        if self._summary is not None or self.end_reason is not None:
+        if self._result is not None or self.end_reason is not None:
             return
         t = float(self.world.time_s)
         self._t_last = t
@@ -175,11 +196,12 @@ class EgoPlugin:
             self.api.gui.setZoom("View #0", 2500.0)
 
     # ------------------------------------------------------------------ the end
-    def finish(self) -> dict:
-        """The run's summary (as `ecas run` writes it); writes summary.json, trace.csv and the plots when
-        the plugin was given out=. A vehicle that never appeared is a ConfigError, not an empty run."""
-        if self._summary is not None:
-            return self._summary
+    def finish(self) -> PluginResult:
+        """The run's result: its summary (as `ecas run` writes it), trace, obstacle paths and reference.
+        Nothing is written (ecas.tools.output.write_run writes the files). A vehicle that never appeared
+        is a ConfigError, not an empty run."""
+        if self._result is not None:
+            return self._result
         if self.engine is None:
             raise ConfigError(
                 f"ego.id: vehicle {self.ego_id!r} never departed (the simulation ran to t = {self._t_last:g} s)"
@@ -197,15 +219,10 @@ class EgoPlugin:
         s["friction_override"] = self.friction
         if s["end_reason"] == "simulation_end":
             s["completed"] = True
-        if self.out is not None:
-            from ecas.tools.output import write_run  # matplotlib only when figures are wanted
-
-            write_run(
-                self.out, result, self.ref, f"{self.ego_id}: {self.cfg.planner}/{self.cfg.solver}", plots=self.plots
-            )
-        self._summary = s
+        title = f"{self.ego_id}: {self.cfg.planner}/{self.cfg.solver}"
+        self._result = PluginResult(result, self.engine.ref, title)
         self.world.close()  # attach mode: leaves the user's simulation running
-        return s
+        return self._result
 
 
-__all__ = ["EgoPlugin", "EcasError"]
+__all__ = ["EgoPlugin", "EcasError", "PluginResult"]

@@ -231,12 +231,10 @@ def _run_plugins(
                         sc.solver,
                         sc.torque_vectoring,
                         bus or "none",
-                        out=(out / e.id) if multi else out,
                         friction=sc.friction,
                         perception_range_m=sc.perception_range_m,
                         mpc=cfg.mpc,
                         vehicle=v,
-                        plots=plots,
                         gui=gui,
                         speed_kmh=None if e.take_over else e.speed_kmh,
                     )
@@ -262,10 +260,12 @@ def _run_plugins(
         summaries = []
         for p in plugins:
             try:
-                s = p.finish()
+                r = p.finish()
             except ConfigError as exc:
                 raise _prefixed(sc.path, exc) from None
-            s["scenario"] = str(sc.path)
+            write_run((out / p.ego_id) if multi else out, r.loop, r.reference, r.title, plots=plots)
+            s = r.summary
+            s["scenario"] = str(sc.path)  # after writing: an ego's summary.json has no "scenario" key
             summaries.append(s)
     finally:
         sw.close()

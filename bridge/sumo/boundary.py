@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from types import TracebackType
+from typing import Literal
 
 import libsumo
 
@@ -46,7 +47,7 @@ class Boundary:
 
     def __exit__(
         self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
-    ) -> bool:
+    ) -> Literal[False]:
         if exc_type is not None and issubclass(exc_type, SUMO_ERRORS):
             # `from None`: the SWIG exception must not travel along as __cause__ (it does not pickle).
             raise EcasError(f"{exc}{self.context}") from None

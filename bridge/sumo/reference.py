@@ -165,10 +165,10 @@ def build_route_geometry(
         if (n_sub > 1).any():
             # point j of segment i at fraction u = j / n_sub[i]; the segment's end point keeps its values
             seg_idx = np.repeat(np.arange(len(seg)), n_sub)
-            u = np.concatenate([np.arange(1, k + 1) / k for k in n_sub])
-            xy = np.vstack([xy[:1], xy[seg_idx] + u[:, None] * (xy[seg_idx + 1] - xy[seg_idx])])
-            lw_a = np.concatenate([lw_a[:1], lw_a[seg_idx] + u * (lw_a[seg_idx + 1] - lw_a[seg_idx])])
-            rw_a = np.concatenate([rw_a[:1], rw_a[seg_idx] + u * (rw_a[seg_idx + 1] - rw_a[seg_idx])])
+            frac = np.concatenate([np.arange(1, k + 1) / k for k in n_sub])
+            xy = np.vstack([xy[:1], xy[seg_idx] + frac[:, None] * (xy[seg_idx + 1] - xy[seg_idx])])
+            lw_a = np.concatenate([lw_a[:1], lw_a[seg_idx] + frac * (lw_a[seg_idx + 1] - lw_a[seg_idx])])
+            rw_a = np.concatenate([rw_a[:1], rw_a[seg_idx] + frac * (rw_a[seg_idx + 1] - rw_a[seg_idx])])
             mu_a = np.concatenate([mu_a[:1], mu_a[seg_idx + 1]])
             v_a = np.concatenate([v_a[:1], v_a[seg_idx + 1]])
             ids = [ids[0]] + [ids[i + 1] for i in seg_idx]

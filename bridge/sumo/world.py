@@ -58,6 +58,8 @@ class SumoWorld:
     vehicles ECAS inserted or took over.
     """
 
+    _finalizer: weakref.finalize | None  # ends an owned simulation that is garbage-collected unclosed
+
     def __init__(
         self,
         net_file: str | os.PathLike[str] | None,

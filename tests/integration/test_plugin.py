@@ -12,6 +12,7 @@ import pytest
 
 from ecas.bridge import EgoPlugin
 from ecas.ego_controller.errors import ConfigError
+from ecas.tools.output import write_run
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "plugin"
 ROOT = Path(__file__).resolve().parents[2]
@@ -63,7 +64,7 @@ def _run(api, cfg: Path, ego_ids=("veh12",), step_s: float = 0.1, until_s: float
             api.simulationStep()
             for p in plugins:
                 p.step()
-        return [p.finish() for p in plugins]
+        return [p.finish() for p in plugins]  # PluginResult records: nothing is written
     finally:
         api.close()
 
@@ -85,7 +86,7 @@ def _traci():
 @pytest.fixture(scope="module")
 def libsumo_run():
     api, start = _libsumo()
-    return _run(api, DATA / "study.sumocfg", start=start)[0]
+    return _run(api, DATA / "study.sumocfg", start=start)[0].summary
 
 
 def test_takeover_by_id_avoids_the_users_stopped_car(libsumo_run):
@@ -101,7 +102,7 @@ def test_traci_gives_the_same_kpis_as_libsumo(libsumo_run):
     """The same study through the TraCI client: every KPI equal to libsumo's within 1e-9 (the same
     simulation, the same ego stack; only the API transport differs)."""
     api, start = _traci()
-    s = _run(api, DATA / "study.sumocfg", start=start)[0]
+    s = _run(api, DATA / "study.sumocfg", start=start)[0].summary
     for k in KPIS:
         a, b = libsumo_run[k], s[k]
         assert a == pytest.approx(b, abs=1e-9), k
@@ -113,7 +114,7 @@ def test_any_step_length_gives_the_same_manoeuvre(libsumo_run, step_s):
     the manoeuvre matches the 0.1 s run: min gap and max |e_y| within 1 cm, IACA_delta within 1 %
     (the take-over instant differs by up to one SUMO step, which shifts SUMO's traffic slightly)."""
     api, start = _libsumo()
-    s = _run(api, DATA / "study.sumocfg", step_s=step_s, start=start)[0]
+    s = _run(api, DATA / "study.sumocfg", step_s=step_s, start=start)[0].summary
     assert not s["collision"] and s["sumo_collisions"] == 0
     assert s["min_gap_m"] == pytest.approx(libsumo_run["min_gap_m"], abs=0.01)
     assert s["max_abs_ey_m"] == pytest.approx(libsumo_run["max_abs_ey_m"], abs=0.01)
@@ -140,7 +141,7 @@ def _lags_run():
             p.step()
             if p.engine is not None:
                 lags.append(api.simulation.getTime() - p.engine.time_s)
-        s = p.finish()
+        s = p.finish().summary
     finally:
         api.close()
     return lags, s
@@ -165,7 +166,7 @@ def test_two_egos_each_with_its_own_stack(tmp_path):
     cfg = (d / "study.sumocfg").read_text().replace("../../../sumo_nets", str(ROOT / "sumo_nets"))
     (d / "study.sumocfg").write_text(cfg)
     api, start = _libsumo()
-    a, b = _run(api, d / "study.sumocfg", ego_ids=("veh12", "veh13"), start=start)
+    a, b = (r.summary for r in _run(api, d / "study.sumocfg", ego_ids=("veh12", "veh13"), start=start))
     assert a["ego_id"] == "veh12" and b["ego_id"] == "veh13"
     for s, other in ((a, "veh13"), (b, "veh12")):
         assert not s["collision"] and s["sumo_collisions"] == 0
@@ -191,9 +192,28 @@ def _never_departs():
         api.close()
 
 
-def test_outputs_written_when_asked(tmp_path):
-    """out= writes the same files as `ecas run`: summary.json, trace.csv, plots/."""
+def test_outputs_written_by_the_user_with_the_tools_writer(tmp_path, monkeypatch):
+    """finish() writes nothing; its result holds what ecas.tools.output.write_run needs to write the same
+    files as `ecas run`: summary.json, trace.csv, plots/."""
     api, start = _libsumo()
-    _run(api, DATA / "study.sumocfg", until_s=8.0, start=start, out=tmp_path / "o", plots=True)
+    monkeypatch.chdir(tmp_path)  # a stray file from the plugin would land here
+    (result,) = _run(api, DATA / "study.sumocfg", until_s=8.0, start=start)
+    assert list(tmp_path.iterdir()) == []
+    assert result.summary["ego_id"] == "veh12" and result.title == "veh12: nominal/osqp"
+    assert result.loop.trace.shape[0] > 1 and "lead" in result.loop.obstacle_paths
+    write_run(tmp_path / "o", result.loop, result.reference, result.title, plots=True)
     assert (tmp_path / "o" / "summary.json").exists() and (tmp_path / "o" / "trace.csv").exists()
     assert (tmp_path / "o" / "plots" / "trajectory.png").stat().st_size > 10_000
+
+
+def test_bad_names_and_friction_fail_at_construction():
+    """A bad planner or solver name and a friction out of params.FRICTION are refused before the plugin
+    touches SUMO (no simulation is needed to see them)."""
+    with pytest.raises(ConfigError, match=r"planner: unknown planner 'fancy'; allowed: nominal, offset_free, robust"):
+        EgoPlugin(None, "veh12", planner="fancy")
+    with pytest.raises(ConfigError, match=r"solver: unknown solver 'gurobi'; allowed: osqp, piqp"):
+        EgoPlugin(None, "veh12", solver="gurobi")
+    with pytest.raises(ConfigError, match=r"road.friction: 2 is outside \(0.0, 1.5\]"):
+        EgoPlugin(None, "veh12", friction=2.0)
+    with pytest.raises(ConfigError, match=r"road.friction: 0 is outside \(0.0, 1.5\]"):
+        EgoPlugin(None, "veh12", friction=0.0)
