@@ -26,7 +26,7 @@ from .options import check_finite, check_id, check_limit, is_number
 
 # moveToXY keepRoute bitset: 1 = map onto the vehicle's own route only, 2 = keep the exact x, y (may
 # leave the network). 3 = both: the pushed pose reads back exactly (keepRoute 1 alone snaps the ego onto
-# the lane centre line, measured) and the ego stays on its route edges, so SUMO never replaces its route
+# the lane centre line) and the ego stays on its route edges, so SUMO never replaces its route
 # with a single foreign edge (which keepRoute 2 alone may do) and followers on the route see it.
 EGO_KEEP_ROUTE = 3
 MAX_OBSTACLE_ROUTE_EDGES = 200  # an obstacle's route follows the lane's successors this far at most
@@ -132,7 +132,7 @@ class Fleet:
     def _insert_at(self, vid: str, edge: str, lane: int, pos_m: float) -> None:
         # A plain vehicle.add waits (forever) when SUMO's insertion checks fail, e.g. an ego departing at
         # 25 m/s 20 m behind a stopped car. moveToXY on the pending vehicle inserts it at the next step
-        # exactly there (measured in libsumo 1.28).
+        # exactly there (libsumo 1.28).
         x, y = self._api.simulation.convert2D(edge, pos_m, lane)
         self._api.vehicle.moveToXY(vid, edge, lane, x, y, libsumo.INVALID_DOUBLE_VALUE, 1)
 

@@ -203,7 +203,7 @@ class SumoWorld:
         with Boundary(" (attaching to a running SUMO simulation)"):
             self.step_length_s = float(api.simulation.getDeltaT())
         # (simulation.getOption is not used: in libsumo 1.28 reading a file option breaks the option
-        # store for the next start in the same process: "This is not a string vector-option", measured)
+        # store for the next start in the same process: "This is not a string vector-option")
         self.net_file = "<the user's simulation>"
         self.route_files = ()
         self.command = ()
