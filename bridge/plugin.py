@@ -34,7 +34,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ecas.ego_controller.errors import ConfigError, EcasError
-from ecas.ego_controller.mpc.base import PLANNERS
+from ecas.ego_controller.mpc.registry import PLANNERS
 from ecas.ego_controller.mpc.solvers import SOLVERS
 from ecas.ego_controller.params import FRICTION, KMH, MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
