@@ -1,4 +1,4 @@
-"""tools/netbuild.py with the real netconvert, and the networks shipped in sumo_nets/."""
+"""tools/netbuild/ with the real netconvert, and the networks shipped in sumo_nets/."""
 
 from __future__ import annotations
 
@@ -13,7 +13,17 @@ import numpy as np
 import pytest
 
 from ecas.ego_controller.errors import ConfigError, EcasError
-from ecas.tools import netbuild as nb
+from ecas.tools.net import main_net_build
+from ecas.tools.netbuild.geometry import centre_line, main_route, plan_edges
+from ecas.tools.netbuild.netconvert import (
+    NETCONVERT_OPTIONS,
+    build_network,
+    netconvert_binary,
+    validate_net,
+    written_paths,
+)
+from ecas.tools.netbuild.spec import RoadSpec
+from ecas.tools.netbuild.specfile import load_spec
 
 sumolib = pytest.importorskip("sumolib")
 
@@ -78,21 +88,21 @@ def small(tmp_path_factory):
     out = tmp_path_factory.mktemp("small")
     spec_path = out / "small.toml"
     spec_path.write_text(SMALL)
-    net_path = nb.build_network(spec_path, out / "build")
-    return nb.load_spec(spec_path), net_path, sumolib.net.readNet(str(net_path), withInternal=True)
+    net_path = build_network(spec_path, out / "build")
+    return load_spec(spec_path), net_path, sumolib.net.readNet(str(net_path), withInternal=True)
 
 
 def test_build_writes_the_files(small):
     spec, net_path, _ = small
     assert net_path == net_path.parent / "small.net.xml"
-    for p in nb.written_paths(spec, net_path.parent):
+    for p in written_paths(spec, net_path.parent):
         assert p.is_file() and p.stat().st_size > 0
     assert "generated on" not in net_path.read_text()[:300]  # timestamp stripped: rebuilds are identical
 
 
 def test_lane_count_width_speed(small):
     spec, _, net = small
-    for eid in nb.main_route(spec):
+    for eid in main_route(spec):
         edge = net.getEdge(eid)
         assert edge.getLaneNumber() == 3
         for lane in edge.getLanes():
@@ -102,7 +112,7 @@ def test_lane_count_width_speed(small):
 
 def test_arc_lane_curvature_within_2_percent(small):
     spec, _, net = small
-    _, edges = nb.plan_edges(spec)
+    _, edges = plan_edges(spec)
     arc = [e for e in edges if e.s0 >= 110.0 - 1e-9 and e.s1 <= 360.0 + 1e-9]
     assert arc
     for e in arc:
@@ -117,7 +127,7 @@ def test_arc_lane_curvature_within_2_percent(small):
 
 def test_lane_centres_where_the_spec_says(small):
     spec, _, net = small
-    line = nb.centre_line(spec)
+    line = centre_line(spec)
     for lane in net.getEdge("e0").getLanes():
         x, y = line.offset(spec.lane_offset_m(lane.getIndex()))
         # the first shape point of e0 is the spec's start shifted across by the lane offset
@@ -126,7 +136,7 @@ def test_lane_centres_where_the_spec_says(small):
         (1000.0 - 4.0 * math.sin(math.radians(30.0)), -500.0 + 4.0 * math.cos(math.radians(30.0))), abs=1e-4
     )
     # and in the arc, every lane point lies at its lane radius from the arc's centre
-    arc_edge = next(e for e in nb.plan_edges(spec)[1] if e.s0 >= 110.0 - 1e-9)
+    arc_edge = next(e for e in plan_edges(spec)[1] if e.s0 >= 110.0 - 1e-9)
     j = int(np.searchsorted(line.s, arc_edge.s0))
     cx = line.x[j] + 300.0 * math.sin(line.psi[j])
     cy = line.y[j] - 300.0 * math.cos(line.psi[j])
@@ -140,7 +150,7 @@ def test_friction_in_net_and_sidecar(small):
     frictions = json.loads(net_path.with_name("small.friction.json").read_text())
     lane_ids = {lane.getID() for edge in net.getEdges(withInternal=True) for lane in edge.getLanes()}
     assert set(frictions) == lane_ids
-    _, edges = nb.plan_edges(spec)
+    _, edges = plan_edges(spec)
     for e in edges:
         for i, mu in enumerate(e.friction_by_lane):
             assert frictions[f"{e.id}_{i}"] == pytest.approx(mu)
@@ -149,8 +159,8 @@ def test_friction_in_net_and_sidecar(small):
     assert frictions["e0_0"] == pytest.approx(0.9)
 
 
-def route_is_connected(spec: nb.RoadSpec, net) -> None:
-    route = list(nb.main_route(spec))
+def route_is_connected(spec: RoadSpec, net) -> None:
+    route = list(main_route(spec))
     pairs = list(zip(route[:-1], route[1:], strict=True)) + ([(route[-1], route[0])] if spec.closed else [])
     for a, b in pairs:
         to_b = net.getEdge(b)
@@ -164,16 +174,16 @@ def test_every_network_is_shipped_with_its_files():
     readme = (SUMO_NETS / "README.md").read_text()
     for name in EXPECTED:
         assert f"`{name}`" in readme
-        for p in nb.written_paths(nb.load_spec(SUMO_NETS / f"{name}.toml"), SUMO_NETS):
+        for p in written_paths(load_spec(SUMO_NETS / f"{name}.toml"), SUMO_NETS):
             assert p.is_file(), p
 
 
 @pytest.mark.parametrize("spec_path", SHIPPED, ids=lambda p: p.stem)
 def test_shipped_net_matches_rebuild(spec_path, tmp_path):
-    spec = nb.load_spec(spec_path)
+    spec = load_spec(spec_path)
     shipped_path = SUMO_NETS / f"{spec.name}.net.xml"
-    nb.validate_net(shipped_path)
-    rebuilt_path = nb.build_network(spec, tmp_path)
+    validate_net(shipped_path)
+    rebuilt_path = build_network(spec, tmp_path)
     shipped = sumolib.net.readNet(str(shipped_path))
     rebuilt = sumolib.net.readNet(str(rebuilt_path))
     assert {e.getID() for e in shipped.getEdges()} == {e.getID() for e in rebuilt.getEdges()}
@@ -188,7 +198,7 @@ def test_shipped_net_matches_rebuild(spec_path, tmp_path):
     )
     # the ego route: the main road's edges in order, every lane continuing into the next edge
     route_is_connected(spec, shipped)
-    for eid in nb.main_route(spec):
+    for eid in main_route(spec):
         assert shipped.getEdge(eid).getLaneNumber() == spec.lanes
 
 
@@ -196,9 +206,9 @@ def test_shipped_net_matches_rebuild(spec_path, tmp_path):
 def test_lane_polylines_along_the_route_always_advance(name):
     """Each lane chained along the ego route (lane, internal lane, next lane, ...) is continuous
     and never steps backwards (netconvert's own joint junctions would: see JOINT_GAP_M)."""
-    spec = nb.load_spec(SUMO_NETS / f"{name}.toml")
+    spec = load_spec(SUMO_NETS / f"{name}.toml")
     net = sumolib.net.readNet(str(SUMO_NETS / f"{name}.net.xml"), withInternal=True)
-    route = list(nb.main_route(spec))
+    route = list(main_route(spec))
     for i in range(spec.lanes):
         pts: list = []
         for a, b in zip(route[:-1], route[1:], strict=True):
@@ -236,15 +246,17 @@ def test_shipped_nets_load_in_libsumo(tmp_path):
 DRIVE = """
 import sys
 import libsumo
-from ecas.tools import netbuild as nb
+from ecas.tools.netbuild.geometry import main_route
+from ecas.tools.netbuild.netconvert import validate_net
+from ecas.tools.netbuild.specfile import load_spec
 
 folder = sys.argv[1]
 for name in sys.argv[2:]:
-    spec = nb.load_spec(f"{folder}/{name}.toml")
+    spec = load_spec(f"{folder}/{name}.toml")
     net = f"{folder}/{name}.net.xml"
-    nb.validate_net(net)
+    validate_net(net)
     libsumo.start(["sumo", "-n", net, "--no-step-log", "--no-warnings", "--begin", "0"])
-    route = list(nb.main_route(spec))
+    route = list(main_route(spec))
     libsumo.route.add("r", route)
     libsumo.vehicle.add("v", "r", departSpeed="max", departLane="0")
     seen = []
@@ -265,9 +277,9 @@ for name in sys.argv[2:]:
 def test_paper_roads_arc_curvature(radius):
     """In the 1000 m arc of curve_r<R>, every 3 consecutive lane points give 1/R within 2 %
     (and the lane's own radius R -/+ offset within 0.2 %)."""
-    spec = nb.load_spec(SUMO_NETS / f"curve_r{radius}.toml")
+    spec = load_spec(SUMO_NETS / f"curve_r{radius}.toml")
     net = sumolib.net.readNet(str(SUMO_NETS / f"curve_r{radius}.net.xml"))
-    _, edges = nb.plan_edges(spec)
+    _, edges = plan_edges(spec)
     arc = [e for e in edges if e.s0 >= 300.0 - 1e-9 and e.s1 <= 1300.0 + 1e-9]
     assert sum(e.length_m for e in arc) == pytest.approx(1000.0)
     for e in arc:
@@ -279,9 +291,9 @@ def test_paper_roads_arc_curvature(radius):
 
 
 def test_junction_net_has_junctions_on_the_route():
-    spec = nb.load_spec(SUMO_NETS / "junction_net.toml")
+    spec = load_spec(SUMO_NETS / "junction_net.toml")
     net = sumolib.net.readNet(str(SUMO_NETS / "junction_net.net.xml"))
-    route = nb.main_route(spec)
+    route = main_route(spec)
     ends = [net.getEdge(e).getToNode() for e in route[:-1]]
     crossings = [n for n in ends if len(n.getIncoming()) + len(n.getOutgoing()) > 2]
     assert len(crossings) == 2
@@ -293,7 +305,7 @@ def test_junction_net_has_junctions_on_the_route():
 
 def test_validate_net_accepts_a_network(small):
     _, net_path, _ = small
-    assert nb.validate_net(net_path).tag == "net"
+    assert validate_net(net_path).tag == "net"
 
 
 def test_validate_net_truncated(tmp_path):
@@ -301,27 +313,27 @@ def test_validate_net_truncated(tmp_path):
     bad = tmp_path / "cut.net.xml"
     bad.write_bytes(src[: len(src) // 2])
     with pytest.raises(ConfigError, match=r"cut\.net\.xml: truncated or malformed XML at line \d+"):
-        nb.validate_net(bad)
+        validate_net(bad)
 
 
 def test_validate_net_not_xml(tmp_path):
     bad = tmp_path / "junk.net.xml"
     bad.write_text("this is not a network\n")
     with pytest.raises(ConfigError, match=r"junk\.net\.xml: not XML"):
-        nb.validate_net(bad)
+        validate_net(bad)
     with pytest.raises(ConfigError, match=r"missing\.net\.xml: cannot read"):
-        nb.validate_net(tmp_path / "missing.net.xml")
+        validate_net(tmp_path / "missing.net.xml")
 
 
 def test_validate_net_not_a_network(tmp_path):
     other = tmp_path / "nodes.xml"
     shutil.copy(SUMO_NETS / "curve_r500.nod.xml", other)
     with pytest.raises(ConfigError, match=r"nodes\.xml: not a SUMO network \(root element is <nodes>\)"):
-        nb.validate_net(other)
+        validate_net(other)
     empty = tmp_path / "empty.net.xml"
     empty.write_text('<?xml version="1.0"?>\n<net version="1.20"/>\n')
     with pytest.raises(ConfigError, match=r"empty\.net\.xml: not a usable SUMO network"):
-        nb.validate_net(empty)
+        validate_net(empty)
 
 
 # ---------------------------------------------------------------------------------- CLI, failures
@@ -330,20 +342,22 @@ def test_validate_net_not_a_network(tmp_path):
 def test_cli_prints_written_paths(tmp_path, capsys):
     spec_path = tmp_path / "small.toml"
     spec_path.write_text(SMALL)
-    assert nb.main_net_build([str(spec_path), "-o", str(tmp_path / "out")]) == 0
+    assert main_net_build([str(spec_path), "-o", str(tmp_path / "out")]) == 0
     printed = capsys.readouterr().out.split()
     assert [Path(p).name for p in printed] == ["small.nod.xml", "small.edg.xml", "small.net.xml", "small.friction.json"]
     assert all(Path(p).is_file() for p in printed)
 
 
 def test_netconvert_failure_raises_with_stderr(tmp_path, monkeypatch):
-    monkeypatch.setattr(nb, "NETCONVERT_OPTIONS", (*nb.NETCONVERT_OPTIONS, "--no-such-option"))
+    from ecas.tools.netbuild import netconvert
+
+    monkeypatch.setattr(netconvert, "NETCONVERT_OPTIONS", (*NETCONVERT_OPTIONS, "--no-such-option"))
     spec_path = tmp_path / "small.toml"
     spec_path.write_text(SMALL)
     with pytest.raises(EcasError, match=r"netconvert failed with exit code \d+:\n.*no-such-option"):
-        nb.build_network(spec_path, tmp_path)
+        build_network(spec_path, tmp_path)
 
 
 def test_netconvert_found_without_sumo_home(monkeypatch):
     monkeypatch.delenv("SUMO_HOME", raising=False)
-    assert Path(nb.netconvert_binary()).is_file()
+    assert Path(netconvert_binary()).is_file()

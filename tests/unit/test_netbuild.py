@@ -1,4 +1,4 @@
-"""tools/netbuild.py without netconvert: spec validation and the reference-line geometry."""
+"""tools/netbuild/ without netconvert: spec validation and the reference-line geometry."""
 
 from __future__ import annotations
 
@@ -12,7 +12,17 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ecas.ego_controller.errors import ConfigError
-from ecas.tools import netbuild as nb
+from ecas.tools.netbuild.geometry import (
+    JOINT_GAP_M,
+    SHAPE_STEP_M,
+    CentreLine,
+    _edge_bounds,
+    centre_line,
+    main_route,
+    plan_edges,
+)
+from ecas.tools.netbuild.spec import DIRECTIONS, SEGMENT_KINDS, RoadSpec
+from ecas.tools.netbuild.specfile import load_spec, parse_spec
 
 SUMO_NETS = Path(__file__).resolve().parents[2] / "sumo_nets"
 
@@ -48,7 +58,7 @@ def seg_with(i: int, **changes) -> dict:
 
 
 def test_valid_spec_fields_and_defaults():
-    spec = nb.parse_spec(BASE, "t.toml")
+    spec = parse_spec(BASE, "t.toml")
     assert spec.lanes == 2 and spec.lane_width_m == 5.0 and spec.friction == 1.0
     assert spec.start == (0.0, 0.0) and spec.heading_deg == 0.0 and spec.max_edge_length_m == 300.0
     assert [s.kind for s in spec.segments] == ["straight", "clothoid", "arc"]
@@ -65,16 +75,16 @@ def test_load_spec_names_the_file(tmp_path):
         '[[segment]]\nkind = "straight"\nlength_m = 10.0\n'
     )
     with pytest.raises(ConfigError, match=r"road\.toml: lanes: 0 is out of range; allowed \[1, 8\]"):
-        nb.load_spec(path)
+        load_spec(path)
 
 
 def test_load_spec_bad_toml_and_missing_file(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text("name = \n")
     with pytest.raises(ConfigError, match=r"bad\.toml: not valid TOML"):
-        nb.load_spec(bad)
+        load_spec(bad)
     with pytest.raises(ConfigError, match=r"nope\.toml: cannot read"):
-        nb.load_spec(tmp_path / "nope.toml")
+        load_spec(tmp_path / "nope.toml")
 
 
 @pytest.mark.parametrize(
@@ -132,7 +142,7 @@ def test_load_spec_bad_toml_and_missing_file(tmp_path):
 )
 def test_spec_errors(data, pattern):
     with pytest.raises(ConfigError, match=pattern):
-        nb.parse_spec(data, "t.toml")
+        parse_spec(data, "t.toml")
 
 
 def test_missing_required_keys():
@@ -140,21 +150,21 @@ def test_missing_required_keys():
         data = copy.deepcopy(BASE)
         del data[key]
         with pytest.raises(ConfigError, match=rf"^t\.toml: {key}: missing"):
-            nb.parse_spec(data, "t.toml")
+            parse_spec(data, "t.toml")
 
 
 def test_friction_by_lane():
-    spec = nb.parse_spec(seg_with(2, friction=None, friction_by_lane=[0.4, 1.0]), "t.toml")
+    spec = parse_spec(seg_with(2, friction=None, friction_by_lane=[0.4, 1.0]), "t.toml")
     assert spec.lane_frictions(2) == (0.4, 1.0)
-    _, edges = nb.plan_edges(spec)
+    _, edges = plan_edges(spec)
     assert {e.friction_by_lane for e in edges if e.s0 >= 300.0} == {(0.4, 1.0)}
 
 
 # ---------------------------------------------------------------------------------- geometry
 
 
-def arc_spec(radius: float, length: float, direction: str = "left", **top) -> nb.RoadSpec:
-    return nb.parse_spec(
+def arc_spec(radius: float, length: float, direction: str = "left", **top) -> RoadSpec:
+    return parse_spec(
         {
             "name": "arc",
             "lanes": 2,
@@ -172,7 +182,7 @@ def arc_spec(radius: float, length: float, direction: str = "left", **top) -> nb
 )
 def test_pure_arc_lies_on_circle(radius, direction, start, heading):
     spec = arc_spec(radius, 0.9 * math.pi * radius, direction, start=list(start), heading_deg=heading)
-    line = nb.centre_line(spec)
+    line = centre_line(spec)
     sign = 1.0 if direction == "left" else -1.0
     psi0 = math.radians(heading)
     cx, cy = start[0] - sign * radius * math.sin(psi0), start[1] + sign * radius * math.cos(psi0)
@@ -189,7 +199,7 @@ def test_pure_arc_lies_on_circle(radius, direction, start, heading):
 def test_clothoid_matches_fresnel_closed_form():
     scipy_special = pytest.importorskip("scipy.special")
     radius, length = 500.0, 100.0
-    spec = nb.parse_spec(
+    spec = parse_spec(
         {
             "name": "c",
             "lanes": 1,
@@ -198,7 +208,7 @@ def test_clothoid_matches_fresnel_closed_form():
             "segment": [{"kind": "clothoid", "length_m": length, "radius_m": radius, "direction": "left"}],
         }
     )
-    line = nb.centre_line(spec)
+    line = centre_line(spec)
     a = math.sqrt(radius * length)  # clothoid parameter, kappa = s / A^2
     S, C = scipy_special.fresnel(line.s / (a * math.sqrt(math.pi)))
     assert np.allclose(line.x, a * math.sqrt(math.pi) * C, atol=1e-9)
@@ -207,14 +217,14 @@ def test_clothoid_matches_fresnel_closed_form():
     assert line.kappa[-1] == pytest.approx(1.0 / radius)
 
 
-def chord_headings(line: nb.CentreLine) -> np.ndarray:
+def chord_headings(line: CentreLine) -> np.ndarray:
     return np.unwrap(np.arctan2(np.diff(line.y), np.diff(line.x)))
 
 
 @pytest.mark.parametrize("path", sorted(SUMO_NETS.glob("*.toml")), ids=lambda p: p.stem)
 def test_heading_continuity_across_joints(path):
-    spec = nb.load_spec(path)
-    line = nb.centre_line(spec)
+    spec = load_spec(path)
+    line = centre_line(spec)
     chords = chord_headings(line)
     mid_psi = np.unwrap(np.interp(0.5 * (line.s[1:] + line.s[:-1]), line.s, line.psi))
     # a chord's direction is the heading at its middle to O(kappa' h^2): no kinks anywhere
@@ -222,12 +232,12 @@ def test_heading_continuity_across_joints(path):
     for j in spec.segment_starts()[1:-1]:
         k = int(np.searchsorted(line.s, j))
         assert line.s[k] == pytest.approx(j)
-        assert abs(chords[k] - chords[k - 1]) < 2 * nb.SHAPE_STEP_M / 400.0 + 1e-9  # one step of kappa
+        assert abs(chords[k] - chords[k - 1]) < 2 * SHAPE_STEP_M / 400.0 + 1e-9  # one step of kappa
 
 
 def test_s_curve_heading_and_curvature():
-    spec = nb.load_spec(SUMO_NETS / "s_curve_3lane.toml")
-    line = nb.centre_line(spec)
+    spec = load_spec(SUMO_NETS / "s_curve_3lane.toml")
+    line = centre_line(spec)
     # left and right arcs of equal length: back to the initial heading
     assert line.psi[-1] == pytest.approx(math.radians(spec.heading_deg), abs=1e-12)
     assert line.kappa.max() == pytest.approx(1 / 400.0) and line.kappa.min() == pytest.approx(-1 / 400.0)
@@ -235,20 +245,20 @@ def test_s_curve_heading_and_curvature():
 
 
 def test_long_loop_closes():
-    spec = nb.load_spec(SUMO_NETS / "long_loop.toml")
-    line = nb.centre_line(spec)
+    spec = load_spec(SUMO_NETS / "long_loop.toml")
+    line = centre_line(spec)
     assert math.hypot(line.x[-1] - line.x[0], line.y[-1] - line.y[0]) < 1e-6
     assert line.psi[-1] - line.psi[0] == pytest.approx(2 * math.pi)
-    nodes, edges = nb.plan_edges(spec)
+    nodes, edges = plan_edges(spec)
     assert edges[-1].to_node == "n0" and len(nodes) == len(edges)
     assert edges[-1].shape[-1] == edges[0].shape[0]
 
 
-def check_edges(spec: nb.RoadSpec) -> None:
-    nodes, edges = nb.plan_edges(spec)
+def check_edges(spec: RoadSpec) -> None:
+    nodes, edges = plan_edges(spec)
     pos = {n.id: (n.x, n.y) for n in nodes}
     main = [e for e in edges if e.id.startswith("e")]
-    assert [e.id for e in main] == list(nb.main_route(spec))
+    assert [e.id for e in main] == list(main_route(spec))
     assert main[0].s0 == 0.0 and main[-1].s1 == pytest.approx(spec.length_m)
     for a, b in zip(main[:-1], main[1:], strict=True):
         assert a.to_node == b.from_node and a.s1 == b.s0 and a.shape[-1] == b.shape[0]
@@ -261,12 +271,12 @@ def check_edges(spec: nb.RoadSpec) -> None:
         if e.id.startswith("e") and not all(
             spec.segments[i].kind == "straight" for i in _segments_of(spec, e.s0, e.s1)
         ):
-            assert steps.max() <= nb.SHAPE_STEP_M + 1e-9
+            assert steps.max() <= SHAPE_STEP_M + 1e-9
 
 
 def test_joint_nodes_get_a_thin_junction_polygon():
-    spec = nb.load_spec(SUMO_NETS / "junction_net.toml")
-    nodes, edges = nb.plan_edges(spec)
+    spec = load_spec(SUMO_NETS / "junction_net.toml")
+    nodes, edges = plan_edges(spec)
     side_junctions = {e.to_node for e in edges if e.id.startswith("s") and e.to_node.startswith("n")}
     side_junctions |= {e.from_node for e in edges if e.id.startswith("s") and e.from_node.startswith("n")}
     assert side_junctions == {"n1", "n7"}
@@ -278,20 +288,20 @@ def test_joint_nodes_get_a_thin_junction_polygon():
         assert pts.shape == (4, 2)
         # spans 2 * JOINT_GAP_M along the road and the whole carriageway (+ 0.5 m) across it
         sides = np.hypot(*np.diff(np.vstack([pts, pts[:1]]), axis=0).T)
-        assert sides == pytest.approx([2 * nb.JOINT_GAP_M, 2 * 5.5, 2 * nb.JOINT_GAP_M, 2 * 5.5])
+        assert sides == pytest.approx([2 * JOINT_GAP_M, 2 * 5.5, 2 * JOINT_GAP_M, 2 * 5.5])
         assert pts.mean(axis=0) == pytest.approx((n.x, n.y))
 
 
 def test_lane_shapes_stop_short_of_joints():
-    spec = nb.parse_spec(BASE, "t.toml")
-    line = nb.centre_line(spec)
-    _, edges = nb.plan_edges(spec)
+    spec = parse_spec(BASE, "t.toml")
+    line = centre_line(spec)
+    _, edges = plan_edges(spec)
     for k, e in enumerate(edges):
         assert len(e.lane_shapes) == spec.lanes
         for lane, shape in enumerate(e.lane_shapes):
             x, y = line.offset(spec.lane_offset_m(lane))
-            s_first = e.s0 + (nb.JOINT_GAP_M if k > 0 else 0.0)
-            s_last = e.s1 - (nb.JOINT_GAP_M if k < len(edges) - 1 else 0.0)
+            s_first = e.s0 + (JOINT_GAP_M if k > 0 else 0.0)
+            s_last = e.s1 - (JOINT_GAP_M if k < len(edges) - 1 else 0.0)
             for (px, py), s in ((shape[0], s_first), (shape[-1], s_last)):
                 j = int(np.argmin(np.abs(line.s - s)))
                 assert line.s[j] == pytest.approx(s)
@@ -305,16 +315,16 @@ def _segments_of(spec, s0, s1):
 
 @pytest.mark.parametrize("max_len", [10.0, 99.0, 300.0, 5000.0])
 def test_edges_no_longer_than_max(max_len):
-    spec = nb.parse_spec(spec_with(max_edge_length_m=max_len), "t.toml")
+    spec = parse_spec(spec_with(max_edge_length_m=max_len), "t.toml")
     check_edges(spec)
-    bounds = nb._edge_bounds(spec)
+    bounds = _edge_bounds(spec)
     assert len(bounds) == sum(math.ceil(s.length_m / max_len) for s in spec.segments)
 
 
 def test_side_roads_split_the_main_road():
-    spec = nb.load_spec(SUMO_NETS / "junction_net.toml")
+    spec = load_spec(SUMO_NETS / "junction_net.toml")
     check_edges(spec)
-    nodes, edges = nb.plan_edges(spec)
+    nodes, edges = plan_edges(spec)
     main = {e.id: e for e in edges if e.id.startswith("e")}
     assert {e.s1 for e in main.values()} >= {200.0, 1300.0}
     by_id = {e.id: e for e in edges}
@@ -331,10 +341,10 @@ def test_side_roads_split_the_main_road():
 @given(
     st.lists(
         st.tuples(
-            st.sampled_from(nb.SEGMENT_KINDS),
+            st.sampled_from(SEGMENT_KINDS),
             st.floats(1.0, 700.0),
             st.floats(30.0, 3000.0),
-            st.sampled_from(nb.DIRECTIONS),
+            st.sampled_from(DIRECTIONS),
         ),
         min_size=1,
         max_size=6,
@@ -357,9 +367,9 @@ def test_random_chains(segments, max_len, heading):
         if kind != "straight":
             seg.update(radius_m=radius, direction=direction)
         data["segment"].append(seg)
-    spec = nb.parse_spec(data)
+    spec = parse_spec(data)
     check_edges(spec)
-    line = nb.centre_line(spec)
+    line = centre_line(spec)
     # total heading change = integral of the piecewise-linear curvature
     turn = sum(0.5 * (k0 + k1) * s.length_m for s, (k0, k1) in zip(spec.segments, spec.curvatures(), strict=True))
     assert line.psi[-1] - line.psi[0] == pytest.approx(turn, abs=1e-9)
