@@ -27,7 +27,7 @@ SUBCOMMANDS = {
     "paper": ("ecas.tools.paper", "the paper's two experiments: tables, claims, figures"),
     "manoeuvre": ("ecas.tools.manoeuvres", "standard manoeuvres: `ecas manoeuvre fmvss126`"),
     "net": ("ecas.tools.net", "road networks: `ecas net build SPEC -o DIR`"),
-    "bench": ("ecas.tools.bench", "benchmarks: `ecas bench planner | run`"),
+    "bench": ("ecas.tools.bench.cli", "benchmarks: `ecas bench planner | run`"),
     "sets": ("ecas.tools.sets", "tube MPC sets (X, U, W, Z, tightened): `ecas sets --out DIR`"),
     "can": ("ecas.tools.can_cmd", "CAN logs: `ecas can decode LOG`, `ecas can replay LOG --can BUS`"),
     "check": ("ecas.tools.check", "the hardening campaign: `ecas check --out DIR` -> DIR/reliability.md"),

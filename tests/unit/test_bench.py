@@ -1,4 +1,4 @@
-"""`ecas bench` (tools/bench.py): the planner and run benchmarks end to end on short inputs, and
+"""`ecas bench` (tools/bench/): the planner and run benchmarks end to end on short inputs, and
 the cvxpy baseline against the project's QP (when cvxpy is installed)."""
 
 from __future__ import annotations
@@ -8,14 +8,15 @@ import re
 
 import pytest
 
-from ecas.tools import bench
+from ecas.tools.bench import cli
+from ecas.tools.bench.planner import TOL_AX_MPS2, TOL_DELTA_RAD, bench_planner
 
 
 def test_bench_planner_prints_osqp_and_piqp_rows(capsys, tmp_path):
     """20 recorded steps, no cvxpy: exit code 0, a row per solver with finite median and p99,
     the targets block, and the JSON file with both contenders."""
     out_json = tmp_path / "planner.json"
-    rc = bench.main(["planner", "--steps", "20", "--rounds", "1", "--no-cvxpy", "--json", str(out_json)])
+    rc = cli.main(["planner", "--steps", "20", "--rounds", "1", "--no-cvxpy", "--json", str(out_json)])
     out = capsys.readouterr().out
     assert rc == 0
     for solver in ("osqp", "piqp"):
@@ -38,12 +39,12 @@ def test_bench_planner_rejects_unknown_solver():
     from ecas.ego_controller.errors import ConfigError
 
     with pytest.raises(ConfigError, match="unknown solver"):
-        bench.main(["planner", "--steps", "2", "--solvers", "osqp,gurobi", "--no-cvxpy"])
+        cli.main(["planner", "--steps", "2", "--solvers", "osqp,gurobi", "--no-cvxpy"])
 
 
 def test_bench_run_prints_realtime_factor(capsys):
     """One run of the default SUMO scenario: exit code 0, a real-time factor and the breakdown."""
-    rc = bench.main(["run", "--repeat", "1"])
+    rc = cli.main(["run", "--repeat", "1"])
     out = capsys.readouterr().out
     assert rc == 0
     m = re.search(r"^\s*real-time factor\s+([0-9.]+)x", out, re.MULTILINE)
@@ -60,21 +61,21 @@ def test_cvxpy_baseline_agrees_with_the_project_qp():
     agrees within 1e-3 rad on these early, obstacle-free steps. (a_x is loosely determined at
     eps 1e-4 by either solver, so it is only checked against the exact optimum.)"""
     pytest.importorskip("cvxpy", reason="cvxpy is not installed (pip install '.[bench]')")
-    res = bench.bench_planner(steps=8, rounds=1, solvers=("osqp",), use_cvxpy=True, others=False)
+    res = bench_planner(steps=8, rounds=1, solvers=("osqp",), use_cvxpy=True, others=False)
     ag = res["agreement"]
     assert ag["formulation"]["n"] == 8
-    assert ag["formulation"]["max_abs_d_delta0_rad"] <= bench.TOL_DELTA_RAD
-    assert ag["formulation"]["max_abs_d_ax0_mps2"] <= bench.TOL_AX_MPS2
+    assert ag["formulation"]["max_abs_d_delta0_rad"] <= TOL_DELTA_RAD
+    assert ag["formulation"]["max_abs_d_ax0_mps2"] <= TOL_AX_MPS2
     assert res["cvxpy_agreement_ok"]
     assert ag["same_settings"]["n"] == 8
-    assert ag["same_settings"]["max_abs_d_delta0_rad"] <= bench.TOL_DELTA_RAD
+    assert ag["same_settings"]["max_abs_d_delta0_rad"] <= TOL_DELTA_RAD
     assert res["contenders"]["cvxpy/osqp"]["not_solved"] == 0
 
 
 def test_cvxpy_missing_is_a_note_not_an_error(capsys, monkeypatch):
     """Without cvxpy the planner benchmark still runs and tells how to install it."""
-    monkeypatch.setattr(bench, "_have_cvxpy", lambda: False)
-    rc = bench.main(["planner", "--steps", "3", "--rounds", "1", "--solvers", "osqp"])
+    monkeypatch.setattr(cli, "have_cvxpy", lambda: False)
+    rc = cli.main(["planner", "--steps", "3", "--rounds", "1", "--solvers", "osqp"])
     out = capsys.readouterr().out
     assert rc == 0
     assert "pip install '.[bench]'" in out

@@ -286,10 +286,10 @@ def test_bench_can_prints_the_cycle_cost(capsys, tmp_path):
     """`ecas bench can` on a short sequence (no scenario runs): the per-cycle median and its stages."""
     import json
 
-    from ecas.tools import bench
+    from ecas.tools.bench import cli
 
     out_json = tmp_path / "can.json"
-    assert bench.main(["can", "--cycles", "200", "--rounds", "1", "--no-runs", "--json", str(out_json)]) == 0
+    assert cli.main(["can", "--cycles", "200", "--rounds", "1", "--no-runs", "--json", str(out_json)]) == 0
     out = capsys.readouterr().out
     m = __import__("re").search(r"cycle \(CanChannel.tick \+ feedback\)\s+median ([0-9.]+) ms", out)
     assert m and 0.0 < float(m.group(1)) < 50.0, out

@@ -1,5 +1,5 @@
 """`ecas bench can`: the CAN layer's cost per 10 ms cycle, and the default scenario's real-time
-factor with `--can virtual` against `--can none` (tools/bench.py dispatches here).
+factor with `--can virtual` against `--can none` (tools/bench/cli.py dispatches here).
 
 One cycle = what bridge/can/channel.CanChannel does every 10 ms on python-can's virtual bus:
 the steering and wheel-torque commands encoded (finiteness + strict DBC ranges, as cantools strict=True) and E2E
@@ -20,20 +20,11 @@ from types import SimpleNamespace
 
 import numpy as np
 
+from ecas.tools.bench.samples import ms_stats
+
 TARGET_CYCLE_MS = 0.2
 TARGET_RTF_VIRTUAL = 30.0
 TARGET_RTF_NONE = 50.0
-
-
-def _stats(samples_s) -> dict:
-    a = np.asarray(samples_s, dtype=float) * 1e3
-    return {
-        "n": int(a.size),
-        "median_ms": float(np.median(a)),
-        "p99_ms": float(np.percentile(a, 99)),
-        "mean_ms": float(a.mean()),
-        "max_ms": float(a.max()),
-    }
 
 
 def _stages(n: int) -> dict:
@@ -131,7 +122,7 @@ def bench_cycle(cycles: int = 3000, rounds: int = 3) -> dict:
         "cycles": cycles,
         "rounds": rounds,
         "frames_per_cycle": frames / cycles,
-        "cycle": _stats(samples),
+        "cycle": ms_stats(samples),
         "round_medians_ms": round_medians,
         "stages_median_ms": _stages(min(cycles, 2000)),
     }
@@ -172,6 +163,7 @@ def bench_rtf(repeat: int = 1, scenario: Path | None = None) -> dict:
 
 
 def bench_can(cycles: int = 3000, rounds: int = 3, repeat: int = 1, with_runs: bool = True) -> dict:
+    """The per-cycle cost (bench_cycle), the load average, and (with_runs) the scenario runs (bench_rtf)."""
     out = {"cycle": bench_cycle(cycles, rounds), "target_cycle_ms": TARGET_CYCLE_MS}
     try:
         import os
@@ -185,6 +177,7 @@ def bench_can(cycles: int = 3000, rounds: int = 3, repeat: int = 1, with_runs: b
 
 
 def format_can(res: dict) -> str:
+    """The text report of bench_can's result."""
     c = res["cycle"]
     st = c["cycle"]
     ok = st["median_ms"] <= res["target_cycle_ms"]

@@ -1,0 +1,98 @@
+"""`ecas bench planner | run`: timing benchmarks.
+
+`ecas bench planner [--steps N] [--rounds R] [--solvers osqp,piqp] [--no-cvxpy] [--json FILE]`
+  The nominal MPC (N = 14) on a realistic sequence of planner steps: a closed-loop run on the
+  demo road (R = 750 m, 80 km/h) with three obstacles (a stopped car in the ego's lane, a slower
+  car ahead in the adjacent lane, a faster car behind in the adjacent lane) is recorded once as
+  (EgoState, obstacles) per step; every solver's planner then replays that sequence in the same
+  process, step by step alternating between the planners. One sample = one NominalMPC.plan call
+  (constraint generation + QP update + solve). The baseline is the same QP written in cvxpy
+  (DPP parameters for everything that changes per step, compiled once, OSQP with the project's tolerances and
+  warm start), fed with exactly the arguments the project's TrackingQP.update receives.
+
+`ecas bench run [--repeat K] [--json FILE]`
+  The default SUMO scenario K times: real-time factor and where the wall time goes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from ecas.ego_controller.errors import ConfigError
+from ecas.tools.bench.can import bench_can, format_can
+from ecas.tools.bench.cvxpy_baseline import CVXPY_HINT, have_cvxpy
+from ecas.tools.bench.planner import bench_planner
+from ecas.tools.bench.report import format_planner, format_run
+from ecas.tools.bench.run import bench_run
+from ecas.tools.output import clean_json
+
+
+def _write_json(path: Path, data: dict) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(clean_json(data), indent=2) + "\n")
+
+
+def _solvers(text: str) -> tuple[str, ...]:
+    from ecas.ego_controller.mpc.solvers import SOLVERS
+
+    out = tuple(s.strip() for s in text.split(",") if s.strip())
+    bad = [s for s in out if s not in SOLVERS]
+    if bad or not out:
+        raise ConfigError(f"--solvers: unknown solver(s) {', '.join(bad) or '(none)'}; allowed: {', '.join(SOLVERS)}")
+    return tuple(dict.fromkeys(out))
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(
+        prog="ecas bench", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    sub = ap.add_subparsers(dest="what", required=True)
+    pp = sub.add_parser("planner", help="planner step time: osqp, piqp and a cvxpy baseline")
+    pp.add_argument("--steps", type=int, default=150, help="recorded closed-loop steps (default 150 = 15 s)")
+    pp.add_argument("--rounds", type=int, default=5, help="timed replays of the recorded sequence (default 5)")
+    pp.add_argument("--solvers", default="osqp,piqp", help="comma-separated (default osqp,piqp)")
+    pp.add_argument("--no-cvxpy", action="store_true", help="skip the cvxpy baseline")
+    pp.add_argument(
+        "--max-obstacles",
+        type=int,
+        default=None,
+        help="obstacle row slots of the QP (default: MPCParams.max_obstacles)",
+    )
+    pp.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pr = sub.add_parser("run", help="real-time factor of the default SUMO scenario and its time breakdown")
+    pr.add_argument("--repeat", type=int, default=3, help="runs (default 3)")
+    pr.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pc = sub.add_parser("can", help="CAN layer cost per 10 ms cycle; real-time factor --can virtual vs none")
+    pc.add_argument("--cycles", type=int, default=3000, help="cycles per round (default 3000)")
+    pc.add_argument("--rounds", type=int, default=3, help="rounds (default 3)")
+    pc.add_argument("--repeat", type=int, default=1, help="scenario runs per mode (default 1)")
+    pc.add_argument("--no-runs", action="store_true", help="skip the two scenario runs")
+    pc.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    args = ap.parse_args(argv)
+
+    if args.what == "planner":
+        if args.steps < 1 or args.rounds < 1:
+            raise ConfigError("--steps and --rounds must be >= 1")
+        solvers = _solvers(args.solvers)
+        use_cvxpy = not args.no_cvxpy
+        if use_cvxpy and not have_cvxpy():
+            print(f"note: cvxpy is not installed, the cvxpy baseline is skipped; install it with: {CVXPY_HINT}")
+            use_cvxpy = False
+        res = bench_planner(args.steps, args.rounds, solvers, use_cvxpy, args.max_obstacles)
+        print(format_planner(res))
+    elif args.what == "can":
+        if args.cycles < 1 or args.rounds < 1 or args.repeat < 1:
+            raise ConfigError("--cycles, --rounds and --repeat must be >= 1")
+        res = bench_can(args.cycles, args.rounds, args.repeat, not args.no_runs)
+        print(format_can(res))
+    else:
+        if args.repeat < 1:
+            raise ConfigError("--repeat must be >= 1")
+        res = bench_run(args.repeat)
+        print(format_run(res))
+    if args.json:
+        _write_json(args.json, res)
+        print(f"  json: {args.json}")
+    return 0
