@@ -25,7 +25,7 @@ SUBCOMMANDS = {
     "demo": ("ecas.tools.demo", "closed loop without SUMO on an analytic R = 750 m road"),
     "sweep": ("ecas.tools.sweep", "parameter sweeps on a local process pool or a Dask cluster"),
     "paper": ("ecas.tools.paper", "the paper's two experiments: tables, claims, figures"),
-    "manoeuvre": ("ecas.tools.manoeuvres", "standard manoeuvres: `ecas manoeuvre fmvss126`"),
+    "manoeuvre": ("ecas.tools.manoeuvres.cli", "standard manoeuvres: `ecas manoeuvre fmvss126`"),
     "net": ("ecas.tools.net", "road networks: `ecas net build SPEC -o DIR`"),
     "bench": ("ecas.tools.bench.cli", "benchmarks: `ecas bench planner | run`"),
     "sets": ("ecas.tools.sets", "tube MPC sets (X, U, W, Z, tightened): `ecas sets --out DIR`"),

@@ -21,10 +21,10 @@ from ecas.bridge.can.bus import BusSpec
 from ecas.bridge.can.channel import open_log
 from ecas.bridge.can.vehicle import VehicleNode
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.params import KMH
+from ecas.ego_controller.params import FRICTION, KMH
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(
         prog="ecas ecu", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
@@ -62,8 +62,7 @@ def main(argv=None) -> int:
         )
     if args.sessions < 0:
         raise ConfigError(f"--sessions: {args.sessions} must be >= 0")
-    if not 0.0 < args.friction <= 1.5:
-        raise ConfigError(f"--friction: {args.friction} is outside (0, 1.5]")
+    FRICTION.check("--friction", args.friction)
     spec.check_available()
     log = open_log(args.can_log)
     try:

@@ -139,7 +139,7 @@ def run_plots(out: Path, result, ref, title: str = "") -> dict:
 
 def iso3888_2_plot(path: Path, runs: list[dict]) -> Path:
     """ISO 3888-2: the cones (touched ones red), the track limits, best_line and the ego's path with its
-    footprint every 0.2 s, one panel per run (`manoeuvres.iso3888_2(..., with_path=True)`)."""
+    footprint every 0.2 s, one panel per run (`manoeuvres.iso3888_run.iso3888_2(..., with_path=True)`)."""
     from matplotlib.patches import Circle
 
     fig, axes = plt.subplots(len(runs), 1, figsize=(11, 2.6 * len(runs)), squeeze=False)

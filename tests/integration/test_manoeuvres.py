@@ -8,9 +8,19 @@ import math
 import numpy as np
 import pytest
 
-import ecas.tools.manoeuvres as m
 from ecas.ego_controller.params import G_MPS2, KMH, VehicleParams
-from ecas.tools.manoeuvres import DWELL_S, FREQ_HZ, delta_03g, sine_with_dwell, steer_profile
+from ecas.tools.manoeuvres.cli import main
+from ecas.tools.manoeuvres.iso3888_course import (
+    ISO_FRICTION_USE,
+    Section,
+    SpeedProfile,
+    best_line,
+    cones,
+    course_plan,
+    iso3888_2_course,
+)
+from ecas.tools.manoeuvres.iso3888_run import ENTRY_TOL_KMH, cone_gap, iso3888_2
+from ecas.tools.manoeuvres.sine_with_dwell import DWELL_S, FREQ_HZ, delta_03g, sine_with_dwell, steer_profile
 
 
 def test_steer_profile_is_the_standards_sine_with_dwell():
@@ -78,8 +88,8 @@ def _exact_clearance(course, x, y, front, rear, hw):
 def test_iso_cones_stand_outside_the_track_limits():
     """ISO 3888-2:2011, 4.2: the limits are tangential to the cones' bases, so every cone centre lies one
     base radius outside its line (exact arithmetic, 1e-12)."""
-    course = m.iso3888_2_course(1.8)
-    cs = m.cones(course, radius_m=0.15)
+    course = iso3888_2_course(1.8)
+    cs = cones(course, radius_m=0.15)
     assert len(cs) == 30
     for cx, cy in cs:
         sec = next(s for s in course if s.x0_m - 1e-9 <= cx <= s.x1_m + 1e-9)
@@ -95,17 +105,17 @@ def test_iso_best_line_keeps_the_footprint_inside_and_bounds_the_lateral_acceler
     tie-break, 10.29 without, within 2 %: the 0.25 m grid). Section 1 is 0.43 m wider than the car, so
     0.22 m of clearance on each side leaves no line."""
     v = VehicleParams()
-    course = m.iso3888_2_course(v.width_m)
+    course = iso3888_2_course(v.width_m)
     front, rear, hw = v.cg_to_front_bumper_m, v.length_m - v.cg_to_front_bumper_m, 0.5 * v.width_m
-    x, y, k0 = m.best_line(course, front, rear, hw, 0.0)
-    x1, y1, k1 = m.best_line(course, front, rear, hw, 0.1)
+    x, y, k0 = best_line(course, front, rear, hw, 0.0)
+    x1, y1, k1 = best_line(course, front, rear, hw, 0.1)
     assert _exact_clearance(course, x1, y1, front, rear, hw) >= 0.1 - 0.03
     assert _exact_clearance(course, x, y, front, rear, hw) >= -0.03
     assert k1 > k0
     a80 = k0 * (80.0 * KMH) ** 2
     assert a80 == pytest.approx(10.36, rel=0.02) and a80 > G_MPS2
     with pytest.raises(ValueError, match="no line"):
-        m.best_line(course, front, rear, hw, 0.5)  # section 1 is 0.43 m wider than the car
+        best_line(course, front, rear, hw, 0.5)  # section 1 is 0.43 m wider than the car
 
 
 def test_iso_best_line_with_shifted_corners_keeps_its_clearance_beyond_the_section_ends():
@@ -114,12 +124,12 @@ def test_iso_best_line_with_shifted_corners_keeps_its_clearance_beyond_the_secti
     LP's (0.05 m) to 0.002 m (the 0.25 m grid; measured 0.058); without them it is not (measured 0.0002):
     the geometry the planner's line needs at the corner cones."""
     v = VehicleParams()
-    course = m.iso3888_2_course(v.width_m)
+    course = iso3888_2_course(v.width_m)
     front, rear, hw = v.cg_to_front_bumper_m, v.length_m - v.cg_to_front_bumper_m, 0.5 * v.width_m
-    wide = tuple(m.Section(s.x0_m - 0.15, s.x1_m + 0.15, s.right_m, s.left_m) for s in course)
-    x, y, k = m.best_line(course, front, rear, hw, 0.05, corner_shift=True, end_margin_m=0.15)
+    wide = tuple(Section(s.x0_m - 0.15, s.x1_m + 0.15, s.right_m, s.left_m) for s in course)
+    x, y, k = best_line(course, front, rear, hw, 0.05, corner_shift=True, end_margin_m=0.15)
     assert _exact_clearance(wide, x, y, front, rear, hw) >= 0.05 - 0.002
-    x0, y0, k0 = m.best_line(course, front, rear, hw, 0.05)
+    x0, y0, k0 = best_line(course, front, rear, hw, 0.05)
     assert _exact_clearance(wide, x0, y0, front, rear, hw) < 0.05 - 0.02
     assert k > k0  # the exact geometry costs curvature
 
@@ -129,16 +139,16 @@ def test_iso_cone_gap_is_the_rectangle_to_circle_distance():
     from ecas.ego_controller.kpi import footprint
 
     fp = footprint(0.0, 0.0, 0.0, 4.0, 2.0)
-    assert m._cone_gap(fp, 0.0, 2.0, 0.15) == pytest.approx(1.0 - 0.15, abs=1e-12)
-    assert m._cone_gap(fp, 3.0, 2.0, 0.15) == pytest.approx(math.sqrt(2.0) - 0.15, abs=1e-12)
-    assert m._cone_gap(fp, 0.5, 0.2, 0.15) < 0.0
+    assert cone_gap(fp, 0.0, 2.0, 0.15) == pytest.approx(1.0 - 0.15, abs=1e-12)
+    assert cone_gap(fp, 3.0, 2.0, 0.15) == pytest.approx(math.sqrt(2.0) - 0.15, abs=1e-12)
+    assert cone_gap(fp, 0.5, 0.2, 0.15) < 0.0
     rot = footprint(0.0, 0.0, math.pi / 2, 4.0, 2.0)  # rotated: the long side now faces x
-    assert m._cone_gap(rot, 2.0, 0.0, 0.15) == pytest.approx(1.0 - 0.15, abs=1e-12)
+    assert cone_gap(rot, 2.0, 0.0, 0.15) == pytest.approx(1.0 - 0.15, abs=1e-12)
 
 
 @pytest.fixture(scope="module")
 def iso80():
-    return m.iso3888_2(80.0, True, with_path=True)
+    return iso3888_2(80.0, True, with_path=True)
 
 
 def test_iso3888_2_passes_at_80_kmh_with_torque_vectoring(iso80):
@@ -150,10 +160,10 @@ def test_iso3888_2_passes_at_80_kmh_with_torque_vectoring(iso80):
     r = iso80
     assert r["cones"] == 30 and (r["min_cone_gap_m"] > 0.0) == (r["cones_touched"] == 0)
     assert r["pass"] == (
-        r["cones_touched"] == 0 and r["finished_course"] and abs(r["speed_at_entry_kmh"] - 80.0) <= m.ENTRY_TOL_KMH
+        r["cones_touched"] == 0 and r["finished_course"] and abs(r["speed_at_entry_kmh"] - 80.0) <= ENTRY_TOL_KMH
     )
     assert r["pass"] and r["min_cone_gap_m"] >= 0.005, {k: r[k] for k in ("cones_touched", "min_cone_gap_m")}
-    assert abs(r["speed_at_entry_kmh"] - 80.0) <= m.ENTRY_TOL_KMH
+    assert abs(r["speed_at_entry_kmh"] - 80.0) <= ENTRY_TOL_KMH
     assert r["brake_in_course"] and r["course_speed_target_kmh"] < 80.0 and r["speed_at_section3_kmh"] < 60.0
     assert r["max_abs_beta_rad"] < 0.15 and r["qp_failures"] == 0
     assert r["best_line_lat_accel_mps2"] == pytest.approx(10.29, rel=0.02)  # constant 80 km/h: beyond 1 g
@@ -164,14 +174,14 @@ def test_iso3888_2_without_torque_vectoring_spins_at_80_kmh():
     """Reported, not required (as FMVSS 126 without it): the same planner without torque vectoring loses the
     neutral-steer car at 80 km/h (|beta| > 0.5 rad, cones touched); what the stability controller is for.
     If a change lets the car pass unaided, this test says so."""
-    r = m.iso3888_2(80.0, False)
+    r = iso3888_2(80.0, False)
     assert not r["pass"] and r["cones_touched"] > 0 and r["max_abs_beta_rad"] > 0.5
 
 
 def test_iso3888_2_holds_the_entry_speed_without_braking():
     """brake_in_course=False: the speed target stays at the entry speed (no profile), the report says so,
     and at 50 km/h (line within ISO_FRICTION_USE) the ego passes at constant speed (within 2 km/h)."""
-    r = m.iso3888_2(50.0, True, brake_in_course=False)
+    r = iso3888_2(50.0, True, brake_in_course=False)
     assert not r["brake_in_course"] and r["course_speed_target_kmh"] == pytest.approx(50.0)
     assert r["pass"] and abs(r["speed_at_section3_kmh"] - 50.0) <= 2.0
 
@@ -180,7 +190,7 @@ def test_iso_speed_profile_brakes_in_two_phases():
     """SpeedProfile: v0 before the gate; v^2 falls by 2 a_hard per metre over hard_m, then by 2 a per metre
     down to the course speed (hand values, 1e-12); the lateral capacity is the friction circle's rest
     while braking, mu g after."""
-    p = m.SpeedProfile(20.0, 10.0, 0.0, 8.0, 5.0, 4.0, 9.81)
+    p = SpeedProfile(20.0, 10.0, 0.0, 8.0, 5.0, 4.0, 9.81)
     assert p.speed(-1.0) == 20.0
     assert p.speed(5.0) == pytest.approx(math.sqrt(400.0 - 80.0), abs=1e-12)
     assert p.speed(10.0) == pytest.approx(math.sqrt(400.0 - 80.0 - 40.0), abs=1e-12)
@@ -195,10 +205,10 @@ def test_iso_course_plan_brakes_only_when_the_line_needs_it():
     km/h no course speed gets there (constant 80 km/h has no line at all at the clearance and curvature rate),
     so the least-use profile brakes to a course speed below 60 km/h, its use under 0.75 (measured 0.717)."""
     v = VehicleParams()
-    course = m.iso3888_2_course(v.width_m)
-    p50, *_, use50 = m.course_plan(course, v, 50.0 * KMH, 1.0)
-    assert p50.v_course_mps == pytest.approx(50.0 * KMH) and use50 <= m.ISO_FRICTION_USE
-    p80, x, y, use80 = m.course_plan(course, v, 80.0 * KMH, 1.0)
+    course = iso3888_2_course(v.width_m)
+    p50, *_, use50 = course_plan(course, v, 50.0 * KMH, 1.0)
+    assert p50.v_course_mps == pytest.approx(50.0 * KMH) and use50 <= ISO_FRICTION_USE
+    p80, x, y, use80 = course_plan(course, v, 80.0 * KMH, 1.0)
     assert p80.v_course_mps < 60.0 * KMH and p80.hard_mps2 > 0.0 and use80 < 0.75
     assert np.all(np.isfinite(y)) and x.shape == y.shape
 
@@ -210,7 +220,7 @@ def test_iso3888_2_a_run_cut_short_does_not_pass(monkeypatch):
 
     real = bc.CoSim.run
     monkeypatch.setattr(bc.CoSim, "run", lambda self, d, progress=None: real(self, 0.25 * d, progress))
-    r = m.iso3888_2(45.0, True)
+    r = iso3888_2(45.0, True)
     assert r["cones_touched"] == 0 and not r["finished_course"] and not r["pass"]
 
 
@@ -219,7 +229,7 @@ def test_iso3888_2_cli_writes_the_report_and_the_figure(tmp_path, capsys):
     the bulky path arrays, a PNG figure, and the bound printed."""
     import json
 
-    assert m.main(["iso3888-2", "--speed-kmh", "45", "--out", str(tmp_path)]) == 0
+    assert main(["iso3888-2", "--speed-kmh", "45", "--out", str(tmp_path)]) == 0
     runs = json.loads((tmp_path / "iso3888_2.json").read_text())
     assert [r["torque_vectoring"] for r in runs] == [True, False]
     assert all("path" not in r and "pass" in r for r in runs)
@@ -229,5 +239,5 @@ def test_iso3888_2_cli_writes_the_report_and_the_figure(tmp_path, capsys):
 
 
 def test_iso3888_2_cli_refuses_a_bad_friction(capsys):
-    assert m.main(["iso3888-2", "--mu", "7"]) == 2
-    assert "error: --mu: 7.0" in capsys.readouterr().err
+    assert main(["iso3888-2", "--mu", "7"]) == 2
+    assert "error: --mu: 7 is outside (0.0, 1.5]" in capsys.readouterr().err
