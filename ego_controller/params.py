@@ -362,6 +362,8 @@ FRICTION = Limit(0.0, 1.5, lo_open=True)  # road friction coefficient mu (1.0 dr
 VEHICLE_LENGTH_M = Limit(0.1, 50.0, "m")  # any road user's length (a road train is ~50 m)
 VEHICLE_WIDTH_M = Limit(0.1, 10.0, "m")
 VEHICLE_SPEED_MPS = Limit(0.0, 150.0, "m/s")
+VEHICLE_SPEED_KMH = Limit(0.0, 540.0, "km/h")  # VEHICLE_SPEED_MPS in km/h (a scenario's speed keys)
+BRAKE_DECEL_MPS2 = Limit(0.1, 15.0, "m/s^2")  # a scripted vehicle's braking (above any tyre's grip on asphalt)
 
 
 SLACK_DOC = (

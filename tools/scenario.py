@@ -1,18 +1,31 @@
 """Scenario files (TOML): typed, validated, unknown keys rejected with the nearest valid key.
 
-Every error is a ConfigError `<file>: <key>: <what is wrong and what is allowed>`.
+Every error is a ConfigError `<file>: <key>: <what is wrong and what is allowed>`. The ranges that other
+inputs share (friction, a vehicle's size, speed and braking) are the Limit constants of
+ecas.ego_controller.params, the planner's horizon and time gap are MPCParams' field ranges; the rest
+are the scenario's own.
 """
 
 from __future__ import annotations
 
 import math
 import tomllib
-from dataclasses import dataclass, field
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.params import MPCParams, nearest
+from ecas.ego_controller.params import (
+    BRAKE_DECEL_MPS2,
+    FRICTION,
+    VEHICLE_LENGTH_M,
+    VEHICLE_SPEED_KMH,
+    VEHICLE_WIDTH_M,
+    Limit,
+    MPCParams,
+    nearest,
+)
 from ecas.sumo_nets import data_path
 
 DEFAULT_SCENARIO = data_path("scenarios", "paper_r750_stopped.toml")
@@ -82,35 +95,48 @@ class Scenario:
         return base.with_(horizon=self.horizon, **({"t_gap_s": self.t_gap_s} if self.t_gap_s is not None else {}))
 
 
-# key -> (types, default, check) ; check(value) -> error text or None
-def _num(lo=None, hi=None, lo_open=False, unit=""):
-    def check(v):
+Check = Callable[[Any], str | None]  # a key's check: its value -> error text, or None when it is valid
+
+
+def _num(limit: Limit) -> Check:
+    unit = f" {limit.unit}" if limit.unit else ""
+    lo, hi, lo_open = limit.lo, limit.hi, limit.lo_open
+
+    def check(v: Any) -> str | None:
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
             return f"expected a number, got {v!r}"
         if lo is not None and (v <= lo if lo_open else v < lo):
-            return f"{v}{unit} is out of range: must be {'>' if lo_open else '>='} {lo}{unit}"
+            return f"{v}{unit} is out of range: must be {'>' if lo_open else '>='} {lo:g}{unit}"
         if hi is not None and v > hi:
-            return f"{v}{unit} is out of range: must be <= {hi}{unit}"
+            return f"{v}{unit} is out of range: must be <= {hi:g}{unit}"
         return None
 
     return check
 
 
-def _int(lo=None, hi=None):
-    def check(v):
+def _mpc_range(name: str) -> Limit:
+    """The range of an MPCParams field, for the [controller] key that sets it."""
+    meta = next(f.metadata for f in fields(MPCParams) if f.name == name)
+    return Limit(meta["lo"], meta["hi"], meta["unit"], meta["lo_open"])
+
+
+def _int(limit: Limit) -> Check:
+    lo, hi = limit.lo, limit.hi
+
+    def check(v: Any) -> str | None:
         if isinstance(v, bool) or not isinstance(v, int):
             return f"expected an integer, got {v!r}"
         if lo is not None and v < lo:
-            return f"{v} is out of range: must be >= {lo}"
+            return f"{v} is out of range: must be >= {lo:g}"
         if hi is not None and v > hi:
-            return f"{v} is out of range: must be <= {hi}"
+            return f"{v} is out of range: must be <= {hi:g}"
         return None
 
     return check
 
 
-def _str(choices=None):
-    def check(v):
+def _str(choices: Sequence[str] | None = None) -> Check:
+    def check(v: Any) -> str | None:
         if not isinstance(v, str):
             return f"expected a string, got {v!r}"
         if choices and v not in choices:
@@ -120,11 +146,11 @@ def _str(choices=None):
     return check
 
 
-def _bool(v):
+def _bool(v: Any) -> str | None:
     return None if isinstance(v, bool) else f"expected true or false, got {v!r}"
 
 
-def _str_list(v):
+def _str_list(v: Any) -> str | None:
     if isinstance(v, str):
         return None
     if not isinstance(v, list) or not all(isinstance(x, str) for x in v):
@@ -132,49 +158,54 @@ def _str_list(v):
     return None
 
 
-SCHEMA: dict[str, dict[str, Any]] = {
+# the scenario's own ranges (the shared ones are imported above)
+_INDEX = Limit(0, None)  # a lane index, a seed
+_TIME_S = Limit(0.0, None, "s")  # a simulation time from the start
+_POSITION_M = Limit(0.0, None, "m")  # a position along an edge (the lane length is checked in SUMO)
+
+SCHEMA: dict[str, dict[str, Check]] = {
     "sumo": {
         "net": _str(),
         "routes": _str_list,
         "options": _str_list,
-        "seed": _int(0),
-        "perception_range_m": _num(0, 5000, lo_open=True, unit=" m"),
+        "seed": _int(_INDEX),
+        "perception_range_m": _num(Limit(0.0, 5000.0, "m", lo_open=True)),
         "config": _str(),
     },
     "ego": {
         "id": _str(),
         "route": _str_list,
-        "lane": _int(0),
-        "depart_pos": _num(0, unit=" m"),
-        "speed_kmh": _num(0, 250, unit=" km/h"),
-        "remove_at_s": _num(0, unit=" s"),
+        "lane": _int(_INDEX),
+        "depart_pos": _num(_POSITION_M),
+        "speed_kmh": _num(VEHICLE_SPEED_KMH),
+        "remove_at_s": _num(_TIME_S),
     },
     "obstacle": {
         "edge": _str(),
-        "lane": _int(0),
-        "pos": _num(0, unit=" m"),
-        "speed_kmh": _num(0, 250, unit=" km/h"),
-        "length": _num(0.5, 30, unit=" m"),
-        "width": _num(0.3, 5, unit=" m"),
-        "brake_at_s": _num(0, unit=" s"),
-        "brake_decel_mps2": _num(0, 15, lo_open=True, unit=" m/s^2"),
-        "appear_at_s": _num(0, unit=" s"),
-        "remove_at_s": _num(0, unit=" s"),
+        "lane": _int(_INDEX),
+        "pos": _num(_POSITION_M),
+        "speed_kmh": _num(VEHICLE_SPEED_KMH),
+        "length": _num(VEHICLE_LENGTH_M),
+        "width": _num(VEHICLE_WIDTH_M),
+        "brake_at_s": _num(_TIME_S),
+        "brake_decel_mps2": _num(BRAKE_DECEL_MPS2),
+        "appear_at_s": _num(_TIME_S),
+        "remove_at_s": _num(_TIME_S),
     },
-    "road": {"friction": _num(0, 1.5, lo_open=True)},
+    "road": {"friction": _num(FRICTION)},
     "controller": {
         "planner": _str(("nominal", "offset_free", "robust")),
         "solver": _str(("osqp", "piqp")),
         "torque_vectoring": _bool,
-        "horizon": _int(2, 100),
-        "t_gap_s": _num(0, 5, unit=" s"),
+        "horizon": _int(_mpc_range("horizon")),
+        "t_gap_s": _num(_mpc_range("t_gap_s")),
     },
-    "run": {"duration": _num(0, 86400, lo_open=True, unit=" s")},
+    "run": {"duration": _num(Limit(0.0, 86400.0, "s", lo_open=True))},
     "mpc": {},  # any MPCParams field, checked by MPCParams.from_dict
 }
 
 
-def _check_table(src: str, name: str, table: Any, keys: dict) -> dict:
+def _check_table(src: str, name: str, table: Any, keys: dict[str, Check]) -> dict:
     if not isinstance(table, dict):
         raise ConfigError(f"{src}: {name}: expected a table, got {table!r}")
     for key, value in table.items():
