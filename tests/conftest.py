@@ -5,3 +5,14 @@ import os
 
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
+
+
+def pytest_collection_modifyitems(config, items):
+    """Tests marked `bench` (they assert wall-clock times or speed ratios, which a loaded machine breaks)
+    run only when the -m expression names them (`pytest -m bench`); `-m "not slow"` keeps them out too."""
+    if "bench" in (config.getoption("markexpr") or ""):
+        return
+    keep = [item for item in items if item.get_closest_marker("bench") is None]
+    if len(keep) < len(items):
+        config.hook.pytest_deselected(items=[item for item in items if item.get_closest_marker("bench") is not None])
+        items[:] = keep

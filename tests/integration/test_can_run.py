@@ -224,8 +224,9 @@ def test_five_percent_frame_loss_still_completes_without_collision(sc, tmp_path)
     assert s["min_gap_m"] > 0.3
 
 
-def test_realtime_mode_paces_to_the_wall_clock(sc, tmp_path):
-    s = run_scenario(
+def _realtime_run(tmp_path) -> dict:
+    """0.5 s of the default scenario over the virtual bus in real time: the run's summary."""
+    return run_scenario(
         load_scenario(DEFAULT_SCENARIO, {"run.duration": 0.5}),
         tmp_path,
         plots=False,
@@ -233,8 +234,16 @@ def test_realtime_mode_paces_to_the_wall_clock(sc, tmp_path):
         can="virtual",
         realtime=True,
     )
-    r = s["realtime"]
+
+
+def test_realtime_mode_reports_its_pacing(tmp_path):
+    r = _realtime_run(tmp_path)["realtime"]
     assert r["cycles"] == 50 and set(r) >= {"cycles", "deadline_misses", "jitter_ms_p99"}
+
+
+@pytest.mark.bench
+def test_realtime_mode_paces_to_the_wall_clock(tmp_path):
+    s = _realtime_run(tmp_path)
     assert s["wall_time_s"] >= 0.48 and 0.8 <= s["realtime_factor"] <= 1.05
     assert s["timing_s"]["realtime_wait_s"] > 0.2
 
@@ -266,6 +275,7 @@ needs_msgpack = pytest.mark.skipif(
 )
 
 
+@pytest.mark.slow
 @needs_msgpack
 def test_two_processes_over_udp_multicast(sc, runs, tmp_path):
     """`ecas ecu` (ECU emulator + plant) in its own process, the controller in this one, over
@@ -293,6 +303,7 @@ def test_two_processes_over_udp_multicast(sc, runs, tmp_path):
     _assert_close(s, runs["virtual"], scale=2.0)
 
 
+@pytest.mark.slow
 @needs_msgpack
 def test_ecu_on_its_own_clock_accepts_a_replayed_log(runs, tmp_path, capsys):
     """HIL style: `ecas ecu --clock wall` in front of `ecas can replay LOG --only commands`."""
@@ -350,24 +361,31 @@ def test_socketcan_vcan0_in_process_and_two_processes(sc, tmp_path):
     assert p.returncode == 0 and r["completed"]
 
 
-@pytest.mark.parametrize(
-    "args,msg",
-    [
-        (["--can", "bogus"], "error: --can: unknown bus 'bogus'"),
-        (["--can-log", "x.txt"], "error: --can-log x.txt: unknown log format '.txt'"),
-        (
-            ["--can-fault", "drop=0.5,dealy_ms=3"],
-            'error: --can-fault: dealy_ms: unknown key (did you mean "delay_ms"?)',
-        ),
-        (["--ecu", "remote"], "error: --ecu remote: the virtual bus"),
-        (["--can", "none", "--can-fault", "drop=0.1"], "error: --can-fault needs a bus"),
-    ],
-)
+BAD_CAN_OPTIONS = [
+    (["--can", "bogus"], "error: --can: unknown bus 'bogus'"),
+    (["--can-log", "x.txt"], "error: --can-log x.txt: unknown log format '.txt'"),
+    (
+        ["--can-fault", "drop=0.5,dealy_ms=3"],
+        'error: --can-fault: dealy_ms: unknown key (did you mean "delay_ms"?)',
+    ),
+    (["--ecu", "remote"], "error: --ecu remote: the virtual bus"),
+    (["--can", "none", "--can-fault", "drop=0.1"], "error: --can-fault needs a bus"),
+]
+
+
+@pytest.mark.parametrize("args,msg", BAD_CAN_OPTIONS)
 def test_bad_can_options_exit_2_with_one_error_line(args, msg, capsys, tmp_path):
-    t0 = time.perf_counter()
     rc = cli.main(["run", "--no-plots", "--out", str(tmp_path), *args])
     err = capsys.readouterr().err
     assert rc == 2 and err.startswith(msg) and len(err.strip().splitlines()) == 1, err
+
+
+@pytest.mark.bench
+@pytest.mark.parametrize("args,msg", BAD_CAN_OPTIONS)
+def test_bad_can_options_are_refused_before_sumo_runs(args, msg, capsys, tmp_path):
+    t0 = time.perf_counter()
+    rc = cli.main(["run", "--no-plots", "--out", str(tmp_path), *args])
+    assert rc == 2 and capsys.readouterr().err.startswith(msg)
     assert time.perf_counter() - t0 < 5.0  # refused before SUMO runs the scenario
 
 

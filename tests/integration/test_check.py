@@ -11,6 +11,8 @@ import pytest
 from ecas.tools import cli
 from ecas.tools.check import campaign
 
+pytestmark = pytest.mark.slow  # the campaign's quick form runs every case (tens of seconds)
+
 
 @pytest.fixture(scope="module")
 def quick(tmp_path_factory):

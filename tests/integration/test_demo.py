@@ -59,6 +59,7 @@ def _check_run(out, summary: dict) -> None:
     assert np.max(trace[:, TRACE_COLUMNS.index("ey")]) > 0.5 * LANE_WIDTH_M
 
 
+@pytest.mark.slow
 def test_demo_default_with_plots(tmp_path):
     """The default demo (nominal MPC on OSQP, torque vectoring on) avoids the stopped car
     without collision or road departure, keeps more than the 0.3 m lateral margin, writes

@@ -151,6 +151,7 @@ def iso80():
     return iso3888_2(80.0, True, with_path=True)
 
 
+@pytest.mark.slow
 def test_iso3888_2_passes_at_80_kmh_with_torque_vectoring(iso80):
     """The issue's case: entry at 80 km/h (within ENTRY_TOL_KMH), no cone touched, the course finished. The
     verdict is consistent with the cone gaps (pass only with every gap > 0). Measured closest cone +0.020 m

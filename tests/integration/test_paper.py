@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import csv
 
+import pytest
+
 from ecas.tools.paper import available_planners, run_paper
 
 SPEED_COLS = [
@@ -32,6 +34,7 @@ RADIUS_COLS = [
 ]
 
 
+@pytest.mark.slow
 def test_paper_quick_writes_tables_claims_and_figures(tmp_path):
     """The reduced grid (60/80 km/h; R = 500/750 m, TV on/off) runs every available planner: the tables
     have the issue's columns and one row per (planner, speed) / (planner, radius, TV), the paper's values

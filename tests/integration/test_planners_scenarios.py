@@ -16,6 +16,7 @@ ROOT = Path(__file__).resolve().parents[2]
 SUBSET = ["paper_r750_stopped", "curve_r500_mu10", "slow_lead", "braking_lead", "s_curve_3lane"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("tv", [True, False], ids=["tv_on", "tv_off"])
 @pytest.mark.parametrize("planner", ["offset_free", "robust"])
 @pytest.mark.parametrize("name", SUBSET)

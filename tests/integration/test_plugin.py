@@ -97,6 +97,7 @@ def test_takeover_by_id_avoids_the_users_stopped_car(libsumo_run):
     assert s["completed"] and s["max_abs_ey_m"] > 2.0  # it did change lanes
 
 
+@pytest.mark.slow
 def test_traci_gives_the_same_kpis_as_libsumo(libsumo_run):
     """The same study through the TraCI client: every KPI equal to libsumo's within 1e-9 (the same
     simulation, the same ego stack; only the API transport differs)."""

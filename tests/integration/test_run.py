@@ -20,6 +20,7 @@ SCENARIOS = sorted((ROOT / "sumo_nets" / "scenarios").glob("*.toml"))
 KNOWN_FAILING: dict[str, str] = {}  # scenario stem -> reason (strict xfail keeps a known failure visible)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
 def test_shipped_scenario_has_no_collision_and_no_road_departure(path, tmp_path, request):
     """Nominal MPC + torque vectoring (the scenarios' default) drives every shipped scenario with no
@@ -37,6 +38,7 @@ def test_shipped_scenario_has_no_collision_and_no_road_departure(path, tmp_path,
     assert not s["road_departure"]
 
 
+@pytest.mark.slow
 def test_default_scenario_outputs_and_rerun_is_identical(tmp_path):
     """The default scenario writes summary.json, trace.csv and the plots; a second run of the same
     scenario gives the same summary (timings aside) and the same trace, bit for bit."""

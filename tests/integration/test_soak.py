@@ -7,11 +7,14 @@ from __future__ import annotations
 
 import os
 
+import pytest
+
 from ecas.tools.check import SOAK_GROWTH_MAX, SOAK_MIN_VEHICLES, run_soak, trace_problems
 
 MINUTES = float(os.environ.get("ECAS_SOAK_MINUTES", "2"))
 
 
+@pytest.mark.slow
 def test_soak_in_dense_looping_traffic(tmp_path):
     r = run_soak(MINUTES, tmp_path)
     s = r["summary"]

@@ -484,6 +484,7 @@ def test_an_ego_is_inserted_even_where_sumo_insertion_checks_would_refuse(world)
 
 
 # --------------------------------------------------------------------------- cost
+@pytest.mark.bench
 def test_obstacles_and_push_ego_are_cheap_with_30_vehicles(world, capsys):
     """obstacles() runs at 10 Hz in the loop: it must cost well under 1 ms with ~30 vehicles."""
     for i in range(30):

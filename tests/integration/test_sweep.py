@@ -110,6 +110,7 @@ def test_timeout_is_recorded(tmp_path):
     assert row["status"] == "error" and "timeout" in row["error"]
 
 
+@pytest.mark.slow
 def test_pool_and_dask_local_cluster_give_identical_kpis(tmp_path):
     """The same two cases on the local pool and on a Dask LocalCluster (one thread per worker):
     every KPI identical to the last digit (the runs are deterministic; timings excluded)."""

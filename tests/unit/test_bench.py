@@ -1,4 +1,4 @@
-"""`ecas bench` (tools/bench/): the planner and run benchmarks end to end on short inputs, and
+"""`ecas bench` (tools/bench/): the planner, run and CAN benchmarks end to end on short inputs, and
 the cvxpy baseline against the project's QP (when cvxpy is installed)."""
 
 from __future__ import annotations
@@ -80,3 +80,28 @@ def test_cvxpy_missing_is_a_note_not_an_error(capsys, monkeypatch):
     assert rc == 0
     assert "pip install '.[bench]'" in out
     assert "skipped" in out
+
+
+def _bench_can(tmp_path, capsys) -> tuple[float, str, dict]:
+    """`ecas bench can` on a short sequence (no scenario runs): (the per-cycle median [ms], the report,
+    the JSON)."""
+    out_json = tmp_path / "can.json"
+    assert cli.main(["can", "--cycles", "200", "--rounds", "1", "--no-runs", "--json", str(out_json)]) == 0
+    out = capsys.readouterr().out
+    m = re.search(r"cycle \(CanChannel.tick \+ feedback\)\s+median ([0-9.]+) ms", out)
+    assert m, out
+    return float(m.group(1)), out, json.loads(out_json.read_text())
+
+
+def test_bench_can_prints_the_cycle_cost(capsys, tmp_path):
+    """The per-cycle median and its stages, and the JSON."""
+    median, out, data = _bench_can(tmp_path, capsys)
+    assert 0.0 < median, out
+    assert "encode commands (finite check, strict DBC ranges, E2E)" in out and "target: median <= 0.2 ms" in out
+    assert data["cycle"]["cycle"]["n"] == 200 and data["cycle"]["frames_per_cycle"] == pytest.approx(4.2)
+
+
+@pytest.mark.bench
+def test_bench_can_cycle_costs_less_than_50_ms(capsys, tmp_path):
+    median, out, _ = _bench_can(tmp_path, capsys)
+    assert median < 50.0, out

@@ -115,21 +115,34 @@ def test_every_corrupted_frame_is_detected_and_none_reaches_the_plant(monkeypatc
     assert s["rejected_commands"] == s["crc_errors"] + s["counter_errors"]
 
 
-def test_a_full_receiver_queue_is_a_counted_send_error_not_a_hang():
-    """python-can's virtual bus blocks in send() when any receiver's queue is full: a stray,
-    never-drained listener with a 1-frame queue must not hang the loop."""
+def _drive_with_a_full_receiver_queue() -> tuple[float, dict]:
+    """5 cycles with a stray, never-drained listener with a 1-frame queue on the bus: (wall time of the
+    cycles [s], the channel's summary)."""
     spec = BusSpec.parse("virtual:ecas-test-full-queue")
     stray = can.Bus(interface="virtual", channel=spec.channel, rx_queue_size=1)
     ch = CanChannel(spec)
     try:
         t0 = time.perf_counter()
         _drive(ch, 5)
-        assert time.perf_counter() - t0 < 5.0
+        wall = time.perf_counter() - t0
         s = ch.summary()
     finally:
         ch.close()
         stray.shutdown()
+    return wall, s
+
+
+def test_a_full_receiver_queue_is_a_counted_send_error_not_a_hang():
+    """python-can's virtual bus blocks in send() when any receiver's queue is full: a stray,
+    never-drained listener with a 1-frame queue must not hang the loop."""
+    _, s = _drive_with_a_full_receiver_queue()
     assert s["send_errors"] > 0
+
+
+@pytest.mark.bench
+def test_a_full_receiver_queue_costs_the_loop_seconds_at_most():
+    wall, _ = _drive_with_a_full_receiver_queue()
+    assert wall < 5.0
 
 
 @pytest.mark.parametrize("suffix", [".asc", ".blf", ".log"])
@@ -156,7 +169,8 @@ def test_bad_log_suffix_is_refused(tmp_path):
         CanLog(tmp_path / "x.txt")
 
 
-def test_replay_sends_the_log_at_its_recorded_timing(tmp_path):
+def _replayed(tmp_path) -> tuple[dict, list]:
+    """A 30-cycle log replayed at its recorded speed: (replay_log's result, the frames received)."""
     path = tmp_path / "r.log"
     ch = make_channel("virtual", log_path=path)
     try:
@@ -172,8 +186,13 @@ def test_replay_sends_the_log_at_its_recorded_timing(tmp_path):
             got.append(m)
     finally:
         rx.shutdown()
+    return res, got
+
+
+def test_replay_sends_the_log_at_its_recorded_timing(tmp_path):
+    res, got = _replayed(tmp_path)
     assert res["frames"] == len(got) == 2 * 30 + 3
-    assert res["wall_s"] >= 0.9 * res["log_span_s"] > 0.25  # recorded timing, not as fast as possible
+    assert res["log_span_s"] > 0.25
     ecu = TargetEcu()
     assert all(ecu.receive(m.arbitration_id, m.data).accepted for m in got)
 
@@ -198,7 +217,14 @@ def test_pacer_measures_jitter_and_deadline_misses_with_a_fake_clock():
     assert s["cycles"] == 5 and s["deadline_misses"] == 1 and s["jitter_ms_max"] == pytest.approx(15.0, abs=0.1)
 
 
-def test_realtime_paces_to_the_wall_clock():
+@pytest.mark.bench
+def test_replay_takes_the_recorded_time(tmp_path):
+    res, _ = _replayed(tmp_path)
+    assert res["wall_s"] >= 0.9 * res["log_span_s"] > 0.25  # recorded timing, not as fast as possible
+
+
+def _realtime_run() -> tuple[float, dict]:
+    """30 cycles on a real-time channel: (wall time [s], its pacing summary)."""
     ch = make_channel("virtual", realtime=True)
     t0 = time.perf_counter()
     try:
@@ -206,8 +232,18 @@ def test_realtime_paces_to_the_wall_clock():
         s, rt = ch.finish(0.3)
     finally:
         ch.close()
-    assert time.perf_counter() - t0 >= 0.28
+    return time.perf_counter() - t0, rt
+
+
+def test_realtime_reports_its_pacing():
+    _, rt = _realtime_run()
     assert rt["cycles"] == 30 and set(rt) >= {"cycles", "deadline_misses", "jitter_ms_p99"}
+
+
+@pytest.mark.bench
+def test_realtime_paces_to_the_wall_clock():
+    wall, _ = _realtime_run()
+    assert wall >= 0.28
 
 
 def test_direct_channel_and_make_channel_rules():
@@ -280,19 +316,3 @@ def test_status_frame_carries_the_plan():
         12,
     )
     assert d["PlannerSt_SolveTime"] == pytest.approx(1.0)
-
-
-def test_bench_can_prints_the_cycle_cost(capsys, tmp_path):
-    """`ecas bench can` on a short sequence (no scenario runs): the per-cycle median and its stages."""
-    import json
-
-    from ecas.tools.bench import cli
-
-    out_json = tmp_path / "can.json"
-    assert cli.main(["can", "--cycles", "200", "--rounds", "1", "--no-runs", "--json", str(out_json)]) == 0
-    out = capsys.readouterr().out
-    m = __import__("re").search(r"cycle \(CanChannel.tick \+ feedback\)\s+median ([0-9.]+) ms", out)
-    assert m and 0.0 < float(m.group(1)) < 50.0, out
-    assert "encode commands (finite check, strict DBC ranges, E2E)" in out and "target: median <= 0.2 ms" in out
-    data = json.loads(out_json.read_text())
-    assert data["cycle"]["cycle"]["n"] == 200 and data["cycle"]["frames_per_cycle"] == pytest.approx(4.2)

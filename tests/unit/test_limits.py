@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 
 from ecas.bridge.can import messages as M
@@ -27,6 +28,7 @@ from ecas.tools.check import _limits_setup, command_path, limit_violations, limi
 PLANT = PlantParams()
 
 
+@pytest.mark.slow
 @settings(
     max_examples=10_000, deadline=None, derandomize=True, database=None, suppress_health_check=[HealthCheck.too_slow]
 )

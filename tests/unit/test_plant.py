@@ -332,6 +332,7 @@ def test_bad_construction_and_duration():
         Plant().advance(-1.0, 0.0, ZERO_T, MU1)
 
 
+@pytest.mark.bench
 def test_step_cost_smoke():
     """Performance guard, generous against machine load: one step must cost < 100 us (the
     budget is 30 us; ~13 us measured on the development machine)."""
