@@ -9,8 +9,7 @@ import os
 
 # One BLAS thread per process, set before numpy loads OpenBLAS (the user's setting wins): ECAS's matrices
 # are tiny (<= 8 x 8 expm, 14-step QPs), and OpenBLAS's spinning worker threads oversubscribe the cores
-# when cases or sweep runs go in parallel (measured: the two ISO 3888-2 check cases side by side on 2
-# cores, 142 s with the default threads, 11 s with one).
+# when cases or sweep runs go in parallel.
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 

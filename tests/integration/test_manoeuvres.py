@@ -171,6 +171,7 @@ def test_iso3888_2_passes_at_80_kmh_with_torque_vectoring(iso80):
     assert r["friction_limit_mps2"] == pytest.approx(G_MPS2)
 
 
+@pytest.mark.slow  # the 80 km/h course plan (cached after the first) costs seconds
 def test_iso3888_2_without_torque_vectoring_spins_at_80_kmh():
     """Reported, not required (as FMVSS 126 without it): the same planner without torque vectoring loses the
     neutral-steer car at 80 km/h (|beta| > 0.5 rad, cones touched); what the stability controller is for.

@@ -43,7 +43,7 @@ def _stages(n: int) -> dict:
     spec = BusSpec.parse("virtual")
     a, b = spec.open(), spec.open()
     pc = time.perf_counter
-    out = {
+    out: dict[str, list[float]] = {
         "encode_commands": [],
         "bus_commands": [],
         "ecu_check_decode_cycle": [],

@@ -320,7 +320,7 @@ def _bench_planner(
                     solver_solve=pr.t_sv_solve,
                     solver_internal=pr.t_internal,
                 )
-            if cvx is not None and k in cap:
+            if cvx is not None and cvx_series is not None and k in cap:
                 kw, x_ref = cap[k]
                 t0 = pc()
                 cvx.set_params(**kw)

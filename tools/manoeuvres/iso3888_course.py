@@ -151,6 +151,7 @@ def best_line(
         )
 
     # minimise t + smooth h sum(j) with |y''| <= t, |y'''| <= j
+    j_bounds: list[tuple[float, float | None]]
     if callable(max_y3_per_m2):  # per point of the third difference (its centre)
         j_bounds = [(0.0, float(v)) for v in max_y3_per_m2(x[:nj] + 1.5 * h)]
     else:

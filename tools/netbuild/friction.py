@@ -15,7 +15,7 @@ from ecas.tools.netbuild.spec import RoadSpec
 
 def lane_frictions(root: ET.Element) -> dict[str, float]:
     """lane id -> mu for every lane of the net (internal lanes included; SUMO's default 1)."""
-    return {lane.get("id"): float(lane.get("friction", "1")) for lane in root.iter("lane")}
+    return {lane.get("id", ""): float(lane.get("friction", "1")) for lane in root.iter("lane")}
 
 
 def check_frictions(spec: RoadSpec, frictions: dict[str, float], net_path: Path) -> None:

@@ -19,6 +19,7 @@ their end points. Main-road edges are named e0, e1, ... in driving order between
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -100,7 +101,7 @@ def _edge_bounds(spec: RoadSpec) -> list[tuple[float, float, int]]:
         if c - merged[-1] > 1e-6:
             merged.append(c)
     merged[-1] = float(joints[-1])
-    out = []
+    out: list[tuple[float, float, int]] = []
     for a, b in zip(merged[:-1], merged[1:], strict=True):
         seg = int(np.searchsorted(joints, 0.5 * (a + b), side="right") - 1)
         n = max(1, math.ceil((b - a) / spec.max_edge_length_m - 1e-9))
@@ -175,6 +176,11 @@ def centre_line(spec: RoadSpec) -> CentreLine:
     return _integrate(spec, np.unique(np.concatenate([c for c, _ in pieces])))
 
 
+def _closest(values: Iterable[float], target: float) -> float:
+    """The first of values nearest to target."""
+    return min(values, key=lambda v: abs(v - target))
+
+
 def plan_edges(spec: RoadSpec) -> tuple[tuple[NodePlan, ...], tuple[EdgePlan, ...]]:
     """Nodes and edges of the network, main road first (n0, n1, ... and e0, e1, ... in driving
     order), then each side road's."""
@@ -193,16 +199,16 @@ def plan_edges(spec: RoadSpec) -> tuple[tuple[NodePlan, ...], tuple[EdgePlan, ..
         s_k = bounds[k][0] if k < n_edges else bounds[-1][1]
         j = index[s_k]
         x, y, psi = float(line.x[j]), float(line.y[j]), float(line.psi[j])
-        shape = None
+        polygon = None
         through = (0 < k < n_edges or spec.closed) and not any(abs(s_k - v) < 1e-6 for v in side_s)
         if through:  # a joint: a thin quadrilateral from s - gap to s + gap
             tx, ty, nx, ny = math.cos(psi), math.sin(psi), -math.sin(psi), math.cos(psi)
             g = JOINT_GAP_M
-            shape = tuple(
+            polygon = tuple(
                 (x + a * g * tx + b * half * nx, y + a * g * ty + b * half * ny)
                 for a, b in ((-1, -1), (1, -1), (1, 1), (-1, 1))
             )
-        nodes.append(NodePlan(f"n{k}", x, y, shape))
+        nodes.append(NodePlan(f"n{k}", x, y, polygon))
         node_at_s[s_k] = f"n{k}"
     speed = spec.speed_limit_kmh / 3.6
     edges: list[EdgePlan] = []
@@ -215,8 +221,8 @@ def plan_edges(spec: RoadSpec) -> tuple[tuple[NodePlan, ...], tuple[EdgePlan, ..
         lidx = np.array([index[float(v)] for v in lane_s])
         lane_shapes = []
         for lane in range(spec.lanes):
-            x, y = line.offset(spec.lane_offset_m(lane))
-            lane_shapes.append(tuple(zip(x[lidx].tolist(), y[lidx].tolist(), strict=True)))
+            lx, ly = line.offset(spec.lane_offset_m(lane))
+            lane_shapes.append(tuple(zip(lx[lidx].tolist(), ly[lidx].tolist(), strict=True)))
         edges.append(
             EdgePlan(
                 id=f"e{k}",
@@ -234,7 +240,7 @@ def plan_edges(spec: RoadSpec) -> tuple[tuple[NodePlan, ...], tuple[EdgePlan, ..
             )
         )
     for k, side in enumerate(spec.side_roads):
-        joint = min(node_at_s, key=lambda v, side=side: abs(v - side.at_s_m))
+        joint = _closest(node_at_s, side.at_s_m)
         jx, jy = next((n.x, n.y) for n in nodes if n.id == node_at_s[joint])
         j = index[joint]
         sign = 1.0 if side.side == "left" else -1.0

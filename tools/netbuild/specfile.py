@@ -45,7 +45,7 @@ import os
 import re
 import tomllib
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -232,7 +232,7 @@ def parse_spec(data: dict, source: str = "<spec>") -> RoadSpec:
     name = top.string("name")
     if not _NAME_RE.match(name):
         raise top.error("name", f"{name!r} is not allowed; use letters, digits, _ and - only")
-    lanes = top.integer("lanes", lo=1, hi=8, required=True)
+    lanes = cast(int, top.integer("lanes", lo=1, hi=8, required=True))  # required: never None
     lane_width = top.number("lane_width_m", lo=1.0, hi=10.0, unit="m", required=True)
     speed = top.number("speed_limit_kmh", lo=0.0, hi=400.0, lo_open=True, unit="km/h", required=True)
     friction = top.number("friction", 1.0, **_bounds(FRICTION))
