@@ -9,8 +9,7 @@ import os
 
 # One BLAS thread per process, set before numpy loads OpenBLAS (the user's setting wins): ECAS's matrices
 # are tiny (<= 8 x 8 expm, 14-step QPs), and OpenBLAS's spinning worker threads oversubscribe the cores
-# when cases or sweep runs go in parallel (measured: the two ISO 3888-2 check cases side by side on 2
-# cores, 142 s with the default threads, 11 s with one).
+# when cases or sweep runs go in parallel.
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
@@ -25,9 +24,9 @@ SUBCOMMANDS = {
     "demo": ("ecas.tools.demo", "closed loop without SUMO on an analytic R = 750 m road"),
     "sweep": ("ecas.tools.sweep", "parameter sweeps on a local process pool or a Dask cluster"),
     "paper": ("ecas.tools.paper", "the paper's two experiments: tables, claims, figures"),
-    "manoeuvre": ("ecas.tools.manoeuvres", "standard manoeuvres: `ecas manoeuvre fmvss126`"),
+    "manoeuvre": ("ecas.tools.manoeuvres.cli", "standard manoeuvres: `ecas manoeuvre fmvss126`"),
     "net": ("ecas.tools.net", "road networks: `ecas net build SPEC -o DIR`"),
-    "bench": ("ecas.tools.bench", "benchmarks: `ecas bench planner | run`"),
+    "bench": ("ecas.tools.bench.cli", "benchmarks: `ecas bench planner | run`"),
     "sets": ("ecas.tools.sets", "tube MPC sets (X, U, W, Z, tightened): `ecas sets --out DIR`"),
     "can": ("ecas.tools.can_cmd", "CAN logs: `ecas can decode LOG`, `ecas can replay LOG --can BUS`"),
     "check": ("ecas.tools.check", "the hardening campaign: `ecas check --out DIR` -> DIR/reliability.md"),

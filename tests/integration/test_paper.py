@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import csv
 
+import pytest
+
 from ecas.ego_controller.mpc.registry import available_planners
 from ecas.tools.paper import run_paper
 
@@ -33,6 +35,7 @@ RADIUS_COLS = [
 ]
 
 
+@pytest.mark.slow
 def test_paper_quick_writes_tables_claims_and_figures(tmp_path):
     """The reduced grid (60/80 km/h; R = 500/750 m, TV on/off) runs every registered planner (one that
     fails to build fails its cases, and this test): the tables have the issue's columns and one row per
