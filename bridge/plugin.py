@@ -32,7 +32,7 @@ from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.params import KMH, MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
 
-from .cosim import EgoEngine
+from .engine import EgoEngine
 from .stack import StackConfig, build_stack
 from .sumo import SumoWorld, psi_from_sumo_angle
 

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any, NamedTuple
 
 from ecas.ego_controller.mpc.base import make_planner
 from ecas.ego_controller.params import MPCParams, PlantParams, TVParams, TyreParams, VehicleParams
 from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.torque_vectoring import TorqueVectoring
+
+from .probes import Probes
 
 
 @dataclass(frozen=True)
@@ -22,9 +25,18 @@ class StackConfig:
     plant: PlantParams = field(default_factory=PlantParams)
 
 
-def build_stack(cfg: StackConfig, x: float, y: float, psi: float, v_mps: float):
-    """(planner, torque vectoring, plant) with the plant at (x, y, psi) rolling at v_mps."""
+class Stack(NamedTuple):
+    planner: Any  # an ecas.ego_controller.mpc planner (or what probes.wrap_planner made of it)
+    tv: TorqueVectoring
+    plant: Plant
+
+
+def build_stack(cfg: StackConfig, x: float, y: float, psi: float, v_mps: float, probes: Probes | None = None) -> Stack:
+    """(planner, torque vectoring, plant) with the plant at (x, y, psi) rolling at v_mps; the planner
+    passed through probes.wrap_planner when given (bridge/probes.py)."""
     planner = make_planner(cfg.planner, solver=cfg.solver, vehicle=cfg.vehicle, mpc=cfg.mpc)
+    if probes is not None and probes.wrap_planner is not None:
+        planner = probes.wrap_planner(planner)
     tv = TorqueVectoring(cfg.vehicle, cfg.tyre, cfg.tv.with_(enabled=cfg.torque_vectoring), cfg.plant)
     plant = Plant(cfg.vehicle, cfg.tyre, cfg.plant, x=x, y=y, psi=psi, vx=v_mps)
-    return planner, tv, plant
+    return Stack(planner, tv, plant)

@@ -2,7 +2,7 @@
 
 `World` is the protocol; `AnalyticWorld` is the SUMO-free one (the demo and unit-level closed
 loops): obstacles that move along the reference at constant speed (or brake at a given time).
-`ecas.bridge.sumo.SumoWorld` is the SUMO one, wrapped for the loop by `ecas.bridge.cosim.SumoAdapter`.
+`ecas.bridge.sumo.SumoWorld` is the SUMO one, wrapped for the loop (ecas.bridge.loop.CoSim) by `SumoAdapter`.
 """
 
 from __future__ import annotations

@@ -106,7 +106,7 @@ class _Recorder:
 def record_scene(steps: int, mpc: MPCParams, vehicle: VehicleParams):
     """Closed loop with the plant (nominal/osqp + torque vectoring) for `steps` planner periods.
     Returns (reference, [(EgoState, [Obstacle])], loop summary)."""
-    from ecas.bridge.cosim import CoSim
+    from ecas.bridge.loop import CoSim
     from ecas.bridge.stack import StackConfig, build_stack
     from ecas.bridge.world import AnalyticWorld
     from ecas.tools.demo import demo_reference

@@ -310,8 +310,8 @@ def install_planner_fault(kind: str | None, first: int = 0, count: int = 10**9, 
     orig = run_mod.build_stack
     holder: dict = {}
 
-    def build(cfg, x, y, psi, v):
-        planner, tv, plant = orig(cfg, x, y, psi, v)
+    def build(cfg, x, y, psi, v, probes=None):
+        planner, tv, plant = orig(cfg, x, y, psi, v, probes)
         if max_iter is not None:
             planner = make_planner(
                 cfg.planner,
@@ -674,7 +674,7 @@ def command_path(outputs):
     from ecas.bridge.can.codec import default_codec
     from ecas.bridge.can.e2e import e2e_crc
     from ecas.bridge.can.ecu import TargetEcu
-    from ecas.bridge.cosim import CommandGuard
+    from ecas.bridge.guard import CommandGuard
 
     L = _limits_setup()
     guard, sender, ecu = CommandGuard(L["plant"]), CommandSender(default_codec(), limits=L["ecu"]), TargetEcu(L["ecu"])
@@ -832,7 +832,7 @@ def rss_mb() -> float:
 def run_soak(minutes: float, out: Path, scenario: Path = SOAK) -> dict:
     """The soak scenario for `minutes` simulated minutes, with the trace and the obstacle paths decimated
     to 10 Hz and the RSS sampled every simulated minute (and at 1/6 of the run: minute 5 of 30)."""
-    from ecas.bridge.cosim import CoSim
+    from ecas.bridge.loop import CoSim
     from ecas.bridge.stack import StackConfig, build_stack
     from ecas.bridge.sumo import SumoWorld
     from ecas.bridge.world import SumoAdapter
@@ -1295,7 +1295,7 @@ def _fmt(v) -> str:
 
 
 def write_report(out: Path, results: list[Result], wall_s: float, args: argparse.Namespace, code: int) -> Path:
-    from ecas.bridge.cosim import MRM_AFTER_FAILURES
+    from ecas.bridge.failures import MRM_AFTER_FAILURES
 
     held = sum(r.holds is True for r in results)
     failed = [r for r in results if r.holds is False]

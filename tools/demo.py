@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ecas.bridge.cosim import CoSim
+from ecas.bridge.loop import CoSim
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticObstacle, AnalyticWorld
 from ecas.ego_controller.params import KMH

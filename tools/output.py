@@ -8,7 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ecas.bridge.cosim import TRACE_COLUMNS, LoopResult
+from ecas.bridge.engine import TRACE_COLUMNS
+from ecas.bridge.loop import LoopResult
 
 
 def clean_json(obj):

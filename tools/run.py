@@ -10,6 +10,7 @@ the plant (bridge/can/). `--can virtual` (the default of `ecas run`: python-can'
 fastest; also what `run_scenario` does unless told otherwise). `--ecu remote`: the ECU and the plant
 run in another process (`ecas ecu --can SAME_BUS`). `--can-log FILE` (.asc/.blf/.log),
 `--can-fault drop=0.05,corrupt=0.01,delay_ms=20,repeat=0.01,seed=1`, `--realtime` (1x wall clock).
+`run_scenario(..., probes=)`: observation and fault-injection hooks (bridge/probes.py), for `ecas check`.
 """
 
 from __future__ import annotations
@@ -18,7 +19,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from ecas.bridge.cosim import CoSim
+from ecas.bridge.loop import CoSim
+from ecas.bridge.probes import Probes
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.sumo import SumoWorld
 from ecas.bridge.world import SumoAdapter
@@ -35,6 +37,11 @@ def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
     return ConfigError(msg if msg.startswith(str(src)) else f"{src}: {msg}")
 
 
+def stack_config(sc: Scenario) -> StackConfig:
+    """The ego stack's settings of a scenario."""
+    return StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring, mpc=sc.mpc_params())
+
+
 def run_scenario(
     sc: Scenario,
     out: Path,
@@ -49,13 +56,17 @@ def run_scenario(
     gui: bool = False,
     screenshot: Path | None = None,
     screenshot_at_s: float = 10.0,
+    probes: Probes | None = None,
 ) -> dict:
     """One scenario. `can`: None or "none" -> the plant is called directly (bit-identical to the loop
-    without CAN); else a bus spec (bridge/can/bus.py) and the command goes through the ECU emulator."""
-    cfg = StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring, mpc=sc.mpc_params())
+    without CAN); else a bus spec (bridge/can/bus.py) and the command goes through the ECU emulator.
+    probes: hooks into the stack, the loop and the CAN channel (one ego inserted by ECAS only)."""
+    cfg = stack_config(sc)
     if screenshot is not None and not gui:
         raise ConfigError("--screenshot: needs --gui")
     if gui or sc.config is not None or len(sc.egos) > 1 or sc.egos[0].take_over:
+        if probes is not None:
+            raise ConfigError(f"{sc.path}: probes work with one ego inserted by ECAS")
         if realtime or can_log or can_fault or ecu != "local":
             raise ConfigError(
                 f"{sc.path}: --realtime, --can-log, --can-fault and --ecu remote work with one "
@@ -84,6 +95,7 @@ def run_scenario(
             realtime=realtime,
             planner_name=sc.planner,
             remote=ecu == "remote",
+            probes=probes,
         )
     try:
         sw = SumoWorld(sc.net, sc.routes, step_length_s=cfg.mpc.ts_s, extra_options=sc.sumo_options, seed=sc.seed)
@@ -123,7 +135,9 @@ def run_scenario(
         # SUMO's depart position is the front bumper's; the plant starts with its CG on the lane centre
         s_cg = max(sc.ego_depart_pos - v.cg_to_front_bumper_m, 0.0)
         d = ref.sample(s_cg)
-        planner, tv, plant = build_stack(cfg, float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
+        planner, tv, plant = build_stack(
+            cfg, float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH, probes=probes
+        )
         world = SumoAdapter(sw, sc.ego_id, v.length_m, v.cg_to_front_bumper_m, sc.perception_range_m)
         try:  # fault injection: vehicles appearing or removed at a time (bridge/world.py)
             for i, ob in enumerate(sc.obstacles):
@@ -153,7 +167,9 @@ def run_scenario(
             plant = RemotePlant(
                 channel, channel.connect(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
             )
-        sim = CoSim(world, ref, planner, tv, plant, v, cfg.plant, friction_override=sc.friction, channel=channel)
+        sim = CoSim(
+            world, ref, planner, tv, plant, v, cfg.plant, friction_override=sc.friction, channel=channel, probes=probes
+        )
         bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
         result = sim.run(sc.duration_s, progress=bar)
         bar.close()

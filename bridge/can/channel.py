@@ -6,7 +6,9 @@
     plant.advance(0.01, steer, torques, mu)                                  # what the ECU accepted
     meas_for_controller = ch.feedback(t1, plant.measure())
 
-and `ch.finish(sim_time)` at the end (summary["can"], summary["realtime"]).
+and `ch.finish(sim_time)` at the end (summary["can"], summary["realtime"]). `probes` (bridge/probes.py):
+on_can_frames sees each cycle's frames before fault injection; the target ECU gets on_ecu_receive and
+on_ecu_output.
 
 `CanChannel` (the in-process target ECU): the controller side turns the command into E2E-protected
 frames (steering, four wheel torques; the planner status every 100 ms), the fault injector (if
@@ -37,6 +39,7 @@ from pathlib import Path
 import can
 import numpy as np
 
+from ecas.bridge.probes import Probes
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.params import PlantParams
 from ecas.ego_controller.types import VehicleMeasurement
@@ -303,6 +306,7 @@ class CanChannel:
         realtime: bool = False,
         planner_name: str = "nominal",
         codec: Codec | None = None,
+        probes: Probes | None = None,
     ):
         if bus.kind == "none":
             raise ConfigError("--can none has no bus: use DirectChannel (or channel=None)")
@@ -323,6 +327,8 @@ class CanChannel:
         self._fb: dict[str, float] = {}
         self.fault_cycles_seen = 0  # cycles the controller saw the ECU's fault flag
         self.feedback_missing = 0
+        self.probes = probes
+        self._on_frames = probes.on_can_frames if probes is not None else None
         self._setup_sides()
 
     # ------------------------------------------------------------------ set-up
@@ -339,7 +345,7 @@ class CanChannel:
             if self.log is not None:
                 self.log.close()
             raise
-        self.ecu = TargetEcu(self.ecu_params, self.codec)
+        self.ecu = TargetEcu(self.ecu_params, self.codec, probes=self.probes)
         self.fb_sender = FeedbackSender(self.codec)
         self._out = EcuOutput(0.0, (0.0, 0.0, 0.0, 0.0), M.ECU_INIT, False, False)
 
@@ -353,6 +359,8 @@ class CanChannel:
             st = self.sender.status_frame(plan, plan_time_s)
             if st is not None:
                 frames.append(st)
+        if self._on_frames is not None:
+            self._on_frames(self.cycle, frames)
         if self.injector is not None:
             frames = self.injector.process(self.cycle, frames)
         n = self.ctrl.transmit(frames, t0)
@@ -668,6 +676,7 @@ def make_channel(
     realtime: bool = False,
     planner_name: str = "nominal",
     remote: bool = False,
+    probes: Probes | None = None,
 ):
     """The channel for `ecas run --can SPEC [--can-fault F] [--can-log FILE] [--realtime] [--ecu remote]`,
     or None for `--can none` without real-time pacing (the loop's direct call, bit-identical)."""
@@ -687,5 +696,9 @@ def make_channel(
                 f"--ecu remote: the virtual bus ({spec}) exists only inside one process; use "
                 f"socketcan:vcan0 or udp_multicast"
             )
-        return RemoteCanChannel(spec, plant, faults=fs, log_path=log_path, realtime=realtime, planner_name=planner_name)
-    return CanChannel(spec, plant, faults=fs, log_path=log_path, realtime=realtime, planner_name=planner_name)
+        return RemoteCanChannel(
+            spec, plant, faults=fs, log_path=log_path, realtime=realtime, planner_name=planner_name, probes=probes
+        )
+    return CanChannel(
+        spec, plant, faults=fs, log_path=log_path, realtime=realtime, planner_name=planner_name, probes=probes
+    )

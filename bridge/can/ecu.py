@@ -36,13 +36,15 @@ Per 10 ms cycle
     request is clamped to +-max_steer_rad and slewed at most max_steer_rate_radps; each wheel
     torque is clamped to [-max_brake_torque_nm, max_drive_torque_nm]. Clamps are counted.
 
-The ECU's output is the only command the plant receives.
+The ECU's output is the only command the plant receives. `probes` (bridge/probes.py): on_ecu_receive
+sees every received frame with its status, on_ecu_output every cycle's output.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ecas.bridge.probes import Probes
 from ecas.ego_controller.params import PlantParams, Validated, p
 
 from . import messages as M
@@ -118,8 +120,16 @@ COUNTER_KEYS = (
 class TargetEcu:
     """See the module docstring. `receive` every frame of a cycle, then `cycle()` once."""
 
-    def __init__(self, params: EcuParams | None = None, codec: Codec | None = None, initial_steer_rad: float = 0.0):
+    def __init__(
+        self,
+        params: EcuParams | None = None,
+        codec: Codec | None = None,
+        initial_steer_rad: float = 0.0,
+        probes: Probes | None = None,
+    ):
         self.p = params or EcuParams()
+        self._on_receive = probes.on_ecu_receive if probes is not None else None
+        self._on_output = probes.on_ecu_output if probes is not None else None
         codec = codec or default_codec()
         self._codecs = {codec[n].frame_id: codec[n] for n in M.PROTECTED}
         self._checkers = {fid: E2EChecker(fid, self.p.max_delta_counter) for fid in self._codecs}
@@ -156,6 +166,15 @@ class TargetEcu:
     # ------------------------------------------------------------------ per frame
     def receive(self, frame_id: int, data: bytes | bytearray) -> E2EStatus | None:
         """Check one received frame. None: not a frame for this ECU (ignored)."""
+        if self._on_receive is None:
+            return self._check(frame_id, data)
+        before = self._fresh.get(frame_id)
+        st = self._check(frame_id, data)
+        leaked = st is not None and not st.accepted and self._fresh.get(frame_id) is not before
+        self._on_receive(frame_id, data, st, leaked)
+        return st
+
+    def _check(self, frame_id: int, data: bytes | bytearray) -> E2EStatus | None:
         codec = self._codecs.get(frame_id)
         c = self.counters
         if codec is None:
@@ -282,7 +301,10 @@ class TargetEcu:
         self._e2e_error = False
         self._fresh = {}
         self.cycles += 1
-        return EcuOutput(self.steer, self.torques, self.state, self.fault, err)
+        out = EcuOutput(self.steer, self.torques, self.state, self.fault, err)
+        if self._on_output is not None:
+            self._on_output(out)
+        return out
 
     def output(self) -> EcuOutput:
         """The current output without running a cycle (e.g. the state before the first one)."""

@@ -52,7 +52,7 @@ QP_STATUS_CODES = {
     "nonfinite_solution": 6,
     "solver_error": 7,
     "mrm": 8,
-}  # mrm: the engine's minimal-risk manoeuvre (bridge/cosim.py), no planner step
+}  # mrm: the engine's minimal-risk manoeuvre (bridge/failures.py), no planner step
 FALLBACK_CODES = {None: 0, "shifted": 1, "brake": 2}
 WHEELS = ("FL", "FR", "RL", "RR")
 

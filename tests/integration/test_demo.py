@@ -11,7 +11,7 @@ import json
 import numpy as np
 import pytest
 
-from ecas.bridge.cosim import TRACE_COLUMNS
+from ecas.bridge.engine import TRACE_COLUMNS
 from ecas.tools.demo import run_demo
 
 KPI_KEYS = (

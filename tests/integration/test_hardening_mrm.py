@@ -11,7 +11,9 @@ import math
 import numpy as np
 import pytest
 
-from ecas.bridge.cosim import MRM_AFTER_FAILURES, TRACE_COLUMNS, CoSim
+from ecas.bridge.engine import TRACE_COLUMNS
+from ecas.bridge.failures import MRM_AFTER_FAILURES
+from ecas.bridge.loop import CoSim
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticObstacle, AnalyticWorld
 from ecas.ego_controller.mpc.base import Plan

@@ -206,7 +206,7 @@ def test_iso_course_plan_brakes_only_when_the_line_needs_it():
 def test_iso3888_2_a_run_cut_short_does_not_pass(monkeypatch):
     """A run that ends before the course does (here: a quarter of the duration) is not a pass, though it
     touched no cone."""
-    import ecas.bridge.cosim as bc
+    import ecas.bridge.loop as bc
 
     real = bc.CoSim.run
     monkeypatch.setattr(bc.CoSim, "run", lambda self, d, progress=None: real(self, 0.25 * d, progress))

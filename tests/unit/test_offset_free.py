@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 from scipy.linalg import solve_discrete_are
 
-from ecas.bridge.cosim import TRACE_COLUMNS, CoSim
+from ecas.bridge.engine import TRACE_COLUMNS
+from ecas.bridge.loop import CoSim
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticWorld
 from ecas.ego_controller.errors import ConfigError

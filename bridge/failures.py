@@ -1,0 +1,201 @@
+"""Planner failures and the minimal-risk manoeuvre (MRM): the judgement of each planner period.
+
+A planner period *fails* when
+  - the planner answers with a fallback (a QP status other than "solved", a non-finite state, an
+    exception: the planner itself then returns the shifted previous plan or braking in lane);
+  - its plan is not finite (a broken planner contract): that period gets the MRM's command (EBRAKE),
+    not latched;
+  - its plan, although solved, predicts a footprint overlap with an obstacle within the horizon (the
+    constraints are soft, so "every lane blocked closer than the braking distance" comes back solved
+    with slack: this is the infeasibility of the hard problem). For such a plan one alternative is
+    tried, the plan's speeds with the lane-keeping steering (`lane_hold_states`):
+      * it clears every obstacle (e.g. the plan swerves into a car coming up fast in the next lane):
+        this period holds the lane (LANE_HOLD); the failure is counted but does not count towards the MRM;
+      * it hits an obstacle ahead too: this period gets the MRM's command (EBRAKE), emergency braking
+        in lane, the least impact speed;
+      * it only meets something from behind or beside (braking would not help): the plan is kept
+        (PLAN), counted, and counts towards the MRM only if the plan's own overlap is ahead of the ego.
+Every failure is counted by kind (FAILURE_KINDS; the first FAILURE_LOG_MAX one by one).
+
+After MRM_AFTER_FAILURES = K = 7 consecutive failures that count, the engine stops asking the planner
+and brakes to a stop in the ego's lane (MRM): steering from the lane-keeping law on the reference, a_x
+at the braking limit of the road (-mu g under the ego). Latched: once engaged it is never left; at
+standstill the ego is held there (the minimal-risk condition) until the run ends.
+Why K = 7: the planner's shifted previous plan stays valid for N/2 - 1 = 6 periods (N = 14); the 7th
+consecutive failure is the first period with neither a fresh nor a still valid plan (the planner is
+then braking in lane on its own fallback, which the MRM latches). A single solver hiccup, or a few, is
+bridged by the planner's fallback and does not stop the car in a live lane (0.7 s: 16 m at 80 km/h,
+during which the planner's fallback already brakes whenever no valid plan is left).
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ecas.ego_controller.errors import ConfigError
+from ecas.ego_controller.kpi import footprint, rect_gap
+from ecas.ego_controller.lane_keeping import LANE_HOLD_TAU_S
+from ecas.ego_controller.mpc.base import Plan
+from ecas.ego_controller.params import VehicleParams
+from ecas.ego_controller.reference import Projection, Reference
+from ecas.ego_controller.types import Obstacle, VehicleMeasurement
+
+FAILURE_KINDS = ("qp", "bad_state", "exception", "nonfinite_plan", "collision_predicted")  # planner_failures_by_kind
+FAILURE_LOG_MAX = 50  # failed planner periods listed one by one in summary["planner_failure_log"]
+MRM_AFTER_FAILURES = 7  # K: consecutive failed planner periods that start the minimal-risk manoeuvre (docstring)
+
+
+class PeriodMode(enum.Enum):
+    """What the ego follows during one planner period."""
+
+    PLAN = "plan"  # the planner's plan
+    LANE_HOLD = "lane_hold"  # the plan's speeds with the lane-keeping steering (the plan's swerve would hit)
+    EBRAKE = "ebrake"  # the MRM's command for this period only: emergency braking in lane
+    MRM = "mrm"  # the minimal-risk manoeuvre, latched: the planner is no longer asked
+
+
+@dataclass
+class MrmLatch:
+    """The minimal-risk manoeuvre, once engaged (never left)."""
+
+    t_s: float  # s, the planner period that engaged it
+    reason: str  # e.g. "7 consecutive planner failures (qp x7; last status 'max_iter')"
+    standstill_t_s: float | None = None  # s, when the ego came to a stop (the minimal-risk condition)
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """The judgement of one planner period."""
+
+    mode: PeriodMode
+    lane_hold_states: np.ndarray | None = None  # (N+1, 4) what LANE_HOLD follows (set for collision_predicted)
+
+
+def ahead(ob: Obstacle, x: float, y: float, psi: float) -> bool:
+    """Whether the obstacle's centre is ahead of the point (x, y) heading psi."""
+    return (ob.x - x) * math.cos(psi) + (ob.y - y) * math.sin(psi) > 0.0
+
+
+def lane_hold_states(plan: Plan, ref: Reference, pr: Projection, meas: VehicleMeasurement, ts: float) -> np.ndarray:
+    """(N+1, 4) predicted states if the ego keeps the plan's speeds but steers by the lane-keeping law:
+    along the lane centre, its lateral offset pr.e_y decaying with the law's ~1 s time constant."""
+    v = np.maximum(plan.states[:, 2], 0.0)
+    tk = ts * np.arange(v.size)
+    sk = pr.s + np.concatenate(([0.0], np.cumsum(0.5 * ts * (v[1:] + v[:-1]))))
+    d = ref.sample(np.minimum(sk, float(ref.s[-1])))
+    ey = pr.e_y * np.exp(-tk / LANE_HOLD_TAU_S)
+    out = np.column_stack([d["x"] - ey * np.sin(d["psi"]), d["y"] + ey * np.cos(d["psi"]), v, d["psi"]])
+    out[0] = (meas.X, meas.Y, v[0], meas.psi)
+    return out
+
+
+def first_collision(
+    st: np.ndarray, obstacles: list[Obstacle], vehicle: VehicleParams, centre_offset_m: float, ts: float
+) -> Obstacle | None:
+    """The first obstacle whose footprint the states (N+1, 4) [x, y, v, psi] overlap (obstacles at
+    constant velocity) at some step of the horizon, or None. centre_offset_m: the ego's geometric
+    centre ahead of its CG."""
+    if not obstacles:
+        return None
+    v = vehicle
+    n = st.shape[0] - 1
+    ego_r = 0.5 * math.hypot(v.length_m, v.width_m)
+    co = centre_offset_m
+    reach = (abs(float(st[0, 2])) + 1.0) * n * ts
+    for ob in obstacles:
+        r = ego_r + 0.5 * math.hypot(ob.length, ob.width)
+        if math.hypot(ob.x - st[0, 0], ob.y - st[0, 1]) > reach + abs(ob.v) * n * ts + r + co:
+            continue
+        for k in range(1, n + 1):
+            ox, oy = ob.at(k * ts)
+            ex, ey, epsi = float(st[k, 0]), float(st[k, 1]), float(st[k, 3])
+            cx, cy = ex + co * math.cos(epsi), ey + co * math.sin(epsi)
+            if math.hypot(cx - ox, cy - oy) > r:
+                continue
+            fp = footprint(ex, ey, epsi, v.length_m, v.width_m, co)
+            if rect_gap(fp, footprint(ox, oy, ob.psi, ob.length, ob.width)) <= 0.0:
+                return ob
+    return None
+
+
+class FailureMonitor:
+    """Judges each planner period (module docstring), counts the failures by kind, keeps the first ones
+    in a log and the run of consecutive failures, and latches the MRM after `mrm_after` of them."""
+
+    def __init__(
+        self, ref: Reference, vehicle: VehicleParams, ts_s: float, mrm_after: int = MRM_AFTER_FAILURES
+    ) -> None:
+        if isinstance(mrm_after, bool) or not isinstance(mrm_after, int) or mrm_after < 1:
+            raise ConfigError(f"mrm_after_failures: expected an integer >= 1, got {mrm_after!r}")
+        self.ref, self.vehicle, self.ts = ref, vehicle, ts_s
+        self.mrm_after = mrm_after
+        self.centre_offset_m = vehicle.cg_to_front_bumper_m - 0.5 * vehicle.length_m  # geometric centre ahead of CG
+        self.counts = dict.fromkeys(FAILURE_KINDS, 0)  # failed periods by kind
+        self.log: list[dict] = []  # the first failed periods: t_s, kind, status, obstacle, lane_hold
+        self.streak: list[str] = []  # kinds of the current run of consecutive failed periods
+        self.max_streak = 0
+        self.ebrake_periods = 0
+        self.lane_hold_periods = 0
+        self.mrm: MrmLatch | None = None
+
+    def collides(self, st: np.ndarray, obstacles: list[Obstacle]) -> Obstacle | None:
+        return first_collision(st, obstacles, self.vehicle, self.centre_offset_m, self.ts)
+
+    def judge(
+        self, plan: Plan, t_plan: float, obstacles: list[Obstacle], meas: VehicleMeasurement, pr: Projection
+    ) -> Verdict:
+        """This period's mode for the planner's plan (made at t_plan from the ego's state meas, projected
+        on the reference as pr, with the obstacles at t_plan); MRM when this failure latches it."""
+        st = plan.status
+        kind = hit = lh_states = None
+        mode = PeriodMode.PLAN
+        counts = True  # towards the MRM
+        if not (np.all(np.isfinite(plan.u[0])) and np.all(np.isfinite(plan.states[:2]))):
+            kind = "nonfinite_plan"  # a broken planner contract: this period gets the MRM's command
+            mode = PeriodMode.EBRAKE
+        elif plan.fallback is not None or st != "solved":
+            kind = "bad_state" if st == "bad_state" else "exception" if st.startswith("error") else "qp"
+        else:
+            hit = self.collides(plan.states, obstacles)
+            if hit is not None:
+                kind = "collision_predicted"
+                lh_states = lane_hold_states(plan, self.ref, pr, meas, self.ts)
+                lh = self.collides(lh_states, obstacles)
+                if lh is None:  # the lane is clear: a handled failure that does not count towards the MRM
+                    mode = PeriodMode.LANE_HOLD
+                    self.lane_hold_periods += 1
+                    counts = False
+                elif ahead(lh, meas.X, meas.Y, meas.psi):  # the lane ahead is not clear either
+                    mode = PeriodMode.EBRAKE
+                    self.ebrake_periods += 1
+                else:  # only something from behind or beside: braking would not help; the plan, counted
+                    counts = ahead(hit, meas.X, meas.Y, meas.psi)
+        if kind is None:
+            self.streak = []
+            return Verdict(mode)
+        if len(self.log) < FAILURE_LOG_MAX:
+            self.log.append(
+                {
+                    "t_s": round(t_plan, 6),
+                    "kind": kind,
+                    "status": st,
+                    "obstacle": hit.id if hit is not None else None,
+                    "lane_hold": mode is PeriodMode.LANE_HOLD,
+                }
+            )
+        self.counts[kind] += 1
+        if not counts:
+            self.streak = []  # handled: the run of failures towards the MRM is broken
+            return Verdict(mode, lh_states)
+        self.streak.append(kind)
+        self.max_streak = max(self.max_streak, len(self.streak))
+        if len(self.streak) >= self.mrm_after:
+            kinds = ", ".join(f"{k} x{self.streak.count(k)}" for k in FAILURE_KINDS if k in self.streak)
+            reason = f"{len(self.streak)} consecutive planner failures ({kinds}; last status {st!r})"
+            self.mrm = MrmLatch(t_plan, reason)
+            return Verdict(PeriodMode.MRM, lh_states)
+        return Verdict(mode, lh_states)
