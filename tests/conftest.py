@@ -1,7 +1,15 @@
 """Test-session setup: one BLAS thread per process before numpy loads (as tools/cli.py does for `ecas`),
-so the cases that fork in parallel (ecas check, sweeps) do not oversubscribe the cores."""
+so the cases that fork in parallel (ecas check, sweeps) do not oversubscribe the cores; and the hypothesis
+profiles, chosen by $HYPOTHESIS_PROFILE: "dev" (the default, 300 examples) and "ci" (10^4, .ci/run).
+A profile sets the number of examples of the property tests that do not fix their own (test_limits)."""
 
 import os
 
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
+
+from hypothesis import settings  # noqa: E402
+
+settings.register_profile("dev", max_examples=300)
+settings.register_profile("ci", max_examples=10_000)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "dev"))

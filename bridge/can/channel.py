@@ -458,7 +458,7 @@ class CanChannel:
         }
 
     def _hardening_counts(self, e: dict) -> dict:
-        """The checks added for the hardening campaign (issue 7): masquerade and late-frame counters, and
+        """The checks of the hardening campaign (`ecas check`): masquerade and late-frame counters, and
         how many ECU cycles each controller stall took to reach the safe state (from the stall's first
         cycle to the ECU cycle that entered it, both counted: 3 with a 3-cycle timeout)."""
         lat = None

@@ -60,7 +60,7 @@ class EcuParams(Validated):
     """Target-ECU settings; the actuator limits default to PlantParams' (use `from_plant`)."""
 
     cycle_s: float = p(0.01, 0.001, 1.0, "s", "ECU task period (the command frames' cycle time)")
-    timeout_cycles: int = p(3, 1, 100, "cycles", "no valid command for this many cycles -> safe state (issue #4)")
+    timeout_cycles: int = p(3, 1, 100, "cycles", "no valid command for this many cycles -> safe state")
     recovery_cycles: int = p(2, 1, 100, "cycles", "consecutive valid cycles to leave the safe state")
     max_delta_counter: int = p(
         3,

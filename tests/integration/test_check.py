@@ -1,6 +1,6 @@
-"""`ecas check`: the campaign in its quick (CI) form, without the soak (tests/integration/test_soak.py)
-and the 10^4-example property (tests/unit/test_limits.py), which have their own tests. Every case
-holds, so the exit code is 0."""
+"""`ecas check`: the campaign in its quick (CI) form, without the soak (tests/integration/test_soak.py),
+which has its own test (as the command path's hypothesis property has, tests/unit/test_limits.py). Every
+case holds, so the exit code is 0."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import json
 import pytest
 
 from ecas.tools import cli
-from ecas.tools.check import campaign
+from ecas.tools.check.registry import campaign
 
 
 @pytest.fixture(scope="module")

@@ -1,6 +1,6 @@
-"""Planner failures and the minimal-risk manoeuvre (bridge/cosim.py), on the analytic R = 750 m road
-(no SUMO: fast). `ecas check` runs the same faults through `ecas run` in SUMO (tests/integration/
-test_check.py); here the boundaries: K - 1 failures never start the MRM, K do; the MRM is latched;
+"""Planner failures and the minimal-risk manoeuvre (bridge/failures.py, bridge/engine.py), on the analytic
+R = 750 m road (no SUMO: fast). `ecas check` runs the same faults through `ecas run` in SUMO
+(tests/integration/test_check.py); here the boundaries: K - 1 failures never start the MRM, K do; the MRM is latched;
 it stops the ego in its lane on the curve and holds it; a non-finite plan never reaches the
 actuators; the impact speed is the ego's speed at the first footprint overlap."""
 
@@ -18,7 +18,7 @@ from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticObstacle, AnalyticWorld
 from ecas.ego_controller.mpc.base import Plan
 from ecas.ego_controller.params import KMH, PlantParams
-from ecas.tools.check import InjectedPlanner
+from ecas.tools.check.solver_faults import InjectedPlanner
 from ecas.tools.demo import demo_reference
 
 K = MRM_AFTER_FAILURES

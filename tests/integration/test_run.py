@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from ecas.tools.check import BASE_SCENARIO
+from ecas.tools.check.bad_input import BASE_SCENARIO
 from ecas.tools.run import run_scenario
 from ecas.tools.scenario import DEFAULT_SCENARIO, load_scenario
 from ecas.tools.sweep import run_case_forked

@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import os
 
-from ecas.tools.check import SOAK_GROWTH_MAX, SOAK_MIN_VEHICLES, run_soak, trace_problems
+from ecas.tools.check.common import trace_problems
+from ecas.tools.check.soak import SOAK_GROWTH_MAX, SOAK_MIN_VEHICLES, run_soak
 
 MINUTES = float(os.environ.get("ECAS_SOAK_MINUTES", "2"))
 

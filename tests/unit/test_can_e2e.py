@@ -50,6 +50,7 @@ def test_crc8_sae_j1850_vectors(data, expected):
     assert _crc_bitwise(data) == expected
 
 
+@settings(max_examples=100)
 @given(st.binary(min_size=0, max_size=64))
 def test_crc8_table_matches_bitwise_reference(data):
     assert crc8_sae_j1850(data) == _crc_bitwise(data) == Crc8SaeJ1850.calc(data)

@@ -1,11 +1,11 @@
 """The judging rules of `ecas check` that need no run: SUMO's per-lane collision reports against the
-footprint gaps (ecas.tools.check.sumo_contacts)."""
+footprint gaps (ecas.tools.check.sumo_faults.sumo_contacts)."""
 
 from __future__ import annotations
 
 import math
 
-from ecas.tools.check import SUMO_DISMISS_GAP_M, sumo_contacts
+from ecas.tools.check.sumo_faults import SUMO_DISMISS_GAP_M, sumo_contacts
 
 
 def _summary(events, gaps):

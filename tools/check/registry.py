@@ -1,0 +1,101 @@
+"""The campaign of `ecas check` as data: every case with the function that runs it and its arguments."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from .bad_input import case_bad_input
+from .can_faults import CAN_FAULTS, case_can
+from .determinism import case_pool_vs_dask, case_two_processes
+from .limits import case_limits
+from .soak import case_soak
+from .solver_faults import case_infeasible, case_solver
+from .standard_manoeuvres import case_fmvss, case_iso
+from .sumo_faults import SUMO_CASES, case_sumo
+
+
+@dataclass(frozen=True)
+class Case:
+    name: str
+    group: str
+    what: str  # one line for the report
+    fn: Callable[..., dict[str, Any]]  # fn(out_dir, **kwargs) -> its result, in a forked child process
+    kwargs: Mapping[str, Any] = field(default_factory=dict)
+    timeout_s: float = 300.0
+    daemon: bool = True  # False: the case starts processes of its own (Dask's nanny)
+    in_parent: bool = False  # fn(out_dir, timeout_s=, **kwargs) runs in the campaign's process, forking its own
+
+
+@dataclass(frozen=True)
+class Result:
+    name: str
+    group: str
+    what: str
+    injected: object
+    detected: object
+    holds: bool | None  # None: skipped (not counted)
+    outcome: str
+    details: dict
+    wall_s: float
+
+
+SOLVER_CASES = (  # name, fault, first planner call, calls, MRM expected, what, extra arguments
+    ("solver.max_iter_1", None, 0, 10**9, True, "OSQP max_iter = 1 from the start", {"max_iter": 1}),
+    ("solver.nan_state_short", "nan_state", 10, 3, False, "NaN state estimate for 3 periods at 1 s", {}),
+    ("solver.nan_state_long", "nan_state", 10, 30, True, "NaN state estimate from 1 s on", {}),
+    ("solver.exception_once", "exception", 10, 1, False, "one exception inside the solver call at 1 s", {}),
+    ("solver.exception_persistent", "exception", 10, 10**9, True, "the solver call raises from 1 s on", {}),
+)
+
+
+def campaign(quick: bool = False, soak_minutes: float = 2.0) -> list[Case]:
+    """The cases in report order. quick: the CI form (shorter runs, 500 limit sequences, no Dask)."""
+    dur = 5.0 if quick else 6.0  # the MRM from 1.6 s stops the ego from 80 km/h by ~4.2 s
+    can_dur = 5.0 if quick else 8.0
+    cases = [
+        Case(
+            "bad_input",
+            "bad input",
+            "malformed scenarios, networks, route files, a sweep (one run each)",
+            case_bad_input,
+            timeout_s=120.0,
+        ),
+        Case(
+            "solver.infeasible_all_lanes_blocked", "solver", "every lane blocked 20 m ahead at 80 km/h", case_infeasible
+        ),
+    ]
+    for name, kind, first, count, mrm, what, extra in SOLVER_CASES:
+        kw = {"kind": kind, "first": first, "count": count, "expect_mrm": mrm, "duration_s": dur, **extra}
+        cases.append(Case(name, "solver", what, case_solver, kw))
+    for sc, fault in SUMO_CASES.items():
+        cases.append(Case(f"sumo.{sc}", "SUMO", fault.what, case_sumo, {"scenario": sc}))
+    for name, fault in CAN_FAULTS.items():
+        what = f"{fault.spec} over {can_dur:g} s (virtual bus)"
+        cases.append(Case(f"can.{name}", "CAN", what, case_can, {"fault": name, "duration_s": can_dur}))
+    n = 500 if quick else 10_000
+    what = f"seeded adversarial planner outputs, {n} sequences"
+    cases.append(Case("limits.command_path", "limits", what, case_limits, {"sequences": n}))
+    what = f"{soak_minutes:g} min, long_loop, 36 looping cars"
+    cases.append(Case("soak", "soak", what, case_soak, {"minutes": soak_minutes}, 120.0 + 30.0 * soak_minutes))
+    what = "the default scenario with seeded CAN faults, twice"
+    cases.append(
+        Case("determinism.two_processes", "determinism", what, case_two_processes, {"duration_s": dur}, in_parent=True)
+    )
+    if not quick:
+        what = "2 sweep cases on the pool and on Dask"
+        cases.append(
+            Case("determinism.pool_vs_dask", "determinism", what, case_pool_vs_dask, timeout_s=300.0, daemon=False)
+        )
+    for name, tv, what in (
+        ("manoeuvre.fmvss126_tv_on", True, "FMVSS 126 sine with dwell, torque vectoring on"),
+        ("manoeuvre.fmvss126_tv_off", False, "the same without torque vectoring (reported)"),
+    ):
+        cases.append(Case(name, "manoeuvre", what, case_fmvss, {"tv": tv}))
+    for name, tv, what in (
+        ("manoeuvre.iso3888_2_tv_on", True, "ISO 3888-2 double lane change at 80 km/h, TV on"),
+        ("manoeuvre.iso3888_2_tv_off", False, "... TV off"),
+    ):
+        cases.append(Case(name, "manoeuvre", what, case_iso, {"tv": tv}))
+    return cases
