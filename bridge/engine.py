@@ -335,7 +335,7 @@ class EgoEngine:
         # what the ego will follow this period: the plan, or the engine's own command (MRM law, lane hold)
         if mode is PeriodMode.EBRAKE:
             ref_states = self._mrm_states()
-        elif mode is PeriodMode.LANE_HOLD:
+        elif mode is PeriodMode.LANE_HOLD and self._lh_states is not None:  # (always set with LANE_HOLD)
             ref_states = self._lh_states
         else:
             ref_states = plan.states

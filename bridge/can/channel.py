@@ -123,8 +123,7 @@ class CommandSender:
         self.limited = 0
         self.status_refused = 0
 
-    def _limit(self, steer: float, torques) -> tuple[float, tuple]:
-        lim = self.limits
+    def _limit(self, lim: EcuParams, steer: float, torques) -> tuple[float, tuple]:
         out = steer
         if math.isfinite(steer):
             lsb = self._lsb
@@ -154,7 +153,7 @@ class CommandSender:
 
     def command_frames(self, steer: float, torques) -> list[tuple[int, bytearray]]:
         if self.limits is not None:
-            steer, torques = self._limit(steer, torques)
+            steer, torques = self._limit(self.limits, steer, torques)
         rate = (steer - self.last_angle) / self.cycle_s
         if rate == rate:  # the rate is informational: saturate it at the signal's range (NaN is left to fail)
             rate = min(max(rate, self.rate_lo), self.rate_hi)

@@ -132,3 +132,18 @@ def test_every_lane_blocked_gives_emergency_braking_and_the_impact_speed():
     v0, d0 = tr[0, COL["vx"]], tr[0, COL["min_gap_m"]]
     assert a > 8.5 and s["impact_speed_kmh"] <= 3.6 * math.sqrt(v0 * v0 - 2.0 * a * d0) + 1.0
     assert np.all(np.isfinite(tr))  # the obstacles are always in range: even min_gap_m is finite
+
+
+def test_k_1_engages_the_mrm_in_the_first_period():
+    """mrm_after_failures = 1 with a planner that fails from the first call: the MRM from t = 0 (every
+    attribute of the engine exists before the first tick, whatever the first period's mode)."""
+    from ecas.ego_controller.mpc.base import make_planner
+
+    ref = demo_reference()
+    d = ref.sample(100.0)
+    cfg = StackConfig()
+    _, tv, plant = build_stack(cfg, float(d["x"]), float(d["y"]), float(d["psi"]), 80.0 * KMH)
+    pl = make_planner("nominal", solver_settings={"max_iter": 1}, backup_solver=None)
+    sim = CoSim(AnalyticWorld(ref, []), ref, pl, tv, plant, cfg.vehicle, cfg.plant, mrm_after_failures=1)
+    s = sim.run(1.0).summary
+    assert s["mrm"] and s["mrm_t_s"] == 0.0 and s["planner_status"]["mrm"] == 9

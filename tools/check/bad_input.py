@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from ecas.sumo_nets import data_path
 
@@ -105,7 +105,8 @@ def bad_inputs(tmp: Path) -> list[BadInput]:
 
 def case_bad_input(out: str) -> CaseResult:
     tmp = Path(out)
-    rows, ok = [], 0
+    rows: list[dict[str, Any]] = []
+    ok = 0
     for name, path, args, expect in bad_inputs(tmp):
         rc, _, err = cli(args)
         lines = [ln for ln in err.splitlines() if ln.strip()]

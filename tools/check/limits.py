@@ -70,7 +70,7 @@ class CommandPathSetup:
     plant: PlantParams  # the actuator limits
     ecu: EcuParams
     db: Any  # cantools database of the shipped DBC
-    ranges: dict[str, tuple[float, float]]  # signal name -> the DBC's [minimum, maximum]
+    ranges: dict[str, tuple[Any, Any]]  # signal name -> the DBC's [minimum, maximum]
     tv: TorqueVectoring
     meas: VehicleMeasurement  # the torque vectoring's input: a plant rolling at 22 m/s
 
@@ -84,7 +84,7 @@ def limits_setup() -> CommandPathSetup:
     from ecas.ego_controller.plant import Plant
 
     plant = PlantParams()
-    db = cantools.database.load_file(str(DBC_PATH))
+    db: Any = cantools.database.load_file(str(DBC_PATH))
     return CommandPathSetup(
         plant=plant,
         ecu=EcuParams.from_plant(plant),

@@ -41,7 +41,9 @@ class Result:
     wall_s: float
 
 
-SOLVER_CASES = (  # name, fault, first planner call, calls, MRM expected, what, extra arguments
+SOLVER_CASES: tuple[
+    tuple[str, str | None, int, int, bool, str, dict[str, Any]], ...
+] = (  # name, fault, first planner call, calls, MRM expected, what, extra arguments
     ("solver.max_iter_1", None, 0, 10**9, True, "OSQP max_iter = 1 from the start", {"max_iter": 1}),
     ("solver.nan_state_short", "nan_state", 10, 3, False, "NaN state estimate for 3 periods at 1 s", {}),
     ("solver.nan_state_long", "nan_state", 10, 30, True, "NaN state estimate from 1 s on", {}),
@@ -69,10 +71,10 @@ def campaign(quick: bool = False, soak_minutes: float = 2.0) -> list[Case]:
     for name, kind, first, count, mrm, what, extra in SOLVER_CASES:
         kw = {"kind": kind, "first": first, "count": count, "expect_mrm": mrm, "duration_s": dur, **extra}
         cases.append(Case(name, "solver", what, case_solver, kw))
-    for sc, fault in SUMO_CASES.items():
-        cases.append(Case(f"sumo.{sc}", "SUMO", fault.what, case_sumo, {"scenario": sc}))
-    for name, fault in CAN_FAULTS.items():
-        what = f"{fault.spec} over {can_dur:g} s (virtual bus)"
+    for sc, sumo_fault in SUMO_CASES.items():
+        cases.append(Case(f"sumo.{sc}", "SUMO", sumo_fault.what, case_sumo, {"scenario": sc}))
+    for name, can_fault in CAN_FAULTS.items():
+        what = f"{can_fault.spec} over {can_dur:g} s (virtual bus)"
         cases.append(Case(f"can.{name}", "CAN", what, case_can, {"fault": name, "duration_s": can_dur}))
     n = 500 if quick else 10_000
     what = f"seeded adversarial planner outputs, {n} sequences"
