@@ -689,15 +689,10 @@ def make_channel(
         if remote:
             raise ConfigError("--ecu remote needs a bus that reaches another process (socketcan, udp_multicast)")
         return DirectChannel(realtime) if realtime else None
-    if remote:
-        if spec.kind == "virtual":
-            raise ConfigError(
-                f"--ecu remote: the virtual bus ({spec}) exists only inside one process; use "
-                f"socketcan:vcan0 or udp_multicast"
-            )
-        return RemoteCanChannel(
-            spec, plant, faults=fs, log_path=log_path, realtime=realtime, planner_name=planner_name, probes=probes
+    if remote and spec.kind == "virtual":
+        raise ConfigError(
+            f"--ecu remote: the virtual bus ({spec}) exists only inside one process; use "
+            f"socketcan:vcan0 or udp_multicast"
         )
-    return CanChannel(
-        spec, plant, faults=fs, log_path=log_path, realtime=realtime, planner_name=planner_name, probes=probes
-    )
+    cls = RemoteCanChannel if remote else CanChannel
+    return cls(spec, plant, faults=fs, log_path=log_path, realtime=realtime, planner_name=planner_name, probes=probes)
