@@ -39,7 +39,8 @@ from ecas.ego_controller.mpc.solvers import SOLVERS
 from ecas.ego_controller.params import FRICTION, KMH, MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
 
-from .cosim import EgoEngine, LoopResult
+from .engine import EgoEngine
+from .loop import LoopResult
 from .stack import StackConfig, build_stack
 from .sumo import SumoWorld, psi_from_sumo_angle
 

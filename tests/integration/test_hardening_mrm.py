@@ -1,6 +1,6 @@
-"""Planner failures and the minimal-risk manoeuvre (bridge/cosim.py), on the analytic R = 750 m road
-(no SUMO: fast). `ecas check` runs the same faults through `ecas run` in SUMO (tests/integration/
-test_check.py); here the boundaries: K - 1 failures never start the MRM, K do; the MRM is latched;
+"""Planner failures and the minimal-risk manoeuvre (bridge/failures.py, bridge/engine.py), on the analytic
+R = 750 m road (no SUMO: fast). `ecas check` runs the same faults through `ecas run` in SUMO
+(tests/integration/test_check.py); here the boundaries: K - 1 failures never start the MRM, K do; the MRM is latched;
 it stops the ego in its lane on the curve and holds it; a non-finite plan never reaches the
 actuators; the impact speed is the ego's speed at the first footprint overlap."""
 
@@ -11,12 +11,14 @@ import math
 import numpy as np
 import pytest
 
-from ecas.bridge.cosim import MRM_AFTER_FAILURES, TRACE_COLUMNS, CoSim
+from ecas.bridge.engine import TRACE_COLUMNS
+from ecas.bridge.failures import MRM_AFTER_FAILURES
+from ecas.bridge.loop import CoSim
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticObstacle, AnalyticWorld
 from ecas.ego_controller.mpc.base import Plan
 from ecas.ego_controller.params import KMH, PlantParams
-from ecas.tools.check import InjectedPlanner
+from ecas.tools.check.solver_faults import InjectedPlanner
 from ecas.tools.demo import demo_reference
 
 K = MRM_AFTER_FAILURES
@@ -130,3 +132,18 @@ def test_every_lane_blocked_gives_emergency_braking_and_the_impact_speed():
     v0, d0 = tr[0, COL["vx"]], tr[0, COL["min_gap_m"]]
     assert a > 8.5 and s["impact_speed_kmh"] <= 3.6 * math.sqrt(v0 * v0 - 2.0 * a * d0) + 1.0
     assert np.all(np.isfinite(tr))  # the obstacles are always in range: even min_gap_m is finite
+
+
+def test_k_1_engages_the_mrm_in_the_first_period():
+    """mrm_after_failures = 1 with a planner that fails from the first call: the MRM from t = 0 (every
+    attribute of the engine exists before the first tick, whatever the first period's mode)."""
+    from ecas.ego_controller.mpc.registry import make_planner
+
+    ref = demo_reference()
+    d = ref.sample(100.0)
+    cfg = StackConfig()
+    _, tv, plant = build_stack(cfg, float(d["x"]), float(d["y"]), float(d["psi"]), 80.0 * KMH)
+    pl = make_planner("nominal", solver_settings={"max_iter": 1}, backup_solver=None)
+    sim = CoSim(AnalyticWorld(ref, []), ref, pl, tv, plant, cfg.vehicle, cfg.plant, mrm_after_failures=1)
+    s = sim.run(1.0).summary
+    assert s["mrm"] and s["mrm_t_s"] == 0.0 and s["planner_status"]["mrm"] == 9

@@ -71,7 +71,7 @@ def record_scene(
 ) -> tuple[Reference, list[tuple[EgoState, list[Obstacle]]], dict]:
     """Closed loop with the plant (nominal/osqp + torque vectoring) for `steps` planner periods.
     Returns (reference, [(EgoState, [Obstacle])], loop summary)."""
-    from ecas.bridge.cosim import CoSim
+    from ecas.bridge.loop import CoSim
     from ecas.bridge.stack import StackConfig, build_stack
     from ecas.bridge.world import AnalyticWorld
     from ecas.tools.demo import demo_reference
