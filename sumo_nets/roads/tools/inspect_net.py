@@ -53,8 +53,20 @@ def allowed_text(allowed: tuple[str, ...]) -> str:
     return ",".join(allowed)
 
 
+def internal_chain(via: str) -> list[str]:
+    """The internal lanes a link runs through: via and the internal lanes after it (internal junctions:
+    an internal lane's one link names the outgoing lane first and the next internal lane as its via)."""
+    chain: list[str] = []
+    while via and via.startswith(":") and len(chain) < 16:
+        chain.append(via)
+        nxt = libsumo.lane.getLinks(via)
+        via = nxt[0][4] if nxt and nxt[0][4].startswith(":") else ""  # the next internal lane is the via
+    return chain
+
+
 def lane_table(out=sys.stdout) -> list[str]:
-    """Print lanes and links; return warnings (gaps > 5 cm, heading jumps > 5 deg across a link)."""
+    """Print lanes and links; return warnings: gaps > 5 cm between the lanes of a link (incoming lane,
+    internal lanes, outgoing lane) and heading jumps > 5 deg where the link goes straight on ('s')."""
     warnings: list[str] = []
     for lane in sorted(libsumo.lane.getIDList()):
         if lane.startswith(":"):
@@ -70,12 +82,12 @@ def lane_table(out=sys.stdout) -> list[str]:
         for link in libsumo.lane.getLinks(lane):
             to, via, state, direction = link[0], link[4], link[5], link[6]
             print(f"    -> {to:14s} via {via:18s} state {state} dir {direction}", file=out)
-            chain = [lane] + ([via] if via else []) + [to]
+            chain = [lane] + internal_chain(via) + [to]
             for a, b in zip(chain, chain[1:], strict=False):
                 sa, sb = libsumo.lane.getShape(a), libsumo.lane.getShape(b)
                 gap = math.dist(sa[-1], sb[0])
                 turn = math.degrees(wrap(heading(sb[0], sb[1]) - heading(sa[-2], sa[-1])))
-                if gap > 0.05 or abs(turn) > 5.0:
+                if gap > 0.05 or (abs(turn) > 5.0 and direction == "s"):
                     warnings.append(f"{a} -> {b}: gap {gap:.2f} m, heading jump {turn:+.1f} deg")
     return warnings
 
