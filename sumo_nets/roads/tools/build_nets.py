@@ -5,6 +5,7 @@ Each network folder holds a build.toml that states exactly how its .net.xml is m
     tool = "netconvert"            # or "netgenerate"
     generate = ["gen_osm.py"]      # optional: Python scripts run first (in the folder) that write inputs
     inputs = { nodes = "x.nod.xml", edges = "x.edg.xml" }   # netconvert only
+    # a file named "$SUMO_HOME/..." is one of the eclipse-sumo wheel's own (e.g. its OSM typemaps)
     options = ["--no-turnarounds", "true"]
     output = "x.net.xml"
 
@@ -38,6 +39,15 @@ def tool_path(tool: str) -> str:
     return str(cand) if cand.exists() else tool
 
 
+def sumo_file(name: str) -> str:
+    """A name of the form "$SUMO_HOME/data/..." resolved in the eclipse-sumo wheel; others unchanged."""
+    if not name.startswith("$SUMO_HOME/"):
+        return name
+    import sumo  # the eclipse-sumo wheel: SUMO_HOME is its package folder
+
+    return str(Path(sumo.SUMO_HOME) / name.removeprefix("$SUMO_HOME/"))
+
+
 def command(spec: dict) -> list[str]:
     """The command line a build.toml describes."""
     tool = spec["tool"]
@@ -47,7 +57,8 @@ def command(spec: dict) -> list[str]:
     for key, files in spec.get("inputs", {}).items():
         if key not in INPUT_OPTIONS:
             raise ValueError(f"inputs.{key}: expected one of {sorted(INPUT_OPTIONS)}")
-        cmd += [INPUT_OPTIONS[key], files if isinstance(files, str) else ",".join(files)]
+        names = [files] if isinstance(files, str) else list(files)
+        cmd += [INPUT_OPTIONS[key], ",".join(sumo_file(f) for f in names)]
     cmd += [str(o) for o in spec.get("options", [])]
     cmd += ["--output-file", spec["output"]]
     return cmd

@@ -6,7 +6,7 @@ internal lanes and the outgoing lane's start meet (gap) and how far the heading 
 The plot draws every lane from its shape (centre line and both borders; internal lanes grey), the
 edge ids, and optional zoom windows.
 
-Usage: python sumo_nets/roads/tools/inspect_net.py NET.net.xml [--png OUT.png] [--zoom x0,y0,x1,y1 ...]
+Usage: python sumo_nets/roads/tools/inspect_net.py NET.net.xml [--png OUT.png] [--zoom=x0,y0,x1,y1 ...]
 """
 
 from __future__ import annotations
@@ -136,7 +136,7 @@ def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("net")
     ap.add_argument("--png")
-    ap.add_argument("--zoom", nargs="*", default=[], help="x0,y0,x1,y1 windows for extra panels")
+    ap.add_argument("--zoom", action="append", default=[], help="x0,y0,x1,y1: a window for an extra panel (repeatable)")
     args = ap.parse_args(argv)
     libsumo.start(["sumo", "-n", args.net, "--no-step-log", "true", "--no-warnings", "true"])
     try:
