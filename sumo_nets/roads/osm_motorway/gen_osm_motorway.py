@@ -51,7 +51,7 @@ def axis(ds: float = 1.0) -> list[tuple[float, float, float, float]]:
         end = s + length
         while s < end - 1e-9:
             step = min(ds, end - s)
-            for cs, bend in corners:
+            for cs, _bend in corners:
                 if s < cs <= s + step:
                     step = cs - s
                     break
@@ -190,12 +190,10 @@ def main() -> None:
     wb_st = stations(0.0, total, 14.0, [*BRIDGE, *CORNERS], rng)
     wb_pts = sample(wb_line, wb_st)
     wb_ids = [w.node(x + rng.gauss(0, 0.05), y + rng.gauss(0, 0.05), elevation(s)) for s, x, y in wb_pts]
-    wb_cuts = [(0.0, MOTORWAY), (BRIDGE[0], {**MOTORWAY, **BRIDGE_TAGS}), (BRIDGE[1], MOTORWAY)]
     # a way's node order is its driving direction: build the westbound ways on the reversed station list
     rev_ids, rev_st = wb_ids[::-1], [total - s for s in wb_st[::-1]]
     rev_cuts = [(total - BRIDGE[1], {**MOTORWAY, **BRIDGE_TAGS}), (total - BRIDGE[0], MOTORWAY)]
     split_way(w, rev_ids, rev_st, [(0.0, MOTORWAY), *rev_cuts])
-    del wb_cuts
 
     # the off-ramp: leaves eastbound at the end of the deceleration lane, curves right (R 250 m), 330 m
     s_ramp = DECEL[1]
