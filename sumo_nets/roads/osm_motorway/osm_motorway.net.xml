@@ -1,10 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-17T06:57:13.421475+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-17T07:09:06.797257+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <type-files value="/work/wt/h-roads/.venv/lib/python3.11/site-packages/sumo/data/typemap/osmNetconvert.typ.xml"/>
+        <type-files value="osmNetconvert.typ.xml"/>
         <osm-files value="osm_motorway.osm.xml"/>
     </input>
 

@@ -17,6 +17,7 @@ Usage: python sumo_nets/roads/tools/build_nets.py [NETWORK ...]   (default: ever
 
 from __future__ import annotations
 
+import shutil
 import subprocess
 import sys
 import tomllib
@@ -39,13 +40,18 @@ def tool_path(tool: str) -> str:
     return str(cand) if cand.exists() else tool
 
 
-def sumo_file(name: str) -> str:
-    """A name of the form "$SUMO_HOME/data/..." resolved in the eclipse-sumo wheel; others unchanged."""
+def sumo_file(name: str) -> Path | None:
+    """The eclipse-sumo wheel's file for a name of the form "$SUMO_HOME/data/...", else None."""
     if not name.startswith("$SUMO_HOME/"):
-        return name
+        return None
     import sumo  # the eclipse-sumo wheel: SUMO_HOME is its package folder
 
-    return str(Path(sumo.SUMO_HOME) / name.removeprefix("$SUMO_HOME/"))
+    return Path(sumo.SUMO_HOME) / name.removeprefix("$SUMO_HOME/")
+
+
+def input_names(spec: dict) -> dict[str, list[str]]:
+    """Input files by kind, as named in build.toml."""
+    return {k: [v] if isinstance(v, str) else list(v) for k, v in spec.get("inputs", {}).items()}
 
 
 def command(spec: dict) -> list[str]:
@@ -54,11 +60,12 @@ def command(spec: dict) -> list[str]:
     if tool not in ("netconvert", "netgenerate"):
         raise ValueError(f"tool: expected netconvert or netgenerate, got {tool!r}")
     cmd = [tool_path(tool)]
-    for key, files in spec.get("inputs", {}).items():
+    for key, names in input_names(spec).items():
         if key not in INPUT_OPTIONS:
             raise ValueError(f"inputs.{key}: expected one of {sorted(INPUT_OPTIONS)}")
-        names = [files] if isinstance(files, str) else list(files)
-        cmd += [INPUT_OPTIONS[key], ",".join(sumo_file(f) for f in names)]
+        # a wheel file is passed by its base name (build() puts a copy beside the inputs for the run), so
+        # that the network's header names no path of this machine
+        cmd += [INPUT_OPTIONS[key], ",".join(Path(n).name if sumo_file(n) else n for n in names)]
     cmd += [str(o) for o in spec.get("options", [])]
     cmd += ["--output-file", spec["output"]]
     return cmd
@@ -71,7 +78,18 @@ def build(folder: Path) -> Path:
         subprocess.run([sys.executable, script], cwd=folder, check=True)
     cmd = command(spec)
     print(f"{folder.name}: {' '.join(Path(cmd[0]).name if i == 0 else c for i, c in enumerate(cmd))}")
-    subprocess.run(cmd, cwd=folder, check=True)
+    copies = []
+    for names in input_names(spec).values():
+        for n in names:
+            src = sumo_file(n)
+            if src is not None and not (folder / src.name).exists():
+                shutil.copyfile(src, folder / src.name)
+                copies.append(folder / src.name)
+    try:
+        subprocess.run(cmd, cwd=folder, check=True)
+    finally:
+        for c in copies:
+            c.unlink()
     return folder / spec["output"]
 
 

@@ -81,6 +81,10 @@ class FieldResult:
     signals: list[SignalPass] = field(default_factory=list)
     yields: list[JunctionEntry] = field(default_factory=list)
     stopped_s: float = 0.0
+    stops: list[str] = field(default_factory=list)  # "t0-t1s on <lane>" for each standstill >= 1 s
+    lane_timeline: list[str] = field(default_factory=list)  # "t lane" at each lane the ego enters
+    worst_ey: str = ""  # time, lane and value of the largest |e_y|
+    impact: str = ""  # the first footprint overlap (ECAS's own check): time, obstacle, speed
 
     @property
     def red_violations(self) -> int:
@@ -188,8 +192,26 @@ def analyse(res: FieldResult, data: dict, fcd: Path, out: Path) -> None:
         return
     steps = read_fcd(fcd)
     ego_steps = [(t, veh["ego"]) for t, veh in steps if "ego" in veh]
+    lane_at = {round(t, 1): lane for t, (lane, _p, _v) in ego_steps}
+    if trace.size > 1:
+        k = int(np.argmax(np.abs(trace["ey"])))
+        tk = round(float(trace["t"][k]), 1)
+        res.worst_ey = f"{trace['ey'][k]:+.2f} m at {tk:.1f} s on {lane_at.get(tk, '?')}"
+        moving = trace["vx"] >= 0.5
+        t0 = None
+        for tt, mv in zip(trace["t"], moving, strict=True):
+            if not mv and t0 is None:
+                t0 = tt
+            elif mv and t0 is not None:
+                if tt - t0 >= 1.0:
+                    res.stops.append(f"{t0:.1f}-{tt:.1f}s on {lane_at.get(round(float(t0), 1), '?')}")
+                t0 = None
+        if t0 is not None and trace["t"][-1] - t0 >= 1.0:
+            res.stops.append(f"{t0:.1f}-end on {lane_at.get(round(float(t0), 1), '?')}")
     prev_lane = ""
     for i, (t, (lane, _pos, speed)) in enumerate(ego_steps):
+        if lane != prev_lane:
+            res.lane_timeline.append(f"{t:.1f} {lane or '(off the lanes)'}")
         edge = edge_of(lane)
         if not lane.startswith(":") and (not res.edges_driven or res.edges_driven[-1] != edge):
             res.edges_driven.append(edge)
@@ -294,6 +316,10 @@ def run_one(ecas: str, src: Path, out_root: Path) -> FieldResult:
         res.max_abs_epsi_rad = float(s.get("max_abs_epsi_rad", math.nan))
         res.min_gap_m = s.get("min_gap_m")
         res.sim_time_s = float(s.get("sim_time_s", math.nan))
+        if s.get("impact_t_s") is not None:
+            res.impact = (
+                f"{s['impact_t_s']:.1f} s with {s.get('impact_obstacle')} at {s.get('impact_speed_kmh', 0):.0f} km/h"
+            )
         analyse(res, data, fcd, out)
     (out / "field.json").write_text(json.dumps(asdict(res), indent=1, default=str))
     return res
