@@ -28,6 +28,7 @@ from ecas.ego_controller.angles import wrap_angle
 from ecas.ego_controller.kpi import KPIAccumulator, footprint, rect_gap
 from ecas.ego_controller.lane_keeping import lane_keeping_steer, limit_steer
 from ecas.ego_controller.mpc.base import Plan, Planner
+from ecas.ego_controller.mpc.input_bounds import steer_bound
 from ecas.ego_controller.params import G_MPS2, MPCParams, PlantParams, VehicleParams
 from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.reference import Reference
@@ -37,6 +38,7 @@ from ecas.ego_controller.types import EgoState, Obstacle
 from .failures import MRM_AFTER_FAILURES, FailureMonitor, PeriodMode
 from .guard import CommandGuard
 from .probes import Probes
+from .road.driver import RoadDriver, RoadStep
 from .summary import RunSummary
 
 if TYPE_CHECKING:
@@ -71,6 +73,8 @@ TRACE_COLUMNS = (
     "ax_cmd",
     "v_cmd",
     "s",
+    "lane_change",  # the road model's lane change in progress or due: +1 left, -1 right, 0 none
+    "stop_m",  # m, from the ego's front to the nearest stop line of this period (NaN: none)
 )
 
 
@@ -193,6 +197,7 @@ class EgoEngine:
         path_every: int = 1,
         mrm_after_failures: int = MRM_AFTER_FAILURES,
         probes: Probes | None = None,
+        road: RoadDriver | None = None,
     ):
         # the stack and its settings
         self.ref, self.planner, self.tv, self.plant = ref, planner, tv, plant
@@ -208,6 +213,10 @@ class EgoEngine:
         self.failures = FailureMonitor(ref, self.vehicle, self.ts, mrm_after_failures)
         self._centre_offset = self.failures.centre_offset_m  # geometric centre ahead of CG
         self._on_plant_input = probes.on_plant_input if probes is not None else None
+        self.road = road  # the lane-level road model's decisions (stop lines, lane changes); None: none
+        self._road_step = RoadStep([])
+        self.road_waits: dict[str, int] = {}  # planner periods with a stop line, by reason
+        self.reference_rebuilds = 0
         # the clock
         self.t0_s = t0_s
         self.ticks = 0
@@ -302,6 +311,16 @@ class EgoEngine:
             out.append(Obstacle(x, y, ob.psi, ob.v, ob.length, ob.width, ob.id))
         return out
 
+    def set_reference(self, ref: Reference) -> None:
+        """Follow a new reference from now on (the road model moved a lane change): the failure monitor's
+        lane hold and the KPIs use it too; the ego is projected onto it again."""
+        self.ref = ref
+        self.failures.ref = ref
+        m = self.meas
+        self._pr = ref.project(m.X, m.Y, m.psi, s_hint=self.s_hint, window_m=40.0)
+        self.s_hint = self._pr.s
+        self.reference_rebuilds += 1
+
     def _replan(self) -> None:
         t_plan = self.time_s
         m = self.meas
@@ -310,8 +329,20 @@ class EgoEngine:
         if self._mode is PeriodMode.MRM:  # latched: the planner is no longer asked
             self._mrm_plan(t_plan)
             return
+        if self.road is not None:
+            rs = self._road_step = self.road.period(
+                t_plan, self._pr.s, m.vx, self._pr.e_y, self._plan_obstacles, self.ref
+            )
+            if rs.reference is not None:
+                self.set_reference(rs.reference)
+            for st in rs.stops:
+                self.road_waits[st.reason] = self.road_waits.get(st.reason, 0) + 1
+            if rs.stuck:
+                self.end_reason = "stuck"
         tp = time.perf_counter()
-        plan = self.planner.plan(EgoState(m.X, m.Y, m.psi, m.vx, m.vy, m.r), self.ref, self._plan_obstacles)
+        plan = self.planner.plan(
+            EgoState(m.X, m.Y, m.psi, m.vx, m.vy, m.r), self.ref, self._plan_obstacles, stops=self._road_step.stops
+        )
         dt_plan = time.perf_counter() - tp
         self._dt_plan = dt_plan
         self.timings.planner_s += dt_plan
@@ -386,9 +417,7 @@ class EgoEngine:
         p, ref, L = self.planner.p, self.ref, self.vehicle.wheelbase_m
         pr = self._pr  # the ego on the reference after the previous tick
         kap = float(np.interp(pr.s, ref.s, ref.kappa))
-        mu = self._mu(pr.s)[0]
-        v = max(self.meas.vx, 1.0)
-        d_max = min(p.max_steer_rad, p.max_lat_accel_frac * mu * G_MPS2 * L / (v * v))
+        d_max = steer_bound(self.meas.vx, self._mu(pr.s)[0], p, self.vehicle)
         step = p.max_steer_rate_radps * TV_PERIOD_S
         cmd = self._cmd
         prev = cmd.delta_rad if math.isfinite(cmd.delta_rad) else self.guard.last_steer
@@ -491,14 +520,25 @@ class EgoEngine:
                     cmd.ax_mps2,
                     v_cmd,
                     pr.s,
+                    self._road_step.lane_change,
+                    self._stop_m(pr.s),
                 )
             )
         self.timings.tv_s += t1 - t0
         self.timings.plant_s += t2 - t1
         self.timings.kpi_s += time.perf_counter() - t2
 
+    def _stop_m(self, s_cg: float) -> float:
+        """Distance [m] from the ego's front to the nearest stop line of this period (NaN: none)."""
+        stops = self._road_step.stops
+        if not stops:
+            return math.nan
+        return min(st.s_m for st in stops) - s_cg - self.vehicle.cg_to_front_bumper_m
+
     def _check_end(self) -> None:
         m = self.meas
+        if self.end_reason is not None:
+            return
         if self.s_hint >= self.ref.length - 2.0:
             self.end_reason = "route_end"
         elif not all(math.isfinite(x) for x in (m.X, m.Y, m.vx)):
@@ -597,6 +637,9 @@ class EgoEngine:
             impact_obstacle_ahead=imp.ahead if imp else None,
             impact_ey_m=imp.ey_m if imp else None,
             timing_s=timings,
+            road_waits=dict(self.road_waits),
+            lane_changes_planned=len(self.road.road.geometry.changes) if self.road is not None else 0,
+            reference_rebuilds=self.reference_rebuilds,
             world_events=world_events,
             can=can,
             realtime=rt,

@@ -32,6 +32,7 @@ from .engine import EgoEngine, EnginePlanner
 from .failures import MRM_AFTER_FAILURES
 from .guard import CommandGuard
 from .probes import Probes
+from .road.driver import RoadDriver
 from .world import World
 
 WORLD_EVENT_LOG_MAX = 100  # world events listed one by one in summary["world_events"]["log"] (all are counted)
@@ -66,6 +67,7 @@ class CoSim:
         path_every: int = 1,
         mrm_after_failures: int = MRM_AFTER_FAILURES,
         probes: Probes | None = None,
+        road: RoadDriver | None = None,
     ):
         self.world = world
         self.engine = EgoEngine(
@@ -83,6 +85,7 @@ class CoSim:
             path_every=path_every,
             mrm_after_failures=mrm_after_failures,
             probes=probes,
+            road=road,
         )
         self.ts = self.engine.ts
 

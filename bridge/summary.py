@@ -27,7 +27,8 @@ class RunSummary:
     completed: bool = _f("-", "the run reached its duration or the end of the ego's route")
     end_reason: str = _f(
         "-",
-        "why the run ended: duration, route_end, plant_nonfinite, ego_removed, world_ended, simulation_end (plugin)",
+        "why the run ended: duration, route_end, stuck (standing with nothing ahead that explains it),"
+        " plant_nonfinite, ego_removed, world_ended, simulation_end (plugin)",
     )
     collision: bool = _f("-", "the ego's footprint overlapped an obstacle's (the project's primary check)")
     world_collisions: int = _f("-", "collisions with the ego the world reported (SUMO's own per-lane check)")
@@ -92,6 +93,12 @@ class RunSummary:
     timing_s: dict[str, float] = _f(
         "s", "wall-clock time by part: world_s, planner_s, tv_s, plant_s, kpi_s (+ can_s, realtime_wait_s with CAN)"
     )
+    # the road model (lane-level route, signals, right of way)
+    road_waits: dict[str, int] = _f(
+        "periods", "planner periods with a stop line ahead, by reason (red, yellow, yield, stop sign, gap)"
+    )
+    lane_changes_planned: int = _f("-", "lane changes the lane-level route needs (the road model's plan)")
+    reference_rebuilds: int = _f("-", "times a forced lane change waited for a gap and the reference moved it")
     # optional
     world_events: dict | None = _f(
         "-", "the world's event counts, the first events (log) and end_detected_t_s; CoSim runs only", None

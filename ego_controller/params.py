@@ -206,7 +206,14 @@ class MPCParams(Validated):
     r_ddelta: float = p(2000.0, 0.0, 1e8, "1/rad^2", "weight on steering change per step")
     r_dax: float = p(0.5, 0.0, 1e6, "s^4/m^2", "weight on acceleration change per step")
     p_terminal_scale: float = p(1.0, 0.0, 1e4, "-", "terminal weight = scale * DARE (LQR) cost-to-go")
-    max_steer_rad: float = p(0.08, 0.001, 0.5, "rad", "road-wheel angle bound of the planner")
+    max_steer_rad: float = p(
+        0.45,
+        0.001,
+        0.5,
+        "rad",
+        "road-wheel angle bound of the planner, below the 0.5 rad mechanical stop (a 5.5 m kinematic turn "
+        "radius: urban turns); above ~25 km/h the lateral-acceleration bound max_lat_accel_frac binds first",
+    )
     max_steer_rate_radps: float = p(0.3, 0.001, 10.0, "rad/s", "planned steering rate bound")
     max_lat_accel_frac: float = p(0.8, 0.05, 1.5, "-", "steering bound also keeps v^2 delta/L <= frac mu g")
     min_ax_mps2: float = p(-8.0, -15.0, 0.0, "m/s^2", "braking bound (also capped at -0.9 mu g)")
@@ -464,7 +471,16 @@ class RobustParams(Validated):
         0.1,
         20.0,
         "m/s^2",
-        "U: |delta| <= a L / v_c^2 (0.8 g, the nominal planner's bound at mu = 1), capped at MPCParams.max_steer_rad",
+        "U: |delta| <= a L / v_c^2 (0.8 g, the nominal planner's bound at mu = 1), capped at max_steer_rad",
+    )
+    max_steer_rad: float = p(
+        0.08,
+        0.001,
+        0.5,
+        "rad",
+        "cap of U's steering bound in the low-speed bands: the tube's disturbance set grows with the steering "
+        "box, and above ~0.1 rad the tightened heading sets of the bands below ~30 km/h come out empty (the "
+        "robust planner is a highway planner; urban turns need the nominal or offset-free planner)",
     )
     q_y: float = p(
         1.0,

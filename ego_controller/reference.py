@@ -82,8 +82,13 @@ def _per_point(value: npt.ArrayLike, n: int, name: str) -> np.ndarray:
     return arr
 
 
+NO_SPEED_CAP_MPS = 1e3  # m/s, the speed cap where the road sets none (finite: caps are interpolated)
+
+
 class Reference:
-    """Dense arrays s, x, y, psi, kappa, left_width, right_width, friction (one per `ds_m`)."""
+    """Dense arrays s, x, y, psi, kappa, left_width, right_width, friction and speed_cap [m/s] (the
+    road's speed limit and curvature speed, planned ahead: ego_controller/speed_profile.py), one per
+    `ds_m`."""
 
     def __init__(
         self,
@@ -95,6 +100,7 @@ class Reference:
         left_width: npt.ArrayLike,
         right_width: npt.ArrayLike,
         friction: npt.ArrayLike | None = None,
+        speed_cap: npt.ArrayLike | None = None,
     ):
         self.s = np.asarray(s, dtype=float)
         self.x = np.asarray(x, dtype=float)
@@ -105,7 +111,12 @@ class Reference:
         self.right_width = np.asarray(right_width, dtype=float)
         n = self.s.size
         self.friction = np.ones(n) if friction is None else np.asarray(friction, dtype=float)
-        for name in ("x", "y", "psi", "kappa", "left_width", "right_width", "friction"):
+        self.speed_cap = (
+            np.full(n, NO_SPEED_CAP_MPS)
+            if speed_cap is None
+            else np.minimum(np.asarray(speed_cap, float), NO_SPEED_CAP_MPS)
+        )
+        for name in self._COLUMNS:
             if getattr(self, name).shape != (n,):
                 raise ConfigError(f"Reference.{name}: expected {n} values, got {getattr(self, name).shape}")
         if n < 2 or np.any(np.diff(self.s) <= 0):
@@ -113,15 +124,13 @@ class Reference:
         # every lookup indexes a uniform grid in s directly (O(1), no search): resample once if needed
         grid = np.linspace(self.s[0], self.s[-1], n)
         if np.max(np.abs(grid - self.s)) > 1e-9:
-            for name in ("x", "y", "psi", "kappa", "left_width", "right_width", "friction"):
+            for name in self._COLUMNS:
                 setattr(self, name, np.interp(grid, self.s, getattr(self, name)))
             self.s = grid
         self.ds = float(self.s[1] - self.s[0])
         self._s0 = float(self.s[0])
         self._n = n
-        self._table = np.column_stack(
-            [self.x, self.y, self.psi, self.kappa, self.left_width, self.right_width, self.friction]
-        )
+        self._table = np.column_stack([getattr(self, name) for name in self._COLUMNS])
         self._xl, self._yl, self._pl = self.x.tolist(), self.y.tolist(), self.psi.tolist()
         self._xy = np.column_stack([self.x, self.y])
 
@@ -236,10 +245,10 @@ class Reference:
     def length(self) -> float:
         return float(self.s[-1])
 
-    _COLUMNS = ("x", "y", "psi", "kappa", "left_width", "right_width", "friction")
+    _COLUMNS = ("x", "y", "psi", "kappa", "left_width", "right_width", "friction", "speed_cap")
 
     def sample(self, s: npt.ArrayLike) -> dict[str, Any]:
-        """x, y, psi, kappa, left_width, right_width, friction at arc lengths s (clamped to the line),
+        """x, y, psi, kappa, left_width, right_width, friction, speed_cap at arc lengths s (clamped to the line),
         linear between the grid points; one gather for all columns."""
         scalar = np.ndim(s) == 0
         rows, sc = self.sample_rows(np.atleast_1d(np.asarray(s, dtype=float)))
@@ -252,7 +261,7 @@ class Reference:
         return out
 
     def sample_rows(self, sa: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """`sample` without the dict: (rows (n, 7) in the column order of `_COLUMNS`, clamped s (n,)) at
+        """`sample` without the dict: (rows (n, 8) in the column order of `_COLUMNS`, clamped s (n,)) at
         the arc lengths of the 1-D float array sa. The planner's hot path: one call for many points."""
         u = np.minimum(np.maximum((sa - self._s0) / self.ds, 0.0), self._n - 1.0)  # = np.clip, cheaper
         i = np.minimum(u.astype(np.int64), self._n - 2)

@@ -374,8 +374,9 @@ class TubeSets:
 
 def steer_bound(v_c_mps: float, mpc: MPCParams, robust: RobustParams, vehicle: VehicleParams) -> float:
     """|delta| bound of U at band centre v_c: the steering that gives max_lat_accel at v_c (steady
-    state v^2 delta / L), capped at the planner's max_steer_rad."""
-    return min(mpc.max_steer_rad, robust.max_lat_accel_mps2 * vehicle.wheelbase_m / (v_c_mps * v_c_mps))
+    state v^2 delta / L), capped at RobustParams.max_steer_rad and the planner's max_steer_rad."""
+    cap = min(mpc.max_steer_rad, robust.max_steer_rad)
+    return min(cap, robust.max_lat_accel_mps2 * vehicle.wheelbase_m / (v_c_mps * v_c_mps))
 
 
 def state_box(v_c_mps: float, mpc: MPCParams, robust: RobustParams) -> tuple[np.ndarray, np.ndarray]:

@@ -71,6 +71,19 @@ class Obstacle:
         return (self.x + self.v * math.cos(self.psi) * t_s, self.y + self.v * math.sin(self.psi) * t_s)
 
 
+@dataclass(frozen=True)
+class StopLine:
+    """A line across the road the ego's front must not pass: at arc length s_m [m] of the reference (a
+    red or yellow signal's stop line, the entry of a junction where the ego yields, the end of a lane it
+    cannot leave yet); reason says which, for logs and the summary."""
+
+    s_m: float
+    reason: str = ""
+
+    def __post_init__(self) -> None:
+        _finite("StopLine", s_m=self.s_m)
+
+
 Wheels4 = tuple[float, float, float, float]  # order everywhere: front-left, front-right, rear-left, rear-right
 
 

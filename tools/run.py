@@ -21,12 +21,13 @@ from pathlib import Path
 
 from ecas.bridge.loop import CoSim
 from ecas.bridge.probes import Probes
+from ecas.bridge.road.driver import RoadDriver
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.sumo import SumoWorld
+from ecas.bridge.sumo.junctions import JunctionQueries
 from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import KMH
-from ecas.ego_controller.reference import Reference
 from ecas.tools.output import format_summary, write_run
 from ecas.tools.progress import Progress
 from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
@@ -128,12 +129,14 @@ def run_scenario(
                 v.length_m,
                 v.width_m,
             )
-            geo = sw.ego_reference(list(sc.ego_route), sc.ego_lane)
+            road = sw.ego_road(sc.ego_id, sc.ego_lane, sc.ego_depart_pos, sc.ego_speed_kmh * KMH)
         except ConfigError as exc:
             raise _prefixed(sc.path, exc) from None
-        ref = Reference.from_polyline(geo.xy, geo.left_width_m, geo.right_width_m, geo.friction)
-        # SUMO's depart position is the front bumper's; the plant starts with its CG on the lane centre
-        s_cg = max(sc.ego_depart_pos - v.cg_to_front_bumper_m, 0.0)
+        ref = road.reference()
+        # SUMO's depart position is the front bumper's (a lane position, along the lane's 3-D shape); the
+        # plant starts with its CG on the reference that far behind it
+        s_front = road.geometry.s_at(f"{sc.ego_route[0]}_{sc.ego_lane}", sc.ego_depart_pos)
+        s_cg = max((s_front or 0.0) - v.cg_to_front_bumper_m, 0.0)
         d = ref.sample(s_cg)
         planner, tv, plant = build_stack(
             cfg, float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH, probes=probes
@@ -167,8 +170,19 @@ def run_scenario(
             plant = RemotePlant(
                 channel, channel.connect(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
             )
+        driver = RoadDriver(road, JunctionQueries(sw.api, sw.network), sc.ego_id, v.length_m, v.cg_to_front_bumper_m)
         sim = CoSim(
-            world, ref, planner, tv, plant, v, cfg.plant, friction_override=sc.friction, channel=channel, probes=probes
+            world,
+            ref,
+            planner,
+            tv,
+            plant,
+            v,
+            cfg.plant,
+            friction_override=sc.friction,
+            channel=channel,
+            probes=probes,
+            road=driver,
         )
         bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
         result = sim.run(sc.duration_s, progress=bar)

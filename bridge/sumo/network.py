@@ -18,10 +18,12 @@ import numpy as np
 
 from ecas.ego_controller.errors import ConfigError
 
+from ..road.facts import LaneFacts, LinkFacts
 from .boundary import Boundary
 from .options import check_finite
 
 PASSENGER = "passenger"  # SUMO's vehicle class of the egos and of the obstacles ECAS inserts
+MAX_INTERNAL_CHAIN = 16  # internal lanes followed through one junction at most
 _VCLASS_NOUNS = {PASSENGER: "passenger cars"}
 
 
@@ -101,6 +103,53 @@ class SumoNetwork:
             )
             self._lanes[lane_id] = info
         return info
+
+    def lane_facts(self, lane_id: str, vclass: str = PASSENGER) -> LaneFacts:
+        """The road model's view of a lane (bridge/road/facts.py): its index (-1 inside a junction),
+        shape as an array and whether it admits vclass."""
+        info = self.lane(lane_id)
+        index = -1 if lane_id.startswith(":") else lane_index(lane_id)
+        return LaneFacts(
+            lane_id,
+            index,
+            np.asarray(info.shape, dtype=float),
+            info.width_m,
+            info.length_m,
+            info.friction,
+            info.max_speed_mps,
+            info.allows(vclass),
+        )
+
+    def edge_lanes(self, edge: str, vclass: str = PASSENGER) -> list[LaneFacts]:
+        """The lanes of an edge, rightmost first."""
+        return [self.lane_facts(f"{edge}_{i}", vclass) for i in range(self.n_lanes(edge))]
+
+    def internal_chain(self, via: str) -> tuple[str, ...]:
+        """The internal junction lanes a connection runs through, from its first one: an internal lane's
+        own link leads to the outgoing lane, and through its `via` to the next internal lane where the
+        junction has an internal stop point (e.g. the two parts of a left turn)."""
+        chain: list[str] = []
+        while via and via.startswith(":") and len(chain) < MAX_INTERNAL_CHAIN:
+            chain.append(via)
+            nxt = self.lane(via).links
+            via = nxt[0].via if nxt else ""
+        return tuple(chain)
+
+    def lane_links(self, lane_id: str) -> list[LinkFacts]:
+        """The connections out of a lane, with their internal lanes."""
+        out = []
+        for lk in self.lane(lane_id).links:
+            to_index = -1 if lk.lane.startswith(":") else lane_index(lk.lane)
+            out.append(
+                LinkFacts(
+                    lane_id, lk.lane, to_index, self.internal_chain(lk.via), lk.direction, bool(lk.has_prio), lk.state
+                )
+            )
+        return out
+
+    def junction_of(self, edge: str) -> str:
+        """The junction an edge ends at."""
+        return str(self._api.edge.getToJunction(edge))
 
     def n_lanes(self, edge: str) -> int:
         """Number of lanes of an edge."""

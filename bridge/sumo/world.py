@@ -23,8 +23,9 @@ import numpy as np
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.types import Obstacle
 
+from ..road.model import RoadModel
 from .boundary import SUMO_ERRORS, Boundary
-from .network import SumoNetwork
+from .network import PASSENGER, SumoNetwork
 from .options import (
     COLLISION_ACTIONS,
     DEFAULT_OPTIONS,
@@ -34,7 +35,6 @@ from .options import (
     read_sumocfg,
     validate_xml,
 )
-from .reference import RouteGeometry, build_route_geometry
 from .vehicles import EgoTakeover, Fleet, SumoVehicleState
 
 _live_world: weakref.ReferenceType[SumoWorld] | None = None
@@ -381,32 +381,32 @@ class SumoWorld:
     def egos(self) -> tuple[str, ...]:
         return tuple(self.fleet.egos)
 
-    # ------------------------------------------------------------------ the ego's reference
-    def ego_reference(
-        self, ego_id_or_route: str | Sequence[str], lane: int, *, max_spacing_m: float | None = 1.0
-    ) -> RouteGeometry:
-        """The lane centre line along the ego's route (an ego id given to add_ego, or a list of edges),
-        lane index `lane` on each edge (clamped to the lanes the edge has), joined through the junctions'
-        internal lanes into one polyline. See RouteGeometry.
-
-        SUMO keeps a straight lane as its two end points; segments longer than max_spacing_m are split
-        evenly (None: SUMO's own points only). Points are labelled with the lane of the segment they end,
-        so segment i -> i+1 lies on lane lane_ids[i + 1]."""
+    # ------------------------------------------------------------------ the ego's road
+    def ego_road(
+        self,
+        ego_id_or_route: str | Sequence[str],
+        lane: int,
+        depart_pos_m: float,
+        v_desired_mps: float,
+        vclass: str = PASSENGER,
+    ) -> RoadModel:
+        """The lane-level road model of the ego's route (an ego id given to add_ego / take_over, or a list
+        of edges) from lane index `lane` of its first edge at SUMO lane position depart_pos_m: the lane
+        sequence along SUMO's connections, the lane changes it forces, the fitted reference and the
+        corridor (bridge/road/). ConfigError when consecutive edges have no lane sequence for vclass."""
         self._require_open()
-        if max_spacing_m is not None:
-            max_spacing_m = check_finite("ego_reference.max_spacing_m", max_spacing_m, 0.01, None, " m")
         if isinstance(ego_id_or_route, str):
             if ego_id_or_route not in self.fleet.egos:
-                raise ConfigError(
-                    f"ego_reference: {ego_id_or_route!r} is not an ego of this world; pass its route edges"
-                )
+                raise ConfigError(f"ego_road: {ego_id_or_route!r} is not an ego of this world; pass its route edges")
             edges = self.fleet.egos[ego_id_or_route]
         else:
             edges = self.network.check_route("ego.route", ego_id_or_route)
         if not isinstance(lane, (int, np.integer)) or isinstance(lane, bool) or lane < 0:
             raise ConfigError(f"ego.lane: expected a lane index >= 0, got {lane!r}")
-        with Boundary(f" (building the reference along {list(edges)})"):
-            return build_route_geometry(self.network, edges, int(lane), max_spacing_m)
+        pos = check_finite("ego.depart_pos", depart_pos_m, 0.0, None, " m")
+        v = check_finite("ego.speed", v_desired_mps, 0.0, None, " m/s")
+        with Boundary(f" (building the road model along {list(edges)})"):
+            return RoadModel(self.network, edges, int(lane), pos, max(v, 1.0), vclass)
 
     # ------------------------------------------------------------------ stepping
     @property

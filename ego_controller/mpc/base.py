@@ -1,12 +1,14 @@
 """What every planner shares: the Planner protocol and the Plan result.
 
-Every planner answers `plan(ego, ref, obstacles) -> Plan` and never raises for a solver
-failure: the Plan says what went wrong (`status`) and carries a fallback (`fallback`).
+Every planner answers `plan(ego, ref, obstacles, stops=()) -> Plan` and never raises for a solver
+failure: the Plan says what went wrong (`status`) and carries a fallback (`fallback`). Stop lines
+(signals, yielding, the end of a lane) are lines the ego's front must not pass.
 Planners are built by name with `ecas.ego_controller.mpc.registry.make_planner`.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -14,7 +16,7 @@ import numpy as np
 
 from ..constraints import HalfPlane
 from ..reference import Reference
-from ..types import EgoState, Obstacle
+from ..types import EgoState, Obstacle, StopLine
 
 
 @dataclass
@@ -51,6 +53,8 @@ class Planner(Protocol):
     solver: str
     horizon: int
 
-    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle]) -> Plan: ...
+    def plan(
+        self, ego: EgoState, ref: Reference, obstacles: list[Obstacle], stops: Sequence[StopLine] = ()
+    ) -> Plan: ...
 
     def reset(self) -> None: ...

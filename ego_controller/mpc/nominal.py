@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from typing import Any, cast
 
 import numpy as np
@@ -25,7 +26,7 @@ from ..constraints import ego_extent, road_rows
 from ..errors import ConfigError
 from ..params import LeadVehicleParams, MPCParams, VehicleParams
 from ..reference import Projection, Reference
-from ..types import EgoState, Obstacle
+from ..types import EgoState, Obstacle, StopLine
 from .base import Plan
 from .fallback import brake_plan, shifted_plan
 from .frame import Frame, Horizon, Step
@@ -33,6 +34,7 @@ from .input_bounds import bound_rows, input_bounds, steer_bound
 from .obstacle_rows import ObstacleRows
 from .prediction import PredictionModel
 from .qp import TrackingQP
+from .road_targets import speed_targets, stop_rows
 from .solvers import SOLVERS
 
 # OSQP's iteration cap when a backup solver stands behind it: past it, on the hard steps (an obstacle slack
@@ -118,6 +120,7 @@ class NominalMPC:
         self._prev_age = 0
         self._u_applied = np.zeros(2)
         self.obstacle_rows.reset()
+        self._stops: tuple[StopLine, ...] = ()
         self._s_hint: float | None = None
         self._xi_extra: np.ndarray | None = None  # the dynamic model's v_y, r over the last plan (warm start)
         self.v_ref = self.v_ref_fixed
@@ -134,10 +137,12 @@ class NominalMPC:
         }
 
     # ------------------------------------------------------------------ public
-    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle]) -> Plan:
-        """One planner step. Never raises: failures come back as a Plan with a fallback."""
+    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle], stops: Sequence[StopLine] = ()) -> Plan:
+        """One planner step. Never raises: failures come back as a Plan with a fallback. stops: lines
+        the ego's front must not pass (module road_targets)."""
         t0 = time.perf_counter()
         self.counters["steps"] += 1
+        self._stops = tuple(stops)
         try:
             if not ego.finite or (self._dynamic and not (math.isfinite(ego.vy) and math.isfinite(ego.r))):
                 plan = self._fallback(ego, ref, "bad_state")
@@ -191,7 +196,11 @@ class NominalMPC:
         hp[:, 1, 0], hp[:, 1, 1], hp[:, 1, 2] = right
         active[:, :2] = True
         hz = Horizon(frame, s0, xi0, pred, s_pred, rx, ry, rpsi)
-        n_obs, engaged = self.obstacle_rows.fill(hz, ref, proj.e_y, obstacles, hp, active)
+        s_stop = min((st.s_m for st in self._stops), default=math.inf)
+        n_obs, engaged = self.obstacle_rows.fill(hz, ref, proj.e_y, obstacles, hp, active, s_stop=s_stop)
+        if self._stops:
+            horizon_m = float(s_pred[-1] - s0)
+            stop_rows(self._stops, ref, frame, s0, horizon_m, self._front, hp, active, n_obs)
         return Step(
             ego=ego,
             proj=proj,
@@ -220,7 +229,8 @@ class NominalMPC:
         v_nom = st.v_nom
         Ad, Bd, b1, affine = self.prediction.matrices(st, self._fresh())
         refm = np.empty((N, 4))
-        v_steps = cast(float, self.v_ref) if self.v_ref_steps is None else self.v_ref_steps  # set by _front_end
+        v_want = cast(float, self.v_ref) if self.v_ref_steps is None else self.v_ref_steps  # set by _front_end
+        v_steps = speed_targets(v_want, st.rs["s"][1:], st.rs["speed_cap"][1:], self._stops, self._front)
         refm[:, 0], refm[:, 1], refm[:, 2], refm[:, 3] = st.rx[1:], st.ry[1:], v_steps, st.rpsi[1:]
         u_lo = bound_rows(N, -st.d_max, st.a_min)
         u_hi = bound_rows(N, st.d_max, st.a_max)

@@ -40,6 +40,10 @@ FOLLOW_BACKOFF_M = 0.5  # m, rule 7: the behind line starts this far ahead of th
 PROJECT_WINDOW_M = 40.0  # m, search window of an obstacle's projection on the reference around its guess
 REACH_MARGIN_M = 10.0  # m, obstacles this far beyond R ahead of the horizon or behind the ego get no row
 LATERAL_REACH_M = 3.0  # m, ... nor those this far beyond a road edge
+CROSSING_HEADING_RAD = math.radians(60.0)  # rad, a road user this far off the road's heading crosses or
+#                                            comes the other way: no passing side, "behind" while it is in
+#                                            the ego's path (junctions: the road model's yielding keeps the ego
+#                                            out of a crossing's way), no row while it is not
 
 
 class Candidate(NamedTuple):
@@ -100,10 +104,12 @@ class ObstacleRows:
         obstacles: list[Obstacle],
         hp: np.ndarray,
         active: np.ndarray,
+        s_stop: float = math.inf,
     ) -> tuple[int, bool]:
         """Fill the obstacle rows of hp (N, H, 3) / active (N, H) (rows 2..). Returns (obstacles with rows,
         engaged): engaged while an obstacle is being passed or stayed behind of (FCC/RCC or behind mode,
-        not yet R past it): the manoeuvre window of the IACA indicators. ey0: the ego's e_y."""
+        not yet R past it): the manoeuvre window of the IACA indicators. ey0: the ego's e_y. s_stop: the
+        nearest stop line [m]: road users wholly beyond it get no row (the ego stops before them)."""
         p, frame, s0 = self.p, hz.frame, hz.s0
         vx = float(hz.xi0[2])
         horizon_m = float(hz.s_pred[-1] - s0)
@@ -129,6 +135,8 @@ class ObstacleRows:
             if not (-R - ob.length - REACH_MARGIN_M <= ds <= horizon_m + R + REACH_MARGIN_M):
                 continue
             if not (-rw - LATERAL_REACH_M <= pr.e_y <= lw + LATERAL_REACH_M):
+                continue
+            if pr.s - 0.5 * ob.length > s_stop:
                 continue
             cand.append(Candidate(abs(ds), ob, pr, R, lw, rw))
         cand.sort(key=lambda c: c.dist_m)
@@ -157,6 +165,17 @@ class ObstacleRows:
             key = ob.id or f"#{j}"
             prev = self.sides.get(key)
             ds = pr.s - s0
+            if abs(pr.e_psi) > CROSSING_HEADING_RAD:
+                # across the road (its length spans the lateral direction) or oncoming
+                reach = 0.5 * (ob.length * abs(math.sin(pr.e_psi)) + ob.width * abs(math.cos(pr.e_psi)))
+                if abs(ey0 - pr.e_y) >= reach + across0 + p.lateral_margin_m:
+                    continue
+                dec = SideDecision(1 if ey0 >= pr.e_y else -1, "behind")
+                self.sides[key] = dec
+                if ds > -R:
+                    engaged = True
+                sel.append(Selected(2 + j, ob, pr, R, dec))
+                continue
             if ds > 0.0 and abs(ey0 - pr.e_y) < hc_now and v_t >= vx and not (prev is not None and prev.mode == "fcc"):
                 # rule 7 (constraints docstring): a lead in the ego's lane that is not slower than the ego
                 # (e.g. a faster car cutting in inside R) is followed, not passed: the "behind" line at the
