@@ -250,6 +250,23 @@ class MPCParams(Validated):
     # steady cornering (models.steady_state_gains) instead of the kinematic lr/L and 1; "dynamic": the linear
     # dynamic single-track model with states v_y, r (models.dynamic_ltv_matrices); steer_delay_s below
     ltv_heading: bool = False
+    ltv_turn_rad: float = p(
+        0.15,
+        0.0,
+        3.2,
+        "rad",
+        "nominal planner: a step whose reference turns by more than this within the horizon (urban turns) "
+        "uses the heading-LTV prediction (as ltv_heading) for that step; 0: never (the paper's roads turn "
+        "by < 0.05 rad within a horizon)",
+    )
+    ltv_speed_change: float = p(
+        1.0,
+        0.0,
+        100.0,
+        "-",
+        "nominal planner: ... and a step whose guessed speed changes by more than this share of the "
+        "present one (starting off, stopping) over the horizon; with ltv_turn_rad 0 it is unused",
+    )
     slip_model: str = "kinematic"
     steer_delay_s: float = p(
         0.0,

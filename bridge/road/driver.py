@@ -71,6 +71,8 @@ class Junction:
     s_entry: float
     s_exit: float
     stop_sign: bool
+    s_wait: float | None  # the end of the first internal lane of a two-part turn: where SUMO's drivers wait
+    #                       inside the junction for a gap in the oncoming flow (a permissive left turn)
 
     @property
     def has_priority(self) -> bool:
@@ -126,7 +128,11 @@ class RoadDriver:
             s_out = g.s_at(lk.to_lane, 0.0)
             if s_in is None or s_out is None:
                 continue
-            out.append(Junction(k, lk, s_in, max(s_out, s_in), lk.state == "s" or lk.state == "w"))
+            s_wait = None
+            if len(lk.via) >= 2:
+                first = self.road.internal.get(lk.via[0])
+                s_wait = g.s_at(lk.via[0], first.length_m) if first is not None else None
+            out.append(Junction(k, lk, s_in, max(s_out, s_in), lk.state == "s" or lk.state == "w", s_wait))
         return out
 
     # ------------------------------------------------------------------ one period
@@ -138,13 +144,15 @@ class RoadDriver:
         stops: list[StopLine] = []
         waiting = ""
         if self.junctions is not None:
+            reach = s_front + max(LOOKAHEAD_M, v * v / (2.0 * COMFORT_DECEL_MPS2) + 20.0)
             for j in self._junctions:
-                if not (s_front < j.s_entry <= s_front + max(LOOKAHEAD_M, v * v / (2.0 * COMFORT_DECEL_MPS2) + 20.0)):
+                last = j.s_wait if j.s_wait is not None else j.s_entry
+                if not (s_front < last and j.s_entry <= reach):
                     continue
-                why = self._junction_stop(j, t_s, s_front, v)
-                if why:
-                    stops.append(StopLine(j.s_entry, why))
-                    waiting = waiting or why
+                stop = self._junction_stop(j, t_s, s_front, v)
+                if stop is not None:
+                    stops.append(stop)
+                    waiting = waiting or stop.reason
         new_ref, change_dir, gap_stop = self._changes_step(s_cg, v, obstacles, ref)
         if gap_stop is not None:
             stops.append(gap_stop)
@@ -153,34 +161,41 @@ class RoadDriver:
         return RoadStep(stops, new_ref, stuck, change_dir, waiting)
 
     # ------------------------------------------------------------------ junctions
-    def _junction_stop(self, j: Junction, t_s: float, s_front: float, v: float) -> str:
-        """Why the ego must stop before junction j now ("" when it may go)."""
+    def _junction_stop(self, j: Junction, t_s: float, s_front: float, v: float) -> StopLine | None:
+        """The stop line the ego must keep before junction j now (None when it may go on). Inside the
+        junction (past its entry, before a two-part turn's waiting point) only yielding applies."""
         assert self.junctions is not None
+        inside = s_front >= j.s_entry
         d = j.s_entry - s_front
         sig = self.junctions.signal(j.link.from_lane, j.link.to_lane)
+        permissive = False
         if sig is not None:
             state = self.junctions.signal_state(*sig)
-            committed = j.step in self._go_on_yellow
+            committed = inside or j.step in self._go_on_yellow
             if state in "GgoO":
                 self._go_on_yellow.discard(j.step)
             elif committed:
-                pass  # went on at yellow: keep going
+                pass  # entered, or went on at yellow: keep going
             elif state in "yY" and v * v / (2.0 * COMFORT_DECEL_MPS2) > d:
                 self._go_on_yellow.add(j.step)  # cannot stop comfortably any more: go on
                 committed = True
             else:
-                return "yellow" if state in "yY" else "red"
+                return StopLine(j.s_entry, "yellow" if state in "yY" else "red")
             # G: major green; g: green that yields to the major flow (a permissive turn); off: the link's own
-            priority = committed or state == "G" or (state in "oO" and j.has_priority)
+            priority = state == "G" or (state in "oO" and j.has_priority)
+            permissive = state == "g"
         else:
             priority = j.has_priority
-            if j.stop_sign:
+            if j.stop_sign and not inside:
                 since = self._stop_sign_since.get(j.step)
                 if since is None and v < STANDING_MPS and d < 3.0:
                     self._stop_sign_since[j.step] = since = t_s
                 if since is None or t_s - since < STOP_SIGN_HOLD_S:
-                    return "stop sign"
-        return "yield" if self._must_yield(j, d, v, priority) else ""
+                    return StopLine(j.s_entry, "stop sign")
+        line = j.s_wait if (permissive or inside) and j.s_wait is not None else j.s_entry
+        if line <= s_front:
+            return None
+        return StopLine(line, "yield") if self._must_yield(j, line - s_front, v, priority) else None
 
     def _time_to(self, d_m: float, v: float) -> float:
         """Time [s] to cover d_m from speed v, accelerating at CROSS_ACCEL_MPS2 when slower than needed."""

@@ -24,6 +24,7 @@ import numpy as np
 from ..angles import wrap_angle
 from ..constraints import ego_extent, road_rows
 from ..errors import ConfigError
+from ..lane_keeping import lane_keeping_steer, limit_steer
 from ..params import LeadVehicleParams, MPCParams, VehicleParams
 from ..reference import Projection, Reference
 from ..types import EgoState, Obstacle, StopLine
@@ -37,6 +38,7 @@ from .qp import TrackingQP
 from .road_targets import speed_targets, stop_rows
 from .solvers import SOLVERS
 
+STANDSTILL_STEER_MPS = 0.3  # m/s, steps guessed slower than this hold the lane-keeping steering angle
 # OSQP's iteration cap when a backup solver stands behind it: past it, on the hard steps (an obstacle slack
 # active), the interior-point backup is cheaper than more ADMM iterations (docs/design-notes.md)
 OSQP_MAX_ITER_WITH_BACKUP = 1000
@@ -83,13 +85,16 @@ class NominalMPC:
         if backup_solver is not None and solver == "osqp":
             settings.setdefault("max_iter", OSQP_MAX_ITER_WITH_BACKUP)
         self._dynamic = self.p.slip_model == "dynamic"
+        # the heading-LTV prediction on the steps that turn or change speed much (MPCParams.ltv_turn_rad);
+        # the offset-free and robust planners' observer and sets are built on the LTI model: not for them
+        self._ltv_auto = self.MODEL_OPTIONS and self.p.ltv_turn_rad > 0.0 and not self.p.ltv_heading
         self.qp = TrackingQP(
             self.horizon,
             self.rows_per_step,
             solver,
             state_rows=self.STATE_ROWS,
             backup=backup_solver,
-            ltv=self.p.ltv_heading or self._dynamic,
+            ltv=self.p.ltv_heading or self._dynamic or self._ltv_auto,
             steer_delay=self.p.steer_delay_s > 0.0,
             nx=6 if self._dynamic else 4,
             **settings,
@@ -227,7 +232,8 @@ class NominalMPC:
         """The TrackingQP.update arguments of the nominal planner (the others add hooks to them)."""
         p, N, ts = self.p, self.horizon, self.p.ts_s
         v_nom = st.v_nom
-        Ad, Bd, b1, affine = self.prediction.matrices(st, self._fresh())
+        turning = self._ltv_auto and self.prediction.turning(st)
+        Ad, Bd, b1, affine = self.prediction.matrices(st, self._fresh(), per_step=self._ltv_auto, heading=turning)
         refm = np.empty((N, 4))
         v_want = cast(float, self.v_ref) if self.v_ref_steps is None else self.v_ref_steps  # set by _front_end
         v_steps = speed_targets(v_want, st.rs["s"][1:], st.rs["speed_cap"][1:], self._stops, self._front)
@@ -240,6 +246,19 @@ class NominalMPC:
             u_lo[:, 0], u_hi[:, 0] = -d_k, d_k
         u_prev = self._u_applied.copy()
         u_prev[0] = min(max(float(u_prev[0]), -st.d_max), st.d_max)  # np.clip on a scalar
+        held = st.pred[:N, 2] < STANDSTILL_STEER_MPS
+        if held.any():
+            # (near) standstill: steering has no lateral authority, and the linearised model's floor speed
+            # (v_min_model_mps) would grant it some; the wheels turn to the lane-keeping angle instead, so
+            # the car starts off along its lane, and the plan steers from the first step that moves
+            kappa = float(st.rs["kappa"][0])
+            d_hold = limit_steer(
+                lane_keeping_steer(kappa, st.proj.e_y, st.proj.e_psi, self.vehicle.wheelbase_m),
+                float(u_prev[0]),
+                p.max_steer_rate_radps * ts,
+                st.d_max,
+            )
+            u_lo[held, 0] = u_hi[held, 0] = d_hold
         v_max = max(float(np.max(v_steps)), st.ego.vx) + 5.0
         qa: dict[str, Any] = dict(
             Ad=Ad,

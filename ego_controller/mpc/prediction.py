@@ -101,19 +101,41 @@ class PredictionModel:
         v = max(xi0[2], 0.0)
         return np.column_stack([xi0[0] + v * ts * k, np.full(N + 1, xi0[1]), np.full(N + 1, v), np.zeros(N + 1)])
 
-    def matrices(self, st: Step, fresh: Plan | None) -> ModelMatrices:
+    def turning(self, st: Step) -> bool:
+        """True when this step's reference turns by more than MPCParams.ltv_turn_rad within the horizon,
+        or its guessed speed changes by more than ltv_speed_change of the present one (the small-heading,
+        one-speed LTI model then mispredicts the path: see models.heading_ltv_matrices)."""
+        p = self.p
+        if p.ltv_turn_rad <= 0.0:
+            return False
+        turn = float(np.max(np.abs(st.rpsi - st.rpsi[0])))
+        v = st.pred[:, 2]
+        change = float(np.max(v) - np.min(v)) / max(float(st.xi0[2]), p.v_min_model_mps)
+        return turn > p.ltv_turn_rad or change > p.ltv_speed_change
+
+    def matrices(self, st: Step, fresh: Plan | None, per_step: bool = False, heading: bool = False) -> ModelMatrices:
         """This step's prediction: the paper's LTI kinematic model at v_nom (one pair; b1, affine None)
         unless MPCParams' model options say otherwise (module models: steady-state gains, a steering
-        delay, per-step matrices about the guessed speed and heading, the dynamic single-track)."""
+        delay, per-step matrices about the guessed speed and heading, the dynamic single-track).
+        per_step: the QP holds per-step matrices (its pattern is time-varying), so the LTI pair comes
+        repeated; heading: linearise about the guessed heading and speed this step (as ltv_heading)."""
         p, N, ts = self.p, self.horizon, self.p.ts_s
         v_nom, delay = st.v_nom, p.steer_delay_s
-        if not (self.dynamic or p.ltv_heading):
+        heading = heading or p.ltv_heading
+        if not (self.dynamic or heading):
             gains = self.gains(v_nom, st.mu)
             if delay > 0.0:
-                return ModelMatrices(*lti_discrete_delayed(v_nom, ts, delay, self.vehicle, gains), None)
-            return ModelMatrices(*lti_discrete(v_nom, ts, self.vehicle, gains), None, None)
+                mm = ModelMatrices(*lti_discrete_delayed(v_nom, ts, delay, self.vehicle, gains), None)
+            else:
+                mm = ModelMatrices(*lti_discrete(v_nom, ts, self.vehicle, gains), None, None)
+            if not per_step:
+                return mm
+            Ad = np.repeat(mm.Ad[None], N, axis=0)
+            Bd = np.repeat(mm.Bd[None], N, axis=0)
+            b1 = np.repeat(mm.b1[None], N, axis=0) if mm.b1 is not None else None
+            return ModelMatrices(Ad, Bd, b1, np.zeros((N, 4)))
         v_bar, psi_bar = np.full(N, v_nom), np.zeros(N)
-        if p.ltv_heading:  # about the guessed speed and heading of steps 0..N-1 (the shifted previous plan)
+        if heading:  # about the guessed speed and heading of steps 0..N-1 (the shifted previous plan)
             v_bar = np.maximum(st.pred[:N, 2], p.v_min_model_mps)
             v_bar[0], psi_bar = v_nom, st.pred[:N, 3]
         if self.dynamic:

@@ -22,7 +22,8 @@ from ..speed_profile import stop_speed
 from ..types import StopLine
 from .frame import Frame
 
-STOP_MARGIN_M = 1.0  # m, the ego's front stops this far before a stop line
+STOP_MARGIN_M = 1.0  # m, the ego's front stops this far before a stop line (its row)
+STOP_TARGET_EXTRA_M = 0.3  # m, the speed reference reaches 0 this much earlier still (no creeping up to the row)
 STOP_REACH_M = 30.0  # m, stop lines farther than this beyond the horizon's reach get no row
 
 
@@ -32,7 +33,7 @@ def speed_targets(
     """(N,) speed reference [m/s] at the predicted arc lengths s_steps of steps 1..N."""
     v = np.minimum(v_desired, speed_cap)
     for st in stops:
-        v = np.minimum(v, stop_speed(s_steps + front_m + STOP_MARGIN_M, st.s_m))
+        v = np.minimum(v, stop_speed(s_steps + front_m + STOP_MARGIN_M + STOP_TARGET_EXTRA_M, st.s_m))
     return v
 
 
