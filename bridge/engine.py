@@ -75,6 +75,8 @@ TRACE_COLUMNS = (
     "s",
     "lane_change",  # the road model's lane change in progress or due: +1 left, -1 right, 0 none
     "stop_m",  # m, from the ego's front to the nearest stop line of this period (NaN: none)
+    "lane_code",  # index into LoopResult.labels["lane"]: the SUMO lane of the ego's station on its road
+    "status_code",  # index into LoopResult.labels["status"]: this period's plan status and mode
 )
 
 
@@ -216,6 +218,9 @@ class EgoEngine:
         self.road = road  # the lane-level road model's decisions (stop lines, lane changes); None: none
         self._road_step = RoadStep([])
         self.road_waits: dict[str, int] = {}  # planner periods with a stop line, by reason
+        self.labels: dict[str, list[str]] = {"lane": [], "status": []}  # the text of the *_code trace columns
+        self._codes: dict[str, dict[str, int]] = {"lane": {}, "status": {}}
+        self._status_code = 0
         self.reference_rebuilds = 0
         # the clock
         self.t0_s = t0_s
@@ -327,6 +332,7 @@ class EgoEngine:
         self._plan_obstacles = self._visible(t_plan)
         self._t_plan = t_plan
         if self._mode is PeriodMode.MRM:  # latched: the planner is no longer asked
+            self._status_code = self._code("status", "mrm")
             self._mrm_plan(t_plan)
             return
         if self.road is not None:
@@ -350,6 +356,9 @@ class EgoEngine:
         self.statuses[plan.status] = self.statuses.get(plan.status, 0) + 1
         verdict = self.failures.judge(plan, t_plan, self._plan_obstacles, m, self._pr)
         self._mode = mode = verdict.mode
+        self._status_code = self._code(
+            "status", plan.status if mode is PeriodMode.PLAN else f"{plan.status}/{mode.name.lower()}"
+        )
         self._lh_states = verdict.lane_hold_states
         if mode is PeriodMode.MRM:  # engaged by this period's failure
             self._mrm_plan(t_plan, count=False)  # this period's status is the planner's
@@ -522,11 +531,22 @@ class EgoEngine:
                     pr.s,
                     self._road_step.lane_change,
                     self._stop_m(pr.s),
+                    self._code("lane", self.road.lane_at(pr.s) if self.road is not None else ""),
+                    self._status_code,
                 )
             )
         self.timings.tv_s += t1 - t0
         self.timings.plant_s += t2 - t1
         self.timings.kpi_s += time.perf_counter() - t2
+
+    def _code(self, table: str, text: str) -> int:
+        """The index of text in labels[table] (added on first use)."""
+        codes = self._codes[table]
+        c = codes.get(text)
+        if c is None:
+            c = codes[text] = len(self.labels[table])
+            self.labels[table].append(text)
+        return c
 
     def _stop_m(self, s_cg: float) -> float:
         """Distance [m] from the ego's front to the nearest stop line of this period (NaN: none)."""
@@ -644,4 +664,5 @@ class EgoEngine:
             can=can,
             realtime=rt,
         )
-        return LoopResult(summary.to_dict(), trace, self.paths, self.plans)
+        labels = {name: tuple(texts) for name, texts in self.labels.items()}
+        return LoopResult(summary.to_dict(), trace, self.paths, self.plans, labels)

@@ -46,6 +46,7 @@ class LoopResult:
     trace: np.ndarray  # (n, len(TRACE_COLUMNS)), ecas.bridge.engine.TRACE_COLUMNS
     obstacle_paths: dict[str, ObstaclePath]  # obstacle id -> its path
     plans: list[tuple[float, np.ndarray]] = field(default_factory=list)  # (t, planned states) every few periods
+    labels: dict[str, tuple[str, ...]] = field(default_factory=dict)  # texts of the trace's *_code columns
 
 
 class CoSim:

@@ -41,8 +41,10 @@ from ecas.ego_controller.reference import Reference
 
 from .engine import EgoEngine
 from .loop import LoopResult
+from .road.driver import RoadDriver
 from .stack import StackConfig, build_stack
 from .sumo import SumoWorld, psi_from_sumo_angle
+from .sumo.junctions import JunctionQueries
 
 
 @dataclass(frozen=True, eq=False)
@@ -169,14 +171,20 @@ class EgoPlugin:
         w, v = self.world, self.cfg.vehicle
         tk = w.take_over(self.ego_id)
         self._sumo_length = tk.length_m
-        geo = w.ego_reference(list(tk.route_edges), tk.lane)
-        self.ref = Reference.from_polyline(geo.xy, geo.left_width_m, geo.right_width_m, geo.friction)
+        speed = tk.speed_mps
+        v_desired = (
+            self.speed_kmh * KMH if self.speed_kmh is not None else float(self.api.vehicle.getAllowedSpeed(self.ego_id))
+        )
+        if tk.edge.startswith(":"):  # taken over inside a junction: its road starts at the next edge
+            road = w.ego_road(self.ego_id, 0, 0.0, max(v_desired, speed))
+        else:
+            road = w.ego_road(self.ego_id, tk.lane, tk.lane_pos_m, max(v_desired, speed))
+        self.ref = road.reference()
         st = w.sumo_state(self.ego_id)
         psi = psi_from_sumo_angle(st.angle_deg)
         # SUMO reports the front bumper; the plant's state is the CG
         x = st.x_front - v.cg_to_front_bumper_m * math.cos(psi)
         y = st.y_front - v.cg_to_front_bumper_m * math.sin(psi)
-        speed = tk.speed_mps
         planner, tv, plant = build_stack(self.cfg, x, y, psi, speed)
         if self.speed_kmh is not None:
             planner.v_ref_fixed = planner.v_ref = self.speed_kmh * KMH
@@ -186,8 +194,9 @@ class EgoPlugin:
             from .can.channel import make_channel  # python-can only when a bus is used
 
             self.channel = make_channel(self.can_spec, self.cfg.plant)
+        driver = RoadDriver(road, JunctionQueries(self.api, w.network), self.ego_id, v.length_m, v.cg_to_front_bumper_m)
         self.engine = EgoEngine(
-            self.ref, planner, tv, plant, v, self.cfg.plant, self.friction, channel=self.channel, t0_s=t
+            self.ref, planner, tv, plant, v, self.cfg.plant, self.friction, channel=self.channel, t0_s=t, road=driver
         )
         self.takeover_time_s = t
         w.push_ego(self.ego_id, x, y, psi, speed, self._sumo_length, v.cg_to_front_bumper_m)

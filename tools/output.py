@@ -32,14 +32,31 @@ def write_summary(path: Path, summary: dict) -> None:
     path.write_text(json.dumps(clean_json(summary), indent=2, sort_keys=False) + "\n")
 
 
-def write_trace(path: Path, trace: np.ndarray) -> None:
-    np.savetxt(path, trace, delimiter=",", header=",".join(TRACE_COLUMNS), comments="", fmt="%.6g")
+CODED = {"lane_code": "lane", "status_code": "status"}  # trace columns written as text (LoopResult.labels)
+
+
+def write_trace(path: Path, trace: np.ndarray, labels: dict[str, tuple[str, ...]] | None = None) -> None:
+    """trace.csv: the numeric columns of TRACE_COLUMNS, then edge, lane (SUMO ids of the ego's station on
+    its road; empty without a road model) and status (the period's plan status, "/mode" when the engine
+    overrode the plan: lane_hold, ebrake, mrm)."""
+    labels = labels or {}
+    num = [i for i, name in enumerate(TRACE_COLUMNS) if name not in CODED]
+    header = [TRACE_COLUMNS[i] for i in num] + ["edge", "lane", "status"]
+    i_lane, i_status = TRACE_COLUMNS.index("lane_code"), TRACE_COLUMNS.index("status_code")
+    lanes, statuses = labels.get("lane", ()), labels.get("status", ())
+    with path.open("w") as fh:
+        fh.write(",".join(header) + "\n")
+        for row in trace:
+            lane = lanes[int(row[i_lane])] if lanes else ""
+            edge = lane.rsplit("_", 1)[0] if lane else ""
+            status = statuses[int(row[i_status])] if statuses else ""
+            fh.write(",".join(f"{row[i]:.6g}" for i in num) + f",{edge},{lane},{status}\n")
 
 
 def write_run(out: Path, result: LoopResult, ref, title: str = "", plots: bool = True) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     write_summary(out / "summary.json", result.summary)
-    write_trace(out / "trace.csv", result.trace)
+    write_trace(out / "trace.csv", result.trace, result.labels)
     files = {"summary": out / "summary.json", "trace": out / "trace.csv"}
     if plots and result.trace.shape[0] > 1:
         from ecas.tools import plots as P  # matplotlib only in tools/

@@ -30,6 +30,9 @@ def _road_frame(ref, x, y):
     return s_out, e_out
 
 
+OFF_CORRIDOR_M = 5.0  # m, road users farther than this beyond the corridor's edges are left out of the plot
+
+
 def trajectory_plot(path: Path, result, ref, title: str = "", vehicle=None) -> Path:
     """The road straightened along the reference (s horizontal, e_y vertical, exaggerated): road edges,
     lane lines, the ego's path with footprints every second, the obstacles' paths and footprints;
@@ -66,7 +69,11 @@ def trajectory_plot(path: Path, result, ref, title: str = "", vehicle=None) -> P
     for oid, pts in result.obstacle_paths.items():
         arr = np.asarray(pts)
         os_, oe = _road_frame(ref, arr[:, 1], arr[:, 2])
-        keep = (os_ >= s_lo) & (os_ <= s_hi)
+        # on the ego's corridor only (vehicles on ramps or other roads would land far off it)
+        near = (oe <= np.interp(os_, ref.s, ref.left_width) + OFF_CORRIDOR_M) & (
+            oe >= -np.interp(os_, ref.s, ref.right_width) - OFF_CORRIDOR_M
+        )
+        keep = (os_ >= s_lo) & (os_ <= s_hi) & near
         if not keep.any():
             continue
         ax1.plot(os_[keep], oe[keep], color="tab:red", lw=1.0, alpha=0.7)

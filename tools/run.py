@@ -32,6 +32,9 @@ from ecas.tools.output import format_summary, write_run
 from ecas.tools.progress import Progress
 from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
 
+PLUGIN_OPEN_END_S = 86400.0  # s, a study with neither [run] duration nor a sumocfg end runs until every
+#                             ego's route ends (or SUMO has no vehicles left), at most this long
+
 
 def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
     msg = str(exc)
@@ -271,10 +274,15 @@ def _run_plugins(
                 )
         except ConfigError as exc:
             raise _prefixed(sc.path, exc) from None
-        bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
         t0 = sw.time_s
+        # without [run] duration: until the sumocfg's end (SUMO's --end) or the end of every ego's route
+        end = sw.end_time_s if not sc.duration_given else None
+        limit = sc.duration_s if sc.duration_given or end is None else end - t0
+        if not sc.duration_given and end is None:
+            limit = PLUGIN_OPEN_END_S
+        bar = Progress(limit, sc.path.stem, enabled=progress if not quiet else False)
         shot_pending = screenshot is not None
-        while sw.time_s - t0 < sc.duration_s - 1e-9:
+        while sw.time_s - t0 < limit - 1e-9:
             sw.step()
             for p in plugins:
                 p.step()
@@ -287,8 +295,11 @@ def _run_plugins(
             if sw.api.simulation.getMinExpectedNumber() == 0:
                 break
         bar.close()
+        ended_by = "duration" if sc.duration_given or end is None else "simulation_end"
         summaries = []
         for p in plugins:
+            if p.end_reason is None and p.active:
+                p.end_reason = ended_by
             try:
                 r = p.finish()
             except ConfigError as exc:

@@ -85,6 +85,7 @@ class Scenario:
     horizon: int = 14
     t_gap_s: float | None = None
     duration_s: float = 20.0
+    duration_given: bool = False  # [run] duration was set (else: 20 s, or in plugin mode the sumocfg's end)
     extra: dict = field(default_factory=dict)
     # [mpc]: planner settings (ecas.ego_controller.params.MPCParams fields), validated at load; None: the defaults
     mpc: MPCParams | None = None
@@ -346,5 +347,6 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
         horizon=ctrl.get("horizon", mpc.horizon if mpc is not None else 14),
         t_gap_s=ctrl.get("t_gap_s"),
         duration_s=float(run.get("duration", 20.0)),
+        duration_given="duration" in run,
         mpc=mpc,
     )

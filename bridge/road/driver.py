@@ -29,6 +29,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
 
+import numpy as np
+
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.speed_profile import COMFORT_DECEL_MPS2
 from ecas.ego_controller.types import Obstacle, StopLine
@@ -134,6 +136,12 @@ class RoadDriver:
                 s_wait = g.s_at(lk.via[0], first.length_m) if first is not None else None
             out.append(Junction(k, lk, s_in, max(s_out, s_in), lk.state == "s" or lk.state == "w", s_wait))
         return out
+
+    def lane_at(self, s_m: float) -> str:
+        """The SUMO lane of the road's station s_m (the lane the reference lies in there)."""
+        g = self.road.geometry
+        i = int(np.clip(np.searchsorted(g.s, s_m), 0, len(g.lane_ids) - 1))
+        return g.lane_ids[i]
 
     # ------------------------------------------------------------------ one period
     def period(
