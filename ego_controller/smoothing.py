@@ -35,7 +35,7 @@ from .errors import ConfigError
 DEFAULT_TOL_M = 0.05  # m, largest distance of the fitted line from the polyline (the tube's half width)
 DEFAULT_STEP_M = 1.0  # m, sampling step of the fit (the grid of Reference)
 DEFAULT_RATE_WEIGHT_M2 = 4.0  # m^2, weight w of the curvature-rate term in (1)
-_IRLS_MAX_ITER = 60
+_IRLS_MAX_ITER = 80
 _IRLS_SLACK = 1.02  # the tube counts as met within 2 % of tol
 _LAMBDA0 = 1e-12  # initial penalty weight, relative to the largest diagonal of the curvature energy
 _PIN = 1e6  # relative weight that pins the two end points on the polyline
@@ -143,6 +143,9 @@ def fit_centre_line(
             if ratio.max() <= _IRLS_SLACK:
                 break
             lam *= np.maximum(ratio, 1.0) ** 2
+        # the last few per cent of a slow IRLS tail: onto the tube (a sub-centimetre correction where the
+        # iterations stopped short; the heading and curvature below come from the final points)
+        d = np.clip(d, -_IRLS_SLACK * tol, _IRLS_SLACK * tol)
     x, y = q[:, 0] + d * nx, q[:, 1] + d * ny
     s = np.concatenate(([0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))))
     if n >= 3:

@@ -41,7 +41,7 @@ def write_trace(path: Path, trace: np.ndarray, labels: dict[str, tuple[str, ...]
     overrode the plan: lane_hold, ebrake, mrm)."""
     labels = labels or {}
     num = [i for i, name in enumerate(TRACE_COLUMNS) if name not in CODED]
-    header = [TRACE_COLUMNS[i] for i in num] + ["edge", "lane", "status"]
+    header = [TRACE_COLUMNS[i] for i in num] + list(TEXT_COLUMNS)
     i_lane, i_status = TRACE_COLUMNS.index("lane_code"), TRACE_COLUMNS.index("status_code")
     lanes, statuses = labels.get("lane", ()), labels.get("status", ())
     with path.open("w") as fh:
@@ -51,6 +51,25 @@ def write_trace(path: Path, trace: np.ndarray, labels: dict[str, tuple[str, ...]
             edge = lane.rsplit("_", 1)[0] if lane else ""
             status = statuses[int(row[i_status])] if statuses else ""
             fh.write(",".join(f"{row[i]:.6g}" for i in num) + f",{edge},{lane},{status}\n")
+
+
+TEXT_COLUMNS = ("edge", "lane", "status")  # trace.csv's text columns, after the numeric ones
+
+
+def trace_columns() -> list[str]:
+    """trace.csv's numeric columns, in order."""
+    return [name for name in TRACE_COLUMNS if name not in CODED]
+
+
+def read_trace(path: Path) -> tuple[list[str], np.ndarray]:
+    """(numeric column names, (n, k) array) of a trace.csv; the text columns are left out."""
+    lines = path.read_text().splitlines()
+    header = lines[0].split(",")
+    num = [i for i, name in enumerate(header) if name not in TEXT_COLUMNS]
+    if len(lines) < 2:
+        return [header[i] for i in num], np.zeros((0, len(num)))
+    data = np.loadtxt(lines[1:], delimiter=",", usecols=num, ndmin=2)
+    return [header[i] for i in num], data
 
 
 def write_run(out: Path, result: LoopResult, ref, title: str = "", plots: bool = True) -> dict:

@@ -122,9 +122,10 @@ def _polyline_at(shape: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarr
     return pts, tan
 
 
-def _forward_points(pts: np.ndarray, short_m: float = _REVERSAL_MAX_M) -> list[int]:
+def forward_points(points: Sequence[Sequence[float]] | np.ndarray, short_m: float = _REVERSAL_MAX_M) -> list[int]:
     """Indices of the points to keep so that the polyline never doubles back on a short segment (a
     centimetre-long internal lane pointing backwards at a joint is a spike in heading and curvature)."""
+    pts = np.asarray(points, dtype=float)
     keep = [0]
     for i in range(1, len(pts)):
         if len(keep) >= 2:
@@ -327,7 +328,7 @@ def compose_route(
         if math.hypot(*(xy[i] - xy[keep[-1]])) >= 1e-3:
             keep.append(i)
     kept = np.asarray(keep)
-    kept = kept[np.asarray(_forward_points(xy[kept]))]
+    kept = kept[np.asarray(forward_points(xy[kept]))]
     if len(kept) < 2:
         raise ConfigError("ego.route: the route's centre line has fewer than 2 distinct points")
     t_kept = np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(xy[kept], axis=0).T))))

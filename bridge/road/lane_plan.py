@@ -137,6 +137,25 @@ def plan_lanes(
                 f" {junction_of(edges[k])!r} and on to the route's end (vehicle class {vclass})"
             )
     if math.isinf(cost[0][depart_lane]):
+        # name the junction where the lanes reachable from the departure lane stop connecting
+        reach = {depart_lane}
+        for k in range(m - 1):
+            exits = {x for n in reach for x in range(len(lanes[k])) if _crossable(lanes[k], n, x)}
+            nxt = {
+                lk.to_index
+                for x in exits
+                for lk in links_of(lanes[k][x].id)
+                if lk.to_lane.rsplit("_", 1)[0] == edges[k + 1]
+                and 0 <= lk.to_index < len(lanes[k + 1])
+                and lanes[k + 1][lk.to_index].permitted
+            }
+            if not nxt:
+                raise ConfigError(
+                    f"{key}: from lane {lanes[0][depart_lane].id!r} no permitted lane sequence leads from"
+                    f" {edges[k]!r} to {edges[k + 1]!r} at junction {junction_of(edges[k])!r}"
+                    f" (vehicle class {vclass})"
+                )
+            reach = nxt
         raise ConfigError(
             f"{key}: from lane {lanes[0][depart_lane].id!r} no permitted lane sequence follows the route"
             f" (vehicle class {vclass})"

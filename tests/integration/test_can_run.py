@@ -29,6 +29,7 @@ from ecas.bridge.engine import TRACE_COLUMNS
 from ecas.ego_controller.plant import Plant
 from ecas.tools import cli
 from ecas.tools.can_cmd import decode_log
+from ecas.tools.output import read_trace
 from ecas.tools.run import run_scenario
 from ecas.tools.scenario import DEFAULT_SCENARIO, load_scenario
 
@@ -68,7 +69,7 @@ def runs(sc, tmp_path_factory):
 
 
 def _trace(d: Path) -> np.ndarray:
-    return np.loadtxt(d / "trace.csv", delimiter=",", skiprows=1)
+    return read_trace(d / "trace.csv")[1]
 
 
 def _assert_close(a: dict, b: dict, scale: float = 1.0) -> None:

@@ -13,6 +13,7 @@ import pytest
 
 from ecas.bridge.engine import TRACE_COLUMNS
 from ecas.tools.demo import run_demo
+from ecas.tools.output import read_trace, trace_columns
 
 KPI_KEYS = (
     "collision",
@@ -50,9 +51,8 @@ def _check_run(out, summary: dict) -> None:
     assert data["min_gap_m"] == pytest.approx(summary["min_gap_m"], rel=1e-12)
     # the ego went round the obstacle, not merely stopped behind it: it ends well past it, and it
     # left its lane centre by more than half a lane on the way (passing on the left)
-    trace = np.loadtxt(out / "trace.csv", delimiter=",", skiprows=1)
-    header = (out / "trace.csv").read_text().splitlines()[0].split(",")
-    assert tuple(header) == TRACE_COLUMNS
+    header, trace = read_trace(out / "trace.csv")
+    assert header == trace_columns()
     s = trace[:, TRACE_COLUMNS.index("s")]
     assert s[-1] > OBSTACLE_S_M + 50.0
     assert data["max_abs_ey_m"] > 0.5 * LANE_WIDTH_M

@@ -76,7 +76,8 @@ def test_mrm_stops_in_lane_on_the_curve_and_holds_the_ego():
     full = (t > s["mrm_t_s"] + 0.3) & (t < stop - 0.3)
     assert np.median(-ax[full]) > 8.0  # the road's braking limit (mu = 1), not a gentle stop
     assert s["impact_speed_kmh"] is None and not s["collision"]
-    assert np.all(np.isfinite(np.delete(tr, COL["min_gap_m"], axis=1)))  # min_gap_m: NaN, no obstacle in range
+    # min_gap_m: NaN with no obstacle in range; stop_m: NaN without a stop line
+    assert np.all(np.isfinite(np.delete(tr, [COL["min_gap_m"], COL["stop_m"]], axis=1)))
     assert s["commands_nonfinite"] == 0
 
 
@@ -89,9 +90,9 @@ class NaNPlanner:
     def __getattr__(self, name):
         return getattr(self.inner, name)
 
-    def plan(self, ego, ref, obstacles):
+    def plan(self, ego, ref, obstacles, stops=()):
         self.calls += 1
-        p = self.inner.plan(ego, ref, obstacles)
+        p = self.inner.plan(ego, ref, obstacles, stops=stops)
         if self.calls > 5:
             return Plan("solved", np.full_like(p.u, math.nan), np.full_like(p.states, math.nan))
         return p
@@ -100,7 +101,7 @@ class NaNPlanner:
 def test_a_nonfinite_plan_never_reaches_the_actuators():
     s, tr, pl = _loop(wrap=NaNPlanner, duration_s=3.0)
     assert s["planner_failures_by_kind"]["nonfinite_plan"] == K and s["mrm"]
-    cols = [i for c, i in COL.items() if c not in ("min_gap_m", "v_cmd")]
+    cols = [i for c, i in COL.items() if c not in ("min_gap_m", "v_cmd", "stop_m")]
     assert np.all(np.isfinite(tr[:, cols]))
     pp = PlantParams()
     assert np.max(np.abs(tr[:, COL["delta"]])) <= pp.max_steer_rad
@@ -131,7 +132,8 @@ def test_every_lane_blocked_gives_emergency_braking_and_the_impact_speed():
     a = float(np.median(-tr[: i + 1, COL["ax"]]))
     v0, d0 = tr[0, COL["vx"]], tr[0, COL["min_gap_m"]]
     assert a > 8.5 and s["impact_speed_kmh"] <= 3.6 * math.sqrt(v0 * v0 - 2.0 * a * d0) + 1.0
-    assert np.all(np.isfinite(tr))  # the obstacles are always in range: even min_gap_m is finite
+    # the obstacles are always in range: even min_gap_m is finite (stop_m: NaN, no stop line here)
+    assert np.all(np.isfinite(np.delete(tr, COL["stop_m"], axis=1)))
 
 
 def test_k_1_engages_the_mrm_in_the_first_period():

@@ -199,49 +199,43 @@ def test_obstacle_on_the_straight_heads_east_and_range_and_exclude_filter(world)
 
 
 # --------------------------------------------------------------------------- reference
-def test_ego_reference_is_continuous_through_the_junctions_with_correct_widths(world, sumolib_net):
-    """One polyline a -> b -> c through the internal junction lanes: no gap > 2 m, no duplicate points,
-    lane 0 of 2 lanes of 3.2 m has right 1.6 m / left 4.8 m (lane 1 the mirror), friction 1, limit 30."""
-    ref = world.ego_reference(["a", "b", "c"], 0)
-    steps = np.hypot(*np.diff(ref.xy, axis=0).T)
-    assert steps.max() <= 2.0 and steps.min() > 1e-3
-    # continuity with SUMO's own points (a jump would be hidden by the densification): every segment
-    # lies on the SUMO lane shape of the lane that labels its end point, and lane changes happen at joins
-    raw = world.ego_reference(["a", "b", "c"], 0, max_spacing_m=None)
-    for i in range(len(raw.xy) - 1):
-        lane_shape = sumolib_net.getLane(raw.lane_ids[i + 1]).getShape()
-        mid = tuple((raw.xy[i] + raw.xy[i + 1]) / 2)
-        assert gh.polygonOffsetAndDistanceToPoint(mid, lane_shape)[1] < 0.01, (i, raw.lane_ids[i + 1])
-    lanes = list(dict.fromkeys(raw.lane_ids))
-    for l1, l2 in zip(lanes, lanes[1:], strict=False):  # each lane ends where the next begins
-        assert gh.distance(sumolib_net.getLane(l1).getShape()[-1], sumolib_net.getLane(l2).getShape()[0]) < 2.0
-    assert raw.length_m == pytest.approx(ref.length_m)
-    assert any(lid.startswith(":") for lid in ref.lane_ids), "internal junction lanes are part of the line"
-    assert [lid for lid in dict.fromkeys(ref.lane_ids) if not lid.startswith(":")] == ["a_0", "b_0", "c_0"]
-    assert np.allclose(ref.right_width_m, 1.6) and np.allclose(ref.left_width_m, 4.8)
-    assert np.allclose(ref.friction, 1.0) and np.allclose(ref.speed_limit_mps, 30.0)
-    assert ref.length_m == pytest.approx(ref.s[-1]) and ref.s[0] == 0.0
-    expected_len = sum(gh.polyLength(sumolib_net.getLane(lid).getShape()) for lid in dict.fromkeys(ref.lane_ids))
-    assert ref.length_m == pytest.approx(expected_len, abs=0.05)
-    # every point on the curve lies on the lane 0 centre: radius R - LANE0_Y about the arc centre
-    on_b = np.array([lid == "b_0" for lid in ref.lane_ids])
-    r = np.hypot(ref.xy[on_b, 0] - 200.0, ref.xy[on_b, 1] - R_CURVE)
-    assert np.allclose(r, R_CURVE - LANE0_Y, atol=0.05)
-    with pytest.raises(ValueError):
-        ref.xy[0, 0] = 1.0  # read-only
+def test_ego_road_follows_the_lanes_through_the_junctions_with_correct_widths(world, sumolib_net):
+    """The road model of a -> b -> c from lane 0: one line through the internal junction lanes, a station
+    every metre, each within 0.11 m of the SUMO shape of the lane it is labelled with (the fit's tube
+    on lanes is 0.1 m; inside junctions 0.6 m), the lanes a_0, b_0, c_0 in order, the corridor of 2 lanes of
+    3.2 m (right 1.6 m, left 4.8 m, to the fit's 0.11 m), friction 1, limit 30 m/s, and the length of the
+    lanes' shapes (0.5 m: the fit rounds the joints)."""
+    road = world.ego_road(["a", "b", "c"], 0, 0.0, 20.0)
+    g = road.geometry
+    steps = np.hypot(*np.diff(g.xy, axis=0).T)
+    assert steps.max() <= 1.01 and steps.min() > 0.9
+    for p, lid in zip(g.xy[::5], g.lane_ids[::5], strict=True):
+        dist = gh.polygonOffsetAndDistanceToPoint(tuple(p), sumolib_net.getLane(lid).getShape())[1]
+        assert dist < (0.61 if lid.startswith(":") else 0.11), (lid, dist)
+    assert any(lid.startswith(":") for lid in g.lane_ids), "internal junction lanes are part of the line"
+    assert [lid for lid in dict.fromkeys(g.lane_ids) if not lid.startswith(":")] == ["a_0", "b_0", "c_0"]
+    assert np.allclose(g.right_width_m, 1.6, atol=0.11) and np.allclose(g.left_width_m, 4.8, atol=0.11)
+    assert np.allclose(g.friction, 1.0) and np.allclose(g.speed_limit_mps, 30.0)
+    expected_len = sum(gh.polyLength(sumolib_net.getLane(lid).getShape()) for lid in dict.fromkeys(g.lane_ids))
+    assert g.length_m == pytest.approx(expected_len, abs=0.5)
+    on_b = np.array([lid == "b_0" for lid in g.lane_ids])  # the curve: the lane 0 centre, radius R - LANE0_Y
+    r = np.hypot(g.xy[on_b, 0] - 200.0, g.xy[on_b, 1] - R_CURVE)
+    assert np.allclose(r, R_CURVE - LANE0_Y, atol=0.11)
+    ref = road.reference()
+    assert ref.length == pytest.approx(g.length_m, abs=1.0) and np.all(ref.speed_cap <= 30.0 + 1e-9)
 
-    ref1 = world.ego_reference(["a", "b", "c"], 1)
-    assert np.allclose(ref1.right_width_m, 4.8) and np.allclose(ref1.left_width_m, 1.6)
-    clamped = world.ego_reference(["a", "b"], 7)  # clamped to the highest lane
-    assert set(lid for lid in clamped.lane_ids if not lid.startswith(":")) == {"a_1", "b_1"}
+    g1 = world.ego_road(["a", "b", "c"], 1, 0.0, 20.0).geometry
+    assert np.allclose(g1.right_width_m, 4.8, atol=0.11) and np.allclose(g1.left_width_m, 1.6, atol=0.11)
+    with pytest.raises(ConfigError, match="lane 7 is not a lane of edge 'a'"):
+        world.ego_road(["a", "b"], 7, 0.0, 20.0)
 
 
-def test_ego_reference_of_an_ego_id_uses_its_route(world):
+def test_ego_road_of_an_ego_id_uses_its_route(world):
     world.add_ego("ego", ["a", "b"], 1, 10.0, 10.0)
-    ref = world.ego_reference("ego", 1)
-    assert ref.lane_ids[0] == "a_1" and ref.lane_ids[-1] == "b_1"
+    g = world.ego_road("ego", 1, 10.0, 10.0).geometry
+    assert g.lane_ids[0] == "a_1" and g.lane_ids[-1] == "b_1"
     with pytest.raises(ConfigError, match="not an ego"):
-        world.ego_reference("nobody", 0)
+        world.ego_road("nobody", 0, 0.0, 10.0)
 
 
 # --------------------------------------------------------------------------- push_ego
@@ -255,7 +249,7 @@ def test_push_ego_pose_reads_back_as_front_bumper_and_sumo_angle(world, where):
     L, cg_to_front = 4.6, 2.3 + 1.1  # CG 1.1 m ahead of the geometric centre
     world.add_ego("ego", ["a", "b", "c"], 0, 30.0, 10.0, length_m=L, width_m=1.9)
     world.step()
-    ref = world.ego_reference("ego", 0)
+    ref = world.ego_road("ego", 0, 30.0, 10.0).geometry
     for k, s_m in enumerate(np.linspace(60.0, 380.0, 25)):
         x, y, psi = _pose_on(ref, s_m)
         if where == "curve_offset":  # 0.6 m left of the lane centre, yawed by 0.05 rad
@@ -293,7 +287,7 @@ def test_a_follower_brakes_behind_the_pushed_ego_and_never_overlaps_it(world):
     L, cg_to_front = 4.5, 2.25
     world.add_ego("ego", ["a", "b", "c"], 0, 150.0, 5.0, length_m=L)
     world.add_obstacle("follower", "a", 0, 40.0, 20.0)
-    ref = world.ego_reference("ego", 0)
+    ref = world.ego_road("ego", 0, 150.0, 5.0).geometry
     s_front = 150.0
     min_gap, speeds = math.inf, []
     for _ in range(int(25.0 / DT)):
@@ -531,7 +525,7 @@ def test_obstacles_and_push_ego_are_cheap_with_30_vehicles(world, capsys):
 def test_centre_line_spikes_from_backward_internal_lanes_are_dropped():
     """netconvert can leave a centimetre-long internal lane pointing backwards at a joint in a curve;
     the reference must not double back there (the heading would flip for one segment)."""
-    from ecas.bridge.sumo.reference import forward_points
+    from ecas.bridge.road.geometry import forward_points
 
     pts = [(0.0, 0.0), (10.0, 0.0), (9.99, 0.001), (20.0, 0.0), (30.0, 0.0)]
     keep = forward_points(pts)

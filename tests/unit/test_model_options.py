@@ -260,12 +260,27 @@ def test_model_option_values_are_validated():
 
 
 def test_the_default_planner_builds_the_papers_qp():
-    """The options default to the paper's model: the default planner builds a 4-state QP without the
-    delayed-steering or turned-heading entries, and one (A_d, B_d) pair for the horizon; the steady-state
-    gains at walking pace give the kinematic matrices (1e-6: the gains' own limit)."""
-    pl = NominalMPC("osqp")
+    """The model options default to the paper's model, with the heading-LTV prediction reserved for the
+    steps that turn (MPCParams.ltv_turn_rad): ltv_turn_rad = 0 builds the paper's 4-state QP without the
+    delayed-steering or turned-heading entries; the default planner's QP holds per-step matrices, and a step
+    on a straight road gets the paper's LTI pair in every step (exact); the steady-state gains at walking
+    pace give the kinematic matrices (1e-6: the gains' own limit)."""
+    pl = NominalMPC("osqp", mpc=MPCParams(ltv_turn_rad=0.0))
     assert pl.qp.NX == 4 and not pl.qp.ltv and not pl.qp.steer_delay
     assert MPCParams().slip_model == "kinematic" and MPCParams().steer_delay_s == 0.0 and not MPCParams().ltv_heading
+    from ecas.ego_controller.reference import Reference
+
+    auto = NominalMPC("osqp")
+    assert auto.qp.ltv
+    ref = Reference.from_polyline(np.column_stack([np.linspace(0, 300, 301), np.zeros(301)]), 3.5, 3.5)
+    st = auto._front_end(EgoState(10.0, 0.0, 0.0, 20.0), ref, [])
+    assert not auto.prediction.turning(st)
+    mm = auto.prediction.matrices(st, None, per_step=True)
+    ad, bd = lti_discrete(st.v_nom, 0.1, VEH)
+    assert np.array_equal(mm.Ad, np.repeat(ad[None], auto.horizon, 0)) and np.array_equal(
+        mm.Bd, np.repeat(bd[None], auto.horizon, 0)
+    )
+    assert not np.any(mm.affine)
     _, b_kin = lti_discrete(0.01, 0.1, VEH)
     _, b_ss = lti_discrete(0.01, 0.1, VEH, steady_state_gains(0.01, CF, CR, VEH))
     np.testing.assert_allclose(b_ss, b_kin, atol=1e-6)

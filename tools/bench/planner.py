@@ -15,6 +15,7 @@ import inspect
 import math
 import time
 import warnings
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -23,7 +24,7 @@ from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.mpc.base import Plan, Planner
 from ecas.ego_controller.params import KMH, MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
-from ecas.ego_controller.types import EgoState, Obstacle
+from ecas.ego_controller.types import EgoState, Obstacle, StopLine
 from ecas.tools.bench.cvxpy_baseline import CVXPY_HINT, CvxpyMPC, have_cvxpy
 from ecas.tools.bench.samples import Series
 
@@ -61,9 +62,9 @@ class _Recorder:
     def __getattr__(self, name: str) -> Any:
         return getattr(self._planner, name)
 
-    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle]) -> Plan:
+    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle], stops: Sequence[StopLine] = ()) -> Plan:
         self.steps.append((ego, list(obstacles)))
-        return self._planner.plan(ego, ref, obstacles)
+        return self._planner.plan(ego, ref, obstacles, stops=stops)
 
 
 def record_scene(
@@ -204,7 +205,13 @@ def _bench_planner(
     max_obstacles: int | None,
     others: bool,
 ) -> dict:
-    mpc = MPCParams() if max_obstacles is None else MPCParams(max_obstacles=max_obstacles)
+    # the cvxpy baseline copies the LTI kinematic QP: no per-step (turning) matrices (the bench's road does
+    # not turn by ltv_turn_rad within a horizon anyway)
+    mpc = (
+        MPCParams(ltv_turn_rad=0.0)
+        if max_obstacles is None
+        else MPCParams(max_obstacles=max_obstacles, ltv_turn_rad=0.0)
+    )
     vehicle = VehicleParams()
     t0 = time.perf_counter()
     ref, seq, loop = record_scene(steps, mpc, vehicle)

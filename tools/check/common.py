@@ -15,6 +15,7 @@ import numpy as np
 from ecas.bridge.probes import Probes
 from ecas.ego_controller.errors import EcasError
 from ecas.sumo_nets import data_path
+from ecas.tools.output import read_trace as read_trace_csv
 
 SCENARIOS = data_path("scenarios")
 FAULTS = SCENARIOS / "faults"
@@ -85,9 +86,7 @@ def run_failed(rc: int, err: str) -> CaseResult:
 
 
 def read_trace(out: Path) -> TraceTable:
-    text = (out / "trace.csv").read_text().splitlines()
-    cols = text[0].split(",")
-    data = np.loadtxt(text[1:], delimiter=",", ndmin=2) if len(text) > 1 else np.zeros((0, len(cols)))
+    cols, data = read_trace_csv(out / "trace.csv")
     return TraceTable(cols, data)
 
 
@@ -100,7 +99,7 @@ def trace_problems(out: Path, gap_may_be_nan: bool = True) -> list[str]:
     cols, tr = read_trace(out)
     bad = []
     for i, c in enumerate(cols):
-        if c == "min_gap_m" and gap_may_be_nan:
+        if c == "stop_m" or (c == "min_gap_m" and gap_may_be_nan):  # stop_m: NaN without a stop line
             continue
         if not np.all(np.isfinite(tr[:, i])):
             bad.append(f"{c} non-finite in {int(np.sum(~np.isfinite(tr[:, i])))} rows")

@@ -14,6 +14,7 @@ planner's own handling of a failing solver (its fallback, the failure's status) 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -24,7 +25,7 @@ from ecas.ego_controller.mpc.base import Plan
 from ecas.ego_controller.mpc.registry import make_planner
 from ecas.ego_controller.mpc.solvers import QPResult, QPSolver
 from ecas.ego_controller.reference import Reference
-from ecas.ego_controller.types import EgoState, Obstacle
+from ecas.ego_controller.types import EgoState, Obstacle, StopLine
 
 from .common import (
     DEFAULT,
@@ -81,21 +82,21 @@ class InjectedPlanner:
     def __getattr__(self, name: str) -> Any:
         return getattr(self._inner, name)
 
-    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle]) -> Plan:
+    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle], stops: Sequence[StopLine] = ()) -> Plan:
         k = self.calls
         self.calls += 1
         if not self.first <= k < self.first + self.count:
-            return self._inner.plan(ego, ref, obstacles)
+            return self._inner.plan(ego, ref, obstacles, stops=stops)
         self.injected += 1
         if self.kind == "nan_state":
-            return self._inner.plan(EgoState(math.nan, ego.y, ego.psi, ego.vx), ref, obstacles)
+            return self._inner.plan(EgoState(math.nan, ego.y, ego.psi, ego.vx), ref, obstacles, stops=stops)
         if self._solver is not None:
             self._solver.armed = True
             try:
-                return self._inner.plan(ego, ref, obstacles)
+                return self._inner.plan(ego, ref, obstacles, stops=stops)
             finally:
                 self._solver.armed = False
-        return self._inner.plan(ego, ref, obstacles)
+        return self._inner.plan(ego, ref, obstacles, stops=stops)
 
 
 class PlannerFault:

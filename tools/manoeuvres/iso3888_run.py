@@ -7,6 +7,7 @@ no cone is touched, the course is finished and the entry speed is within ENTRY_T
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -15,7 +16,7 @@ from ecas.ego_controller.mpc.base import Plan
 from ecas.ego_controller.params import G_MPS2, KMH, MPCParams, TVParams
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.torque_vectoring import YAW_RATE_TAU_S
-from ecas.ego_controller.types import EgoState, Obstacle
+from ecas.ego_controller.types import EgoState, Obstacle, StopLine
 from ecas.tools.manoeuvres.iso3888_course import (
     CONE_BASE_RADIUS_M,
     RUN_UP_M,
@@ -62,7 +63,7 @@ class _CourseSpeed:
     def __init__(self, planner: Any, prof: SpeedProfile) -> None:
         self._planner, self._prof = planner, prof
 
-    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle]) -> Plan:
+    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle], stops: Sequence[StopLine] = ()) -> Plan:
         pl, prof = self._planner, self._prof
         if math.isfinite(ego.x) and math.isfinite(ego.vx) and ego.x >= prof.gate_x_m:  # not before the gate
             ts, x, v = pl.p.ts_s, ego.x, min(max(ego.vx, 0.0), float(prof.speed(ego.x)))
@@ -71,7 +72,7 @@ class _CourseSpeed:
                 x += v * ts
                 v = steps[k] = float(prof.speed(x))
             pl.v_ref, pl.v_ref_steps = float(steps[-1]), steps
-        return pl.plan(ego, ref, obstacles)
+        return pl.plan(ego, ref, obstacles, stops=stops)
 
     def __getattr__(self, name: str) -> Any:
         return getattr(self._planner, name)
