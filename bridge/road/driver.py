@@ -31,6 +31,7 @@ from typing import Protocol
 
 import numpy as np
 
+from ecas.ego_controller.mpc.road_targets import STOP_MARGIN_M
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.speed_profile import COMFORT_DECEL_MPS2
 from ecas.ego_controller.types import Obstacle, StopLine
@@ -44,6 +45,9 @@ CROSS_ACCEL_MPS2 = 2.0  # m/s^2, the ego's acceleration through a junction it en
 #                        (MPCParams.max_ax_mps2)
 FOE_DECEL_MPS2 = 3.0  # m/s^2, a foe closer to the junction than its stopping distance at this is committed
 STOP_SIGN_HOLD_S = 1.0  # s, standing time at a stop sign before the ego may go
+INSIDE_M = 1.0  # m, the ego's front this far past a junction's entry has entered it (committed)
+FOE_WAITING_S = 5.0  # s, a foe with priority standing at its line this long waits for someone else (the major
+#                     road, a pedestrian): the ego no longer waits for it (deadlock breaking, as drivers do)
 GAP_HEADWAY_S = 0.8  # s, time headway a lane change keeps to the vehicles in the target lane
 GAP_MIN_M = 4.0  # m, the smallest gap (bumper to bumper) a lane change accepts
 CHANGE_GATE_S = 3.0  # s, a change's room is checked this long before its start
@@ -112,6 +116,7 @@ class RoadDriver:
     _stop_sign_since: dict[int, float] = field(default_factory=dict)
     _changes: dict[int, _ChangeState] = field(default_factory=dict)
     _standing_since: float | None = None
+    _foe_standing: dict[str, float] = field(default_factory=dict)  # foe id -> since when it stands at its line
     _junctions: list[Junction] = field(default_factory=list)
 
     def __post_init__(self) -> None:
@@ -173,7 +178,7 @@ class RoadDriver:
         """The stop line the ego must keep before junction j now (None when it may go on). Inside the
         junction (past its entry, before a two-part turn's waiting point) only yielding applies."""
         assert self.junctions is not None
-        inside = s_front >= j.s_entry
+        inside = s_front >= j.s_entry + INSIDE_M
         d = j.s_entry - s_front
         sig = self.junctions.signal(j.link.from_lane, j.link.to_lane)
         permissive = False
@@ -200,19 +205,30 @@ class RoadDriver:
                     self._stop_sign_since[j.step] = since = t_s
                 if since is None or t_s - since < STOP_SIGN_HOLD_S:
                     return StopLine(j.s_entry, "stop sign")
-        line = j.s_wait if (permissive or inside) and j.s_wait is not None else j.s_entry
-        if line <= s_front:
+        # a permissive turn at a signal waits inside, at its waiting point (SUMO's drivers do, and the
+        # oncoming flow stops at the phase's end); everywhere else the ego yields before the junction
+        line = j.s_wait if permissive and j.s_wait is not None else j.s_entry
+        if line <= s_front - INSIDE_M:
+            return None  # past it: committed
+        if not self._must_yield(j, max(line - s_front, 0.0), v, priority, t_s):
             return None
-        return StopLine(line, "yield") if self._must_yield(j, line - s_front, v, priority) else None
+        # (an ego that crept up to the line holds where it is)
+        return StopLine(max(line, s_front + STOP_MARGIN_M), "yield")
 
     def _time_to(self, d_m: float, v: float) -> float:
         """Time [s] to cover d_m from speed v, accelerating at CROSS_ACCEL_MPS2 when slower than needed."""
         d = max(d_m, 0.0)
         return (-v + math.sqrt(v * v + 2.0 * CROSS_ACCEL_MPS2 * d)) / CROSS_ACCEL_MPS2
 
-    def _must_yield(self, j: Junction, d: float, v: float, priority: bool) -> bool:
+    def _must_yield(self, j: Junction, d: float, v: float, priority: bool, t_s: float) -> bool:
         assert self.junctions is not None
         foes = self.junctions.foes(j.link.from_lane, j.link.to_lane, j.link.via, (self.ego_id,))
+        standing = {f.id for f in foes if f.speed_mps < STANDING_MPS and f.dist_m > 0.0}
+        for vid in list(self._foe_standing):
+            if vid not in standing:
+                del self._foe_standing[vid]
+        for vid in standing:
+            self._foe_standing.setdefault(vid, t_s)
         if not foes:
             return False
         t_in = self._time_to(d, v)
@@ -222,17 +238,23 @@ class RoadDriver:
         t_half = self._time_to(d + 0.5 * length_j + self.ego_length_m, v)
         t_out = self._time_to(d + length_j + self.ego_length_m, v)
         for f in foes:
-            if f.dist_m <= 0.0:  # inside the junction on a crossing lane, still moving (a stopped one that
-                if f.speed_mps > STANDING_MPS:  # stands in the ego's path is the planner's obstacle)
+            if f.dist_m <= 0.0:  # inside the junction on a crossing lane: moving, and not out of it before the
+                # ego is in (a stopped one that stands in the ego's path is the planner's obstacle)
+                if f.speed_mps > STANDING_MPS and (f.inside_left_m + f.length_m) / f.speed_mps > t_in:
                     return True
                 continue
             if f.signal_stop:  # its signal is red: it stops at its line
                 continue
+            if t_s - self._foe_standing.get(f.id, t_s) > FOE_WAITING_S:
+                continue  # waiting at its line for someone else: it reacts once the ego is in the junction
             eta = f.dist_m / max(f.speed_mps, 0.1)
             committed = f.dist_m < f.speed_mps * f.speed_mps / (2.0 * FOE_DECEL_MPS2) + 3.0 and f.speed_mps > 1.0
-            if (f.has_priority and not priority) or committed:
+            yields_to_it = f.has_priority and not priority
+            if yields_to_it or committed:
                 clear = (f.dist_m + f.length_m + 10.0) / max(f.speed_mps, 1.0)  # until it has crossed
-                t_clear = t_half if f.has_priority and not committed else t_out
+                # a vehicle with right of way crosses the ego's path somewhere in the junction (half-way on
+                # average); one that may not stop for the ego, anywhere in it
+                t_clear = t_half if yields_to_it else t_out
                 if eta < t_clear + YIELD_GAP_S and clear > t_in - YIELD_GAP_S:
                     return True
         return False

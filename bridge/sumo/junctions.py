@@ -30,6 +30,7 @@ class Foe(NamedTuple):
 
     id: str
     dist_m: float  # to the junction along its lane (0: inside the junction)
+    inside_left_m: float  # inside: what is left of its internal lane (0 when approaching)
     speed_mps: float
     has_priority: bool  # on a lane with right of way over the ego's connection
     length_m: float
@@ -123,6 +124,7 @@ class JunctionQueries:
                 for vid in vids:
                     if vid in ex or vid in out:
                         continue
-                    dist = 0.0 if inside else max(length - V.getLanePosition(vid), 0.0)
-                    out[vid] = Foe(vid, dist, V.getSpeed(vid), lane in prio, V.getLength(vid), red)
+                    left = max(length - V.getLanePosition(vid), 0.0)
+                    dist, inside_left = (0.0, left) if inside else (left, 0.0)
+                    out[vid] = Foe(vid, dist, inside_left, V.getSpeed(vid), lane in prio, V.getLength(vid), red)
         return list(out.values())
