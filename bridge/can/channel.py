@@ -420,6 +420,7 @@ class CanChannel:
 
     def summary(self) -> dict:
         e = self._ecu_counts()
+        veh: _BusSide | None = getattr(self, "veh", None)  # None: the vehicle side is another process
         inj = dict(self.injector.injected) if self.injector else {"drop": 0, "corrupt": 0, "delay": 0, "repeat": 0}
         return {
             **self._hardening_counts(e),
@@ -428,7 +429,7 @@ class CanChannel:
             "cycles": self.cycle,
             "frames_sent": self.ctrl.sent,
             "frames_received": e.get("frames_received"),
-            "feedback_sent": self.veh.sent if self.veh else None,
+            "feedback_sent": veh.sent if veh else None,
             "feedback_received": self.ctrl.received,
             "crc_errors": e.get("crc_errors"),
             "counter_errors": e.get("counter_errors"),
@@ -446,8 +447,8 @@ class CanChannel:
             },
             "commands_replaced": self.sender.replaced,
             "commands_limited": self.sender.limited,
-            "send_errors": self.ctrl.send_errors + (self.veh.send_errors if self.veh else 0),
-            "rx_shortfalls": self.ctrl.rx_shortfalls + (self.veh.rx_shortfalls if self.veh else 0),
+            "send_errors": self.ctrl.send_errors + (veh.send_errors if veh else 0),
+            "rx_shortfalls": self.ctrl.rx_shortfalls + (veh.rx_shortfalls if veh else 0),
             "fault_cycles_seen": self.fault_cycles_seen,
             "feedback_missing": self.feedback_missing,
             "injected": inj,
@@ -544,7 +545,6 @@ class RemoteCanChannel(CanChannel):
             if self.log is not None:
                 self.log.close()
             raise
-        self.veh = None
         self._sync_c, self._ack_id = self.codec[M.SIM_SYNC], self.codec[M.SIM_ACK].frame_id
         self._diag_id = self.codec[M.DIAG].frame_id
         self._ack: tuple[int, int] | None = None

@@ -7,7 +7,7 @@ single source of truth.
 
 from __future__ import annotations
 
-from ecas.ego_controller.types import VehicleMeasurement
+from ecas.ego_controller.types import VehicleMeasurement, Wheels4
 
 from .codec import default_codec
 
@@ -181,8 +181,13 @@ def measurement_from(signals: dict[str, float]) -> VehicleMeasurement:
         ax=s["VehDyn_AccelX"],
         ay=s["VehDyn_AccelY"],
         delta=s["VehDyn_SteerAngle"],
-        omega=tuple(s[f"WheelSpd_{w}"] for w in WHEELS),  # type: ignore[arg-type]
-        fx=tuple(s[f"TyreFx_{w}"] for w in WHEELS),  # type: ignore[arg-type]
-        fy=tuple(s[f"TyreFy_{w}"] for w in WHEELS),  # type: ignore[arg-type]
-        fz=tuple(s[f"TyreFz_{w}"] for w in WHEELS),
-    )  # type: ignore[arg-type]
+        omega=_wheels(s, "WheelSpd"),
+        fx=_wheels(s, "TyreFx"),
+        fy=_wheels(s, "TyreFy"),
+        fz=_wheels(s, "TyreFz"),
+    )
+
+
+def _wheels(signals: dict[str, float], prefix: str) -> Wheels4:
+    """The four signals <prefix>_FL, _FR, _RL, _RR (WHEELS' order) as one per-wheel tuple."""
+    return (signals[f"{prefix}_FL"], signals[f"{prefix}_FR"], signals[f"{prefix}_RL"], signals[f"{prefix}_RR"])

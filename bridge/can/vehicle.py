@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 
 from ecas.ego_controller.errors import EcasError
 from ecas.ego_controller.params import PlantParams
@@ -27,6 +28,14 @@ from .bus import BusSpec, Frame
 from .channel import CYCLE_S, CanLog, FeedbackSender
 from .codec import Codec, default_codec
 from .ecu import EcuParams, TargetEcu
+
+
+@dataclass
+class _Session:
+    """The vehicle of one session: the target ECU in front of the plant."""
+
+    ecu: TargetEcu
+    plant: Plant
 
 
 class VehicleNode:
@@ -55,8 +64,7 @@ class VehicleNode:
         self._init_pos_id = self.codec[M.SIM_INIT_POS].frame_id
         self._init_motion_id = self.codec[M.SIM_INIT_MOTION].frame_id
         self.sessions: list[dict] = []
-        self.ecu: TargetEcu | None = None
-        self.plant: Plant | None = None
+        self.session: _Session | None = None
         self.send_errors = 0
 
     # ------------------------------------------------------------------ bus helpers
@@ -76,17 +84,17 @@ class VehicleNode:
         if self.log is not None:
             self.log.write(t, msg.arbitration_id, msg.data, True)
 
-    def _feedback(self, out, t: float, sim: bool, diag: bool, ack: tuple[int, int] | None = None) -> None:
-        meas = self.plant.measure()
+    def _feedback(self, s: _Session, out, t: float, sim: bool, diag: bool, ack: tuple[int, int] | None = None) -> None:
+        meas = s.plant.measure()
         sender = self.fb if sim else self.fb_wall
-        frames = sender.frames(meas, out, self.ecu.counters if diag else None)
+        frames = sender.frames(meas, out, s.ecu.counters if diag else None)
         if ack is not None:
             c = self.codec[M.SIM_ACK]
             frames.append((c.frame_id, c.encode(M.sim_ack(*ack))))
         self._send(frames, t)
 
-    def _session_summary(self, cycles: int) -> dict:
-        return {"cycles": cycles, **self.ecu.summary(), "send_errors": self.send_errors}
+    def _session_summary(self, s: _Session, cycles: int) -> dict:
+        return {"cycles": cycles, **s.ecu.summary(), "send_errors": self.send_errors}
 
     # ------------------------------------------------------------------ lock-step (co-simulation)
     def serve(self, sessions: int | None = 1, idle_timeout_s: float | None = None) -> list[dict]:
@@ -105,9 +113,9 @@ class VehicleNode:
             last_rx = time.monotonic()
             fid = msg.arbitration_id
             if fid in self._protected:
-                if self.ecu is not None:
+                if self.session is not None:
                     self._log_rx(msg, t)
-                    self.ecu.receive(fid, msg.data)
+                    self.session.ecu.receive(fid, msg.data)
             elif fid == self._init_pos_id:
                 init_pos = codec[M.SIM_INIT_POS].decode(msg.data)
             elif fid == self._init_motion_id:
@@ -118,27 +126,28 @@ class VehicleNode:
                 if cmd == M.SYNC_INIT:
                     if init_pos is None or init_motion is None:
                         continue  # an init without its pose frames (e.g. joined mid-way): ignore
-                    self.plant = self.plant_factory(
+                    plant = self.plant_factory(
                         init_pos["Init_X"], init_pos["Init_Y"], init_motion["Init_Psi"], init_motion["Init_Vx"]
                     )
-                    self.ecu = TargetEcu(self.ecu_params, codec)
+                    s = self.session = _Session(TargetEcu(self.ecu_params, codec), plant)
                     cycles, t = 0, 0.0
-                    out = self.ecu.output()
-                    self._feedback(out, t, sim=True, diag=False, ack=(M.SYNC_INIT, 0))
-                elif self.ecu is None:
+                    out = s.ecu.output()
+                    self._feedback(s, out, t, sim=True, diag=False, ack=(M.SYNC_INIT, 0))
+                elif self.session is None:
                     continue
                 elif cmd == M.SYNC_STEP:
-                    out = self.ecu.cycle()
-                    self.plant.advance(CYCLE_S, out.steer_rad, out.torques_nm, (mu, mu, mu, mu))
+                    s = self.session
+                    out = s.ecu.cycle()
+                    s.plant.advance(CYCLE_S, out.steer_rad, out.torques_nm, (mu, mu, mu, mu))
                     cycles += 1
                     t = (k + 1) * CYCLE_S
-                    self._feedback(out, t, sim=True, diag=(k + 1) % M.STATUS_EVERY == 0, ack=(M.SYNC_STEP, k))
+                    self._feedback(s, out, t, sim=True, diag=(k + 1) % M.STATUS_EVERY == 0, ack=(M.SYNC_STEP, k))
                 elif cmd == M.SYNC_STOP:
-                    c = self.fb.diag_frame(self.ecu.counters)
+                    c = self.fb.diag_frame(self.session.ecu.counters)
                     ack = codec[M.SIM_ACK]
                     self._send([c, (ack.frame_id, ack.encode(M.sim_ack(M.SYNC_STOP, k)))], t)
-                    self.sessions.append(self._session_summary(cycles))
-                    self.ecu = None
+                    self.sessions.append(self._session_summary(self.session, cycles))
+                    self.session = None
                     init_pos = init_motion = None
         return self.sessions
 
@@ -155,8 +164,8 @@ class VehicleNode:
     ) -> dict:
         """The ECU's 10 ms task on the wall clock for `duration_s` (None: until interrupted);
         start_on_frame: the task starts with the first command frame (a replay, a late controller)."""
-        self.plant = self.plant_factory(x, y, psi, vx)
-        self.ecu = TargetEcu(self.ecu_params, self.codec)
+        plant = self.plant_factory(x, y, psi, vx)
+        s = self.session = _Session(TargetEcu(self.ecu_params, self.codec), plant)
         k = 0
         late = 0
         if start_on_frame:
@@ -164,7 +173,7 @@ class VehicleNode:
                 msg = self.bus.recv(0.5)
                 if msg is not None and msg.arbitration_id in self._protected:
                     self._log_rx(msg, 0.0)
-                    self.ecu.receive(msg.arbitration_id, msg.data)
+                    s.ecu.receive(msg.arbitration_id, msg.data)
                     break
         t0 = time.perf_counter()
         try:
@@ -177,19 +186,19 @@ class VehicleNode:
                     msg = self.bus.recv(remaining)
                     if msg is not None and msg.arbitration_id in self._protected:
                         self._log_rx(msg, k * CYCLE_S)
-                        self.ecu.receive(msg.arbitration_id, msg.data)
+                        s.ecu.receive(msg.arbitration_id, msg.data)
                 if time.perf_counter() - deadline > CYCLE_S:
                     late += 1
-                out = self.ecu.cycle()
-                self.plant.advance(CYCLE_S, out.steer_rad, out.torques_nm, (mu, mu, mu, mu))
+                out = s.ecu.cycle()
+                s.plant.advance(CYCLE_S, out.steer_rad, out.torques_nm, (mu, mu, mu, mu))
                 k += 1
-                self._feedback(out, k * CYCLE_S, sim=False, diag=k % M.STATUS_EVERY == 0)
+                self._feedback(s, out, k * CYCLE_S, sim=False, diag=k % M.STATUS_EVERY == 0)
         except KeyboardInterrupt:
             pass
-        s = self._session_summary(k)
-        s["late_cycles"] = late
-        self.sessions.append(s)
-        return s
+        summary = self._session_summary(s, k)
+        summary["late_cycles"] = late
+        self.sessions.append(summary)
+        return summary
 
     def close(self) -> None:
         self.bus.shutdown()
