@@ -4,12 +4,12 @@ from ecas.bridge import EgoPlugin      # ECAS inside a SUMO simulation you own (
 """
 
 
-def __getattr__(name):  # lazy: `import bridge` alone does not load libsumo
+def __getattr__(name):  # lazy: `import ecas.bridge` alone does not load libsumo
     if name == "EgoPlugin":
         from .plugin import EgoPlugin
 
         return EgoPlugin
-    raise AttributeError(f"module 'bridge' has no attribute {name!r}")
+    raise AttributeError(f"module 'ecas.bridge' has no attribute {name!r}")
 
 
 __all__ = ["EgoPlugin"]

@@ -1,7 +1,7 @@
 """Key performance indicators of a run: footprint geometry and gaps, IACA, peak errors.
 
 * `footprint`, `rect_gap`: the project's own collision check (primary; SUMO's is per lane, see
-  ARCHITECTURE). Plain Python floats: called every 10 ms for each nearby obstacle.
+  docs/architecture.md). Plain Python floats: called every 10 ms for each nearby obstacle.
 * `iaca`: the paper's control-effort indicator (label IACA, after Chatzikomis et al.):
   IACA_u = 1 / (t_fin - t_in) * integral_{t_in}^{t_fin} |u| dt, trapezoidal.
 * `KPIAccumulator`: fed once per control step, keeps running integrals and extrema only

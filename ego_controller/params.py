@@ -187,7 +187,7 @@ SLIP_MODELS = ("kinematic", "steady_state", "dynamic")  # MPCParams.slip_model
 class MPCParams(Validated):
     """Planner settings shared by the three MPCs. ts and N from the paper; weights chosen here:
     lateral error dominates, heading second, speed tracking mild, input effort small; the
-    input bounds keep the kinematic model inside the tyres' linear range (see ARCHITECTURE)."""
+    input bounds keep the kinematic model inside the tyres' linear range (docs/architecture.md, "Modelling notes")."""
 
     ts_s: float = p(0.1, 0.01, 1.0, "s", "sampling time (paper)")
     horizon: int = p(14, 2, 100, "steps", "prediction horizon N (paper)")
@@ -427,7 +427,7 @@ class RobustParams(Validated):
     error at step 0, in the local frame at the ego, where psi = e_psi: so W needs the heading bound
     relative to the road, and the QP keeps the nominal's e_psi = psi - psi_r,k inside X_bar along the
     horizon (each future step is again step 0 of its own frame). The input box U has |delta| <= the
-    steering that gives max_lat_accel_mps2 at v_c (ARCHITECTURE: the disturbance set grows with the
+    steering that gives max_lat_accel_mps2 at v_c (docs/architecture.md: the disturbance set grows with the
     steering bound) and the planner's a_x bounds. The ancillary gain K is the LQR of (A_bar, B_bar)
     with the weights below."""
 

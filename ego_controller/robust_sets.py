@@ -393,7 +393,7 @@ def state_box(v_c_mps: float, mpc: MPCParams, robust: RobustParams) -> tuple[np.
 @functools.lru_cache(maxsize=256)
 def tube_sets(key: TubeKey) -> TubeSets:
     """The tube data of one parameter set, computed once (cached). Raises InfeasibleError when the
-    tightened sets are empty (ARCHITECTURE: fail loudly)."""
+    tightened sets are empty (docs/architecture.md: fail loudly)."""
     veh, mpc, rp, v_c = key.vehicle, key.mpc, key.robust, key.v_c_mps
     ts = mpc.ts_s
     speeds, models, A_bar, B_bar = lpv_models(v_c, ts, veh, rp.speed_spread, rp.n_vertices)

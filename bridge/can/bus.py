@@ -8,12 +8,13 @@
                                 connects separate processes without vcan (python-can docs,
                                 "Virtual Interfaces"); needs msgpack (python-can[multicast])
 
-Traps handled here (ARCHITECTURE.md): the virtual bus's send() blocks forever when a receiver's
-queue is full, so its queues are bounded, every send has a timeout (a full queue is a counted
-send error, never a hang) and the channel drains every queue every cycle; frames are built with
-Message(check=True), so a malformed frame never reaches the bus. The virtual bus deep-copies
-every frame for every receiver; `Frame` (a can.Message) makes that copy directly (its fields are
-immutable but the data, which is copied) instead of through copy.deepcopy, 3x faster.
+Traps handled here (docs/architecture.md, "Dependency traps"): the virtual bus's send() blocks
+forever when a receiver's queue is full, so its queues are bounded, every send has a timeout (a full
+queue is a counted send error, never a hang) and the channel drains every queue every cycle; frames
+are built with Message(check=True), so a malformed frame never reaches the bus. The virtual bus
+deep-copies every frame for every receiver; `Frame` (a can.Message) makes that copy directly (its
+fields are immutable but the data, which is copied) instead of through the slower copy.deepcopy
+(docs/performance.md).
 """
 
 from __future__ import annotations

@@ -12,12 +12,12 @@ signal's range is sent at the range's end (NaN is still refused).
 
 Hot path: decoding, the saturated encoding and the strict encoding of in-range values use a layout
 precompiled from the DBC (`Layout`: one 64-bit little-endian integer, shift, mask, two's complement,
-raw * scale + offset with cantools' own rounding), 4-5x faster than cantools' generic per-call path
-and equal to it byte for byte (tests/unit/test_can_codec.py checks it against cantools). The strict
-path accepts exactly what cantools' strict=True accepts (the same range test, minimum - |scale| 1e-6
-<= value <= maximum + |scale| 1e-6, skipped for a raw value in the signal's value table); anything
-else it hands to cantools, so every refusal carries cantools' own message. A message the layout
-cannot express (big-endian or float signals, multiplexing) always goes through cantools.
+raw * scale + offset with cantools' own rounding), faster than cantools' generic per-call path
+(docs/performance.md) and equal to it byte for byte (tests/unit/test_can_codec.py checks it against
+cantools). The strict path accepts exactly what cantools' strict=True accepts (the same range test,
+minimum - |scale| 1e-6 <= value <= maximum + |scale| 1e-6, skipped for a raw value in the signal's value
+table); anything else it hands to cantools, so every refusal carries cantools' own message. A message
+the layout cannot express (big-endian or float signals, multiplexing) always goes through cantools.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 """The planners' fallbacks when a step's QP gives no usable plan: the shifted previous plan while it is
 still valid, else braking in lane.
 
-A planner step never raises (ARCHITECTURE: the control loop falls back, counts it and goes on); these
+A planner step never raises (docs/architecture.md: the control loop falls back, counts it and goes on); these
 build the Plan it returns instead. The planner keeps its own state (previous plan, age, applied input)
 and counters; these functions only compute.
 """

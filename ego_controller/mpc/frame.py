@@ -1,7 +1,7 @@
 """The road-aligned local frame of a planner step and the records of a step's front end.
 
 Each step's QP is set in a frame with its origin at the ego's projection on the reference and its x
-axis along psi_ref there (ARCHITECTURE "Modelling notes": the paper's LTI model assumes small
+axis along psi_ref there (docs/architecture.md, "Modelling notes": the paper's LTI model assumes small
 headings, which holds in this frame on any curve). `Horizon` is what the obstacle rows need of the
 step, `Step` everything the QP assembly and the planners' hooks read.
 """

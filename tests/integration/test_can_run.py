@@ -161,8 +161,9 @@ def test_channel_hook_itself_changes_nothing(sc, runs, tmp_path, monkeypatch):
 
 
 def test_injected_faults_are_all_detected_and_no_corrupted_frame_reaches_the_plant(sc, tmp_path, monkeypatch):
-    """The issue's example faults: every corrupted frame is a CRC error, every frame the ECU
-    accepted is one the controller produced, and the plant got exactly the ECU's outputs."""
+    """The example fault spec of docs/can.md (drop, corrupt, delay, repeat): every corrupted frame is a CRC
+    error, every frame the ECU accepted is one the controller produced, and the plant got exactly the ECU's
+    outputs."""
     produced: set[bytes] = set()
     accepted: list[bytes] = []
     ecu_out: list[tuple] = []

@@ -1,4 +1,4 @@
-"""CAN faults in front of the target-ECU emulator (issue 7): drop, corrupt, delay, repeat, reorder,
+"""CAN faults in front of the target-ECU emulator (the hardening campaign): drop, corrupt, delay, repeat, reorder,
 masquerade (wrong data ID) and silence (controller stall), one at a time on a controlled command
 stream (the real CommandSender, FaultInjector and TargetEcu, no bus): each is detected by its own
 counter, as often as it was injected; nothing that failed a check reaches the plant; the safe state

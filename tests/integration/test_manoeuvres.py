@@ -153,7 +153,7 @@ def iso80():
 
 @pytest.mark.slow
 def test_iso3888_2_passes_at_80_kmh_with_torque_vectoring(iso80):
-    """The issue's case: entry at 80 km/h (within ENTRY_TOL_KMH), no cone touched, the course finished. The
+    """The standard's top speed here: entry at 80 km/h (within ENTRY_TOL_KMH), no cone touched, the course finished. The
     verdict is consistent with the cone gaps (pass only with every gap > 0). Measured closest cone +0.020 m
     (the line's clearance is 0.02 m); guard >= 0.005 m, a quarter of it: tracking moves by millimetres
     with the solver's tolerance. The ego brakes from the gate (section 3 below 60 km/h; the profile's

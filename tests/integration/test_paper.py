@@ -38,9 +38,9 @@ RADIUS_COLS = [
 @pytest.mark.slow
 def test_paper_quick_writes_tables_claims_and_figures(tmp_path):
     """The reduced grid (60/80 km/h; R = 500/750 m, TV on/off) runs every registered planner (one that
-    fails to build fails its cases, and this test): the tables have the issue's columns and one row per
-    (planner, speed) / (planner, radius, TV), the paper's values sit beside ours, claims.md lists C1..C9
-    with a verdict each, and C1 (no collision at high friction) holds."""
+    fails to build fails its cases, and this test): the tables have their columns (SPEED_COLS, RADIUS_COLS)
+    and one row per (planner, speed) / (planner, radius, TV), the paper's values sit beside ours, claims.md
+    lists C1..C9 with a verdict each, and C1 (no collision at high friction) holds."""
     res = run_paper(tmp_path, quick=True, workers=2, progress=False)
     planners = available_planners()
     assert planners == ("nominal", "offset_free", "robust")

@@ -1,7 +1,7 @@
-"""Soak (issue 7): dense looping traffic on long_loop (36 cars, every one faster than the ego, so they
-keep catching up with it, following it, overtaking and cutting back in). CI runs the 2-minute form;
-the issue's full 30 minutes: `ECAS_SOAK_MINUTES=30 pytest tests/integration/test_soak.py` or
-`ecas check --soak-minutes 30 --only soak` (measured once: see reliability.md)."""
+"""Soak (the hardening campaign's `soak` case): dense looping traffic on long_loop (36 cars, every one
+faster than the ego, so they keep catching up with it, following it, overtaking and cutting back in). CI
+runs the 2-minute form; the full 30 minutes: `ECAS_SOAK_MINUTES=30 pytest tests/integration/test_soak.py` or
+`ecas check --soak-minutes 30 --only soak` (its figures: docs/performance.md)."""
 
 from __future__ import annotations
 

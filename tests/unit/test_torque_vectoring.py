@@ -239,7 +239,7 @@ def test_saturated_lateral_force_leaves_no_longitudinal_budget():
 
 def test_non_finite_input_gives_zero_torque_and_counts():
     """A NaN anywhere in the inputs: zero torques, fault counted, no exception (the loop goes
-    on, ARCHITECTURE). A wrong number of friction values is a wiring error: ConfigError."""
+    on, docs/architecture.md). A wrong number of friction values is a wiring error: ConfigError."""
     tv = TorqueVectoring()
     cmd = tv.step(float("nan"), 20.0, 0.0, meas(), MU1)
     assert cmd.torques_nm == (0.0,) * 4 and tv.fault_count == 1
