@@ -34,7 +34,7 @@ SUBCOMMANDS = {
 }
 
 USAGE = (
-    "usage: ecas [--debug] <command> [args]\n\ncommands:\n"
+    "usage: ecas [--debug] <command> [args] | ecas --version\n\ncommands:\n"
     + "\n".join(f"  {name:<8} {doc}" for name, (_, doc) in SUBCOMMANDS.items())
     + "\n\n`ecas <command> --help` for a command's options."
 )
@@ -47,6 +47,11 @@ def main(argv: list[str] | None = None) -> int:
     if not argv or argv[0] in ("-h", "--help"):
         print(USAGE)
         return 0 if argv else 2
+    if argv[0] == "--version":  # the installed distribution's version (pyproject.toml [project] version)
+        from importlib.metadata import version
+
+        print(f"ecas {version('ecas')}")
+        return 0
     name, rest = argv[0], argv[1:]
     if name not in SUBCOMMANDS:
         from ecas.ego_controller.params import nearest
