@@ -18,7 +18,7 @@ What must stay clear is the ego's footprint, not only its CG: every half-plane i
 the ego's extent (half width, and its length times the sine of its heading relative to the line),
 see `ego_extent`.
 
-Passing-side rule (`choose_side`, documented in the README): for each obstacle,
+Passing-side rule (`choose_side`, documented in docs/planner.md): for each obstacle,
 1. an obstacle already laterally clear of the ego (lateral offset between them, measured across
    the road, larger than the inflated half-widths) keeps the ego on its own side: a "side"
    half-plane parallel to the road at the ego (`side_rows`) pushes the ego back into its own lane,

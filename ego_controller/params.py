@@ -494,7 +494,7 @@ class RobustParams(Validated):
         1.0,
         1e9,
         "1/m",
-        SLACK_DOC + "; 3e3 here (the dense_traffic scenario needs it, a chaotic case, see README)",
+        SLACK_DOC + "; 3e3 here (the dense_traffic scenario needs it, a chaotic case, see docs/design-notes.md)",
     )
     min_input_fraction: float = p(
         0.2,

@@ -1,7 +1,7 @@
 """`ecas ecu --can BUS`: the target-ECU emulator and the plant as their own process.
 
 The controller side runs elsewhere (`ecas run --can BUS --ecu remote`, another process or machine).
-The bus must reach across processes: socketcan:vcan0 (Linux; README: creating vcan0) or
+The bus must reach across processes: socketcan:vcan0 (Linux; docs/can.md: creating vcan0) or
 udp_multicast[:GROUP][,port=N] (python-can's UDP multicast bus; needs msgpack).
 
   --clock sync (default): lock-step with `ecas run --ecu remote` (SIM_SYNC frames); serves

@@ -1,4 +1,4 @@
-"""`ecas net build SPEC -o DIR`: SUMO networks from road specs (see sumo_nets/README.md and
+"""`ecas net build SPEC -o DIR`: SUMO networks from road specs (see docs/scenarios.md and
 tools/netbuild/)."""
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ def main(argv: list[str] | None = None) -> int:
     if not argv or argv[0] in ("-h", "--help"):
         print(
             "usage: ecas net build SPEC [SPEC ...] -o DIR\n\nBuild SUMO networks from road specs (TOML) with "
-            "netconvert; see sumo_nets/README.md for the spec format."
+            "netconvert; the spec format: docs/scenarios.md, \"Road specs\"."
         )
         return 0 if argv else 2
     if argv[0] != "build":

@@ -3,7 +3,7 @@
   none                          no bus: the plant gets the command by a direct call (fastest sweeps)
   virtual[:NAME]                python-can's in-process virtual bus (default); without NAME a channel
                                 name unique to this run, so concurrent runs never share a bus
-  socketcan:IFACE               Linux SocketCAN, e.g. vcan0 (README: how to create it)
+  socketcan:IFACE               Linux SocketCAN, e.g. vcan0 (docs/can.md: how to create it)
   udp_multicast[:GROUP][,port=N]  python-can's UDP multicast bus: the only built-in interface that
                                 connects separate processes without vcan (python-can docs,
                                 "Virtual Interfaces"); needs msgpack (python-can[multicast])

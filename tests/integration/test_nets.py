@@ -171,7 +171,7 @@ def route_is_connected(spec: RoadSpec, net) -> None:
 
 def test_every_network_is_shipped_with_its_files():
     assert {p.stem for p in SHIPPED} == EXPECTED
-    readme = (SUMO_NETS / "README.md").read_text()
+    readme = (SUMO_NETS.parent / "docs" / "scenarios.md").read_text()  # the table of networks
     for name in EXPECTED:
         assert f"`{name}`" in readme
         for p in written_paths(load_spec(SUMO_NETS / f"{name}.toml"), SUMO_NETS):

@@ -1,7 +1,7 @@
 """The offset-free and robust planners in SUMO: a representative subset of the shipped scenarios (the
 paper's case, the tightest paper curve, an overtaking of a moving lead, a braking lead, a 3-lane
 S-curve), each with torque vectoring on and off at mu = 1. Every run: no collision (footprints and
-SUMO), no road departure, completed. The whole table (all 19 scenarios) is in the README."""
+SUMO), no road departure, completed. Their results on every shipped scenario: docs/performance.md."""
 
 from __future__ import annotations
 
