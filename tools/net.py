@@ -13,7 +13,7 @@ def main(argv: list[str] | None = None) -> int:
     if not argv or argv[0] in ("-h", "--help"):
         print(
             "usage: ecas net build SPEC [SPEC ...] -o DIR\n\nBuild SUMO networks from road specs (TOML) with "
-            "netconvert; the spec format: docs/scenarios.md, \"Road specs\"."
+            'netconvert; the spec format: docs/scenarios.md, "Road specs".'
         )
         return 0 if argv else 2
     if argv[0] != "build":
