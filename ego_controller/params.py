@@ -120,6 +120,14 @@ class VehicleParams(Validated):
     front_overhang_m: float = p(0.93, 0.0, 3.0, "m", "front axle to front bumper; with lf gives the bumper")
     drag_coef_n_per_mps2: float = p(0.38, 0.0, 10.0, "N/(m/s)^2", "0.5 rho cd A = 0.5*1.2*0.30*2.1")
     rolling_resistance: float = p(0.012, 0.0, 0.1, "-", "rolling resistance coefficient, asphalt")
+    roll_stiffness_front_share: float = p(
+        0.6,
+        0.0,
+        1.0,
+        "-",
+        "front share of the roll stiffness: the front axle's share of the lateral load transfer "
+        "m a_y h (roll axis at the ground); a front anti-roll bar makes it > lr / L, as on most passenger cars",
+    )
 
     @property
     def wheelbase_m(self) -> float:
@@ -153,23 +161,68 @@ class LeadVehicleParams(Validated):
 
 @dataclass(frozen=True)
 class TyreParams(Validated):
-    """Pacejka Magic Formula coefficients (Pacejka 2012, 'Tire and Vehicle Dynamics', ch. 4),
-    simplified form F = D sin(C atan(B s - E (B s - atan(B s)))), D = mu Fz.
-    B, C, E: typical dry-asphalt passenger-car values (Pacejka 2012 tab. 4.1 order of magnitude;
-    also used by e.g. the CommonRoad vehicle models)."""
+    """Magic Formula 6.1 tyre, pure-slip force coefficients at zero camber and nominal pressure
+    (Pacejka 2012, "Tire and Vehicle Dynamics", 3rd ed., ch. 4, sec. 4.3.2; the formulas are in
+    ego_controller/tyres.py).
 
-    bx: float = p(11.0, 1.0, 40.0, "-", "longitudinal stiffness factor")
-    cx: float = p(1.65, 1.0, 2.0, "-", "longitudinal shape factor")
-    ex: float = p(0.2, -5.0, 1.0, "-", "longitudinal curvature factor")
-    by: float = p(9.0, 1.0, 40.0, "-", "lateral stiffness factor (per rad)")
-    cy: float = p(1.35, 1.0, 2.0, "-", "lateral shape factor")
-    ey: float = p(-0.5, -5.0, 1.0, "-", "lateral curvature factor")
-    relax_len_m: float = p(0.0, 0.0, 2.0, "m", "lateral relaxation length (0: none)")
+    Default values: the MF-Tyre 6.1 example parameter set of a 205/60R15 passenger-car tyre
+    (FITTYP 61, Fz0 = 4000 N, 200 kPa, measured at 16.7 m/s), as distributed in the file
+    `sample.tir` of the Modelica ExternData library (modelica-3rdparty/ExternData,
+    ExternData/Resources/Examples/sample.tir). Left out, so that the curves are odd and a left and
+    a right tyre are alike: the horizontal and vertical shifts (PHX*, PVX*, PHY*, PVY*), the
+    sign-dependent curvature terms (PEX4, PEY3), the camber and pressure terms, and the measured
+    combined-slip coefficients (combined slip: the similarity method, tyres.py says why).
+
+    Road friction: the road's mu is the MF friction scale lambda_mu (LMUX = LMUY = mu, Pacejka 2012
+    ch. 4): it scales the peak D, not the cornering or slip stiffness K, so B = K / (C D)
+    grows as mu falls and the slope at small slip is kept. mu = 1 is the tyre as measured.
+
+    Axle-specific: lky_front, lky_rear are the MF cornering-stiffness scale factors LKY of the two
+    axles. They stand for the effective axle cornering stiffness of a planar model, which on a real
+    car is lowered at the front by the steering-system compliance and lateral compliance steer
+    (Gillespie 1992, "Fundamentals of Vehicle Dynamics", ch. 6, the understeer gradient's
+    contributions); lky_front is set so that the plant's ISO 4138 understeer gradient at mu = 1 is
+    that of a passenger car (docs/vehicle-model.md gives the measurement)."""
+
+    fnomin_n: float = p(4000.0, 100.0, 1e5, "N", "FNOMIN, nominal (rated) wheel load Fz0")
+    unloaded_radius_m: float = p(0.3135, 0.1, 1.0, "m", "UNLOADED_RADIUS R0 (relaxation length)")
+    pcx1: float = p(1.579, 1.0, 2.0, "-", "PCX1, shape factor C_x")
+    pdx1: float = p(1.0422, 0.1, 3.0, "-", "PDX1, longitudinal friction mu_x at Fz0")
+    pdx2: float = p(-0.08285, -1.0, 1.0, "-", "PDX2, variation of mu_x with load")
+    pex1: float = p(0.11113, -10.0, 1.0, "-", "PEX1, curvature E_x at Fz0")
+    pex2: float = p(0.3143, -10.0, 10.0, "-", "PEX2, variation of E_x with load")
+    pex3: float = p(0.0, -10.0, 10.0, "-", "PEX3, variation of E_x with load squared")
+    pkx1: float = p(21.687, 1.0, 100.0, "-", "PKX1, slip stiffness K_x / Fz at Fz0")
+    pkx2: float = p(13.728, -100.0, 100.0, "-", "PKX2, variation of K_x / Fz with load")
+    pkx3: float = p(-0.4098, -10.0, 10.0, "-", "PKX3, exponent of K_x / Fz with load")
+    pcy1: float = p(1.337, 1.0, 2.0, "-", "PCY1, shape factor C_y")
+    pdy1: float = p(0.8785, 0.1, 3.0, "-", "PDY1, lateral friction mu_y at Fz0")
+    pdy2: float = p(-0.06452, -1.0, 1.0, "-", "PDY2, variation of mu_y with load")
+    pey1: float = p(-0.8057, -10.0, 1.0, "-", "PEY1, curvature E_y at Fz0")
+    pey2: float = p(-0.6046, -10.0, 10.0, "-", "PEY2, variation of E_y with load")
+    pky1: float = p(-15.324, -100.0, -0.5, "-", "PKY1, maximum of K_y / Fz0 (ISO sign: negative)")
+    pky2: float = p(1.715, 0.1, 10.0, "-", "PKY2, Fz / Fz0 at which K_y peaks")
+    pky4: float = p(2.0005, 1.0, 3.0, "-", "PKY4, curvature of K_y(Fz)")
+    pty1: float = p(1.8, 0.0, 10.0, "-", "PTY1, peak of the lateral relaxation length sigma_alpha / R0")
+    pty2: float = p(1.8, 0.1, 10.0, "-", "PTY2, Fz / Fz0 at which sigma_alpha peaks")
+    lky_front: float = p(
+        0.65, 0.1, 2.0, "-", "LKY of the front axle (effective: steering compliance, compliance steer)"
+    )
+    lky_rear: float = p(1.0, 0.1, 2.0, "-", "LKY of the rear axle")
+    lsgal: float = p(1.0, 0.0, 5.0, "-", "LSGAL, scale of the lateral relaxation length (0: no relaxation)")
 
 
 @dataclass(frozen=True)
 class PlantParams(Validated):
-    """Integration and actuator settings of the nonlinear two-track plant."""
+    """Integration and actuator settings of the nonlinear two-track plant.
+
+    Actuators per wheel (ego_controller/plant.py): an in-wheel motor for drive torque and a
+    hydraulic friction brake, each a first-order lag with a rate limit; the motor's torque is also
+    bounded by its power, |T omega| <= max_drive_power_w. A wheel's command > 0 is a motor torque
+    request, < 0 a brake torque request (the other actuator's target is then 0). The lags and
+    rates are chosen for an electric in-wheel motor (torque response of the current loop and the
+    inverter, tens of ms) and a brake whose torque follows the caliper pressure (brake torque =
+    pressure x a constant gain, so the pressure's lag and build-up rate carry over)."""
 
     dt_s: float = p(0.002, 1e-4, 0.002, "s", "fixed step, 500 Hz (>= 500 Hz required)")
     steer_time_constant_s: float = p(0.05, 0.0, 1.0, "s", "first-order steering actuator lag (EPS)")
@@ -177,6 +230,15 @@ class PlantParams(Validated):
     max_steer_rate_radps: float = p(0.6, 0.01, 10.0, "rad/s", "road-wheel slew limit of the actuator")
     max_drive_torque_nm: float = p(1200.0, 0.0, 1e5, "N m", "per wheel, in-wheel motor peak")
     max_brake_torque_nm: float = p(2500.0, 0.0, 1e5, "N m", "per wheel, friction brake")
+    max_drive_power_w: float = p(
+        50_000.0, 1.0, 1e7, "W", "per wheel, in-wheel motor peak power (1200 N m up to 40 rad/s = 45 km/h)"
+    )
+    motor_time_constant_s: float = p(0.02, 0.0, 1.0, "s", "first-order lag of the motor torque")
+    max_motor_rate_nmps: float = p(30_000.0, 1.0, 1e7, "N m/s", "motor torque slew limit (1200 N m in 40 ms)")
+    brake_time_constant_s: float = p(0.05, 0.0, 1.0, "s", "first-order lag of the brake torque (pressure)")
+    max_brake_rate_nmps: float = p(
+        12_500.0, 1.0, 1e7, "N m/s", "brake torque build-up / release limit (2500 N m in 0.2 s)"
+    )
     min_speed_mps: float = p(0.5, 0.01, 5.0, "m/s", "below this the slip uses this speed (regularised)")
 
 

@@ -25,26 +25,28 @@ wheel dynamics).
 * Wheel-centre velocities include the yaw-rate lever arms (track half-widths, lf, lr); slip ratio
   kappa = (omega R - v_long) / |v_long| and slip angle tan(alpha) = -v_lat / |v_long| in each
   wheel's frame [P ch. 1; R ch. 4], the denominator regularised to max(|v_long|, min_speed_mps).
-* Tyres: simplified Magic Formula F = D sin(C atan(B s - E (B s - atan(B s)))), D = mu Fz
-  [P ch. 4; R ch. 13], same B, C, E for all four tyres.
-  Combined slip: normalised-slip (similarity) method [P ch. 4, similarity method; also Bakker,
-  Nyborg & Pacejka 1987, SAE 870421]: kn = kappa / kappa_peak,
-  an = alpha / alpha_peak, rho = sqrt(kn^2 + an^2);
-  Fx = (kn / rho) Fx0(rho kappa_peak), Fy = (an / rho) Fy0(rho alpha_peak).
-  Since |Fx0|, |Fy0| <= D and (kn/rho)^2 + (an/rho)^2 = 1, sqrt(Fx^2 + Fy^2) <= mu Fz always, and
-  in the linear range the pure-slip stiffnesses B C D are kept exactly.
-  Optional lateral relaxation (TyreParams.relax_len_m > 0): the slip angle used by the tyre
-  follows the kinematic one with time constant sigma / |v| (first-order relaxation-length
-  model [P]), integrated exactly per step.
+* Tyres: Magic Formula 6.1 with load sensitivity, per axle (ego_controller/tyres.py: the
+  published passenger-car parameter set, the road's mu as the MF friction scale that keeps the
+  cornering stiffness, combined slip by the similarity method, so sqrt((Fx/Dx)^2 + (Fy/Dy)^2) <= 1
+  at every load and friction). The lateral slip is tan(alpha) = -v_lat / |v_long| (MF convention).
+  Lateral relaxation [P ch. 7]: the lateral slip the tyre sees follows the kinematic one with the
+  time constant sigma / |v| (sigma: the MF 6.1 relaxation length at the axle's static load,
+  tyres.relaxation_length_m), integrated exactly per step.
 * Vertical loads: static axle loads from lf, lr plus longitudinal and lateral load transfer from
   h_cg, the wheelbase and the track widths, using the previous step's body accelerations; the
-  lateral transfer is split between the axles in proportion to the static axle loads (rigid
-  body, no roll-stiffness distribution) [R ch. 4; KN]. Fz is clamped at 0 (wheel lift).
+  lateral transfer m a_y h (roll axis at the ground) is split between the axles by the
+  roll-stiffness distribution (VehicleParams.roll_stiffness_front_share) [Milliken & Milliken
+  1995, "Race Car Vehicle Dynamics", ch. 18, lateral load transfer]: with load-sensitive tyres a
+  front-biased share takes more grip and cornering stiffness off the front axle, i.e. more
+  understeer as a_y grows. Fz is clamped at 0 (wheel lift).
 * Steering actuator: command saturated to +-max_steer, first-order lag (exact discretisation),
   slew-rate limit, then saturation of the angle itself.
-* Wheel torques saturated to [-max_brake_torque_nm, +max_drive_torque_nm]. A negative torque is a
-  friction brake: it opposes the wheel's rotation and can stop the wheel but never reverse it
-  (Coulomb friction with stiction, resolved inside the implicit update below).
+* Wheel actuators (PlantParams): a command > 0 asks the in-wheel motor for drive torque, < 0 the
+  friction brake for brake torque (the other's target is then 0); each follows its target with a
+  first-order lag (exact discretisation) and a rate limit, the motor's torque also within its power,
+  T |omega| <= max_drive_power_w. The brake torque opposes the wheel's rotation and can stop the
+  wheel but never reverse it (Coulomb friction with stiction, resolved inside the implicit update
+  below).
 
 Integration: fixed step dt, semi-implicit Euler. The wheel spin is stiff at low speed (its
 eigenvalue is about -R^2 C_kappa / (J v), i.e. ~ -5000 1/s at 1 m/s against 1/dt = 500 1/s), and
@@ -72,36 +74,19 @@ import numpy as np
 from .errors import ConfigError, EcasError
 from .params import G_MPS2, PlantParams, TyreParams, VehicleParams
 from .types import VehicleMeasurement
+from .tyres import AxleTyre, combined_forces, relaxation_length_m, static_wheel_loads
 
-_atan = math.atan
 _sin = math.sin
 _cos = math.cos
-_sqrt = math.sqrt
 _exp = math.exp
 
 _V_ROLL_MPS = 0.1  # rolling resistance fades linearly to 0 below this speed (no chatter at rest)
-_RHO_EPS = 1e-12  # below this normalised combined slip the tyre forces are 0
+_OMEGA_POWER_MIN_RADPS = 1.0  # the motor power limit P / |omega| is evaluated at |omega| >= this
 
 
-def _peak_slip(b: float, c: float, e: float) -> float:
-    """Slip s at which the simplified MF D sin(C atan(B s - E (B s - atan(B s)))) peaks, i.e.
-    where C atan(phi) = pi/2. phi(B s) is increasing for E <= 1, so bisection on x = B s.
-    For C close to 1 the curve has no finite peak; the slip at x = 50 is used instead."""
-    target = math.tan(math.pi / (2.0 * c)) if c > 1.0 + 1e-9 else math.inf
-    lo, hi = 0.0, 50.0
-
-    def phi(x: float) -> float:
-        return x - e * (x - math.atan(x))
-
-    if phi(hi) <= target:
-        return hi / b
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if phi(mid) < target:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi) / b
+def _lag_gain(tau_s: float, dt_s: float) -> float:
+    """Per-step gain of a first-order lag x += (u - x) * gain, exact for a held input."""
+    return 1.0 if tau_s <= 0.0 else 1.0 - math.exp(-dt_s / tau_s)
 
 
 class Plant:
@@ -140,38 +125,47 @@ class Plant:
         # wheel positions relative to the CG in the body frame [m], order FL, FR, RL, RR
         hf, hr = 0.5 * vehicle.track_front_m, 0.5 * vehicle.track_rear_m
         self._pos = ((lf, hf), (lf, -hf), (-lr, hr), (-lr, -hr))
-        # vertical loads [N] = static -+ kx * ax -+ ky_axle * ay [R ch. 4; KN]; the lateral
-        # transfer per axle is m ay h / track times the axle's share of the static load.
+        # vertical loads [N] = static -+ kx * ax -+ ky_axle * ay [R ch. 4; Milliken ch. 18]: the
+        # lateral transfer per axle is m ay h / track times the axle's roll-stiffness share.
         # Front loses and rear gains under +ax; left loses and right gains under +ay.
-        self._fz_f0 = 0.5 * m * G_MPS2 * lr / wb
-        self._fz_r0 = 0.5 * m * G_MPS2 * lf / wb
+        self._fz_f0, self._fz_r0 = static_wheel_loads(vehicle)
         self._kx = 0.5 * m * h / wb  # N per m/s^2, per wheel
-        self._ky_f = m * h * (lr / wb) / vehicle.track_front_m  # N per m/s^2
-        self._ky_r = m * h * (lf / wb) / vehicle.track_rear_m
+        share = vehicle.roll_stiffness_front_share
+        self._ky_f = m * h * share / vehicle.track_front_m  # N per m/s^2
+        self._ky_r = m * h * (1.0 - share) / vehicle.track_rear_m
 
-        # Magic Formula [P ch. 4] and the normalised-slip peak values
-        self._bx, self._cx, self._ex = tyre.bx, tyre.cx, tyre.ex
-        self._by, self._cy, self._ey = tyre.by, tyre.cy, tyre.ey
-        self._kappa_pk = _peak_slip(tyre.bx, tyre.cx, tyre.ex)  # [-]
-        self._alpha_pk = _peak_slip(tyre.by, tyre.cy, tyre.ey)  # [rad]
-        self._sigma = tyre.relax_len_m
+        # tyres per wheel (front, front, rear, rear) and the lateral relaxation length per axle
+        front = AxleTyre.of(tyre, tyre.lky_front)
+        rear = AxleTyre.of(tyre, tyre.lky_rear)
+        self._tyres = (front, front, rear, rear)
+        sig_f = relaxation_length_m(tyre, self._fz_f0)
+        sig_r = relaxation_length_m(tyre, self._fz_r0)
+        self._relax = tyre.lsgal > 0.0 and sig_f > 0.0 and sig_r > 0.0
+        self._inv_sigma = (1.0 / sig_f, 1.0 / sig_f, 1.0 / sig_r, 1.0 / sig_r) if self._relax else (0.0,) * 4
         # 1 / (dt (R^2 / J + 4 / m)) [N s/m]: bounds the implicit wheel stiffness (module docstring)
         self._inv_h = 1.0 / (self._dt * (self._R**2 / self._J + 4.0 / m))
 
         # steering actuator
-        tau = params.steer_time_constant_s
-        self._steer_gain = 1.0 if tau <= 0.0 else 1.0 - math.exp(-self._dt / tau)
+        self._steer_gain = _lag_gain(params.steer_time_constant_s, self._dt)
         self._steer_step = params.max_steer_rate_radps * self._dt  # max change per step [rad]
         self._steer_max = params.max_steer_rad
+        # wheel actuators: motor (drive) and friction brake
         self._t_drive = params.max_drive_torque_nm
         self._t_brake = params.max_brake_torque_nm
+        self._p_drive = params.max_drive_power_w
+        self._motor_gain = _lag_gain(params.motor_time_constant_s, self._dt)
+        self._motor_step = params.max_motor_rate_nmps * self._dt
+        self._brake_gain = _lag_gain(params.brake_time_constant_s, self._dt)
+        self._brake_step = params.max_brake_rate_nmps * self._dt
 
         w0 = vx / self._R
         # X, Y, psi, vx, vy, r, omega FL, FR, RL, RR, delta
         self._s = [float(x), float(y), float(psi), float(vx), 0.0, 0.0, w0, w0, w0, w0, 0.0]
         self._ax = 0.0  # previous step's body accelerations [m/s^2], for the load transfer
         self._ay = 0.0
-        self._alpha_f = [0.0, 0.0, 0.0, 0.0]  # relaxed slip angles [rad] (relax_len_m > 0 only)
+        self._slip_y = [0.0, 0.0, 0.0, 0.0]  # relaxed lateral slips tan(alpha) [-] (relaxation on only)
+        self._motor = [0.0, 0.0, 0.0, 0.0]  # applied motor torques [N m], >= 0
+        self._brake = [0.0, 0.0, 0.0, 0.0]  # applied brake torques [N m], >= 0 (magnitude)
         self._mu = (1.0, 1.0, 1.0, 1.0)  # the last step's friction, for measure()
         self._n = 0
 
@@ -246,23 +240,20 @@ class Plant:
     ) -> tuple[Any, ...]:
         """Tyre and body forces at state s (load transfer from ax_prev, ay_prev).
 
-        Returns (FX, FY, MZ, fx, fy, fz, k, vden, alpha_kin): body-frame force sums [N] and
+        Returns (FX, FY, MZ, fx, fy, fz, k, vden, slip_kin, dmax): body-frame force sums [N] and
         yaw moment [N m] (tyres + drag + rolling resistance), and per-wheel lists: tyre forces in
         the wheel frame [N], loads [N], the longitudinal stiffness dFx/dkappa [N] used by the
-        implicit step (module docstring), regularised wheel speed [m/s] and the kinematic slip
-        angle [rad]."""
+        implicit step (module docstring), regularised wheel speed [m/s], the kinematic lateral
+        slip tan(alpha) [-] and the peak longitudinal force D_x [N]."""
         vx, vy, r = s[3], s[4], s[5]
         delta = s[10]
         cd, sd = _cos(delta), _sin(delta)
         R, vmin = self._R, self._vmin
-        bx, cx, ex = self._bx, self._cx, self._ex
-        by, cy, ey = self._by, self._cy, self._ey
-        kpk, apk = self._kappa_pk, self._alpha_pk
-        xpk, ypk = bx * kpk, by * apk  # B s at the peaks
-        relax = self._sigma > 0.0
         inv_h = self._inv_h
-        alpha_f = self._alpha_f
+        relax = self._relax
+        slip_y = self._slip_y
         pos = self._pos
+        tyres = self._tyres
 
         dfx = self._kx * ax_prev
         dfy_f = self._ky_f * ay_prev
@@ -280,7 +271,8 @@ class Plant:
         fz_l = [0.0, 0.0, 0.0, 0.0]
         k_l = [0.0, 0.0, 0.0, 0.0]
         vden_l = [0.0, 0.0, 0.0, 0.0]
-        akin_l = [0.0, 0.0, 0.0, 0.0]
+        skin_l = [0.0, 0.0, 0.0, 0.0]
+        dmax_l = [0.0, 0.0, 0.0, 0.0]
         FX = FY = MZ = 0.0
         for i in range(4):
             px, py = pos[i]
@@ -296,47 +288,29 @@ class Plant:
             vden = vl if vl >= 0.0 else -vl
             if vden < vmin:
                 vden = vmin
-            # slip ratio and slip angle [P ch. 1], alpha > 0 gives Fy > 0
+            # slip ratio and lateral slip tan(alpha) [P ch. 1, ch. 4], alpha > 0 gives Fy > 0
             kappa = (s[6 + i] * R - vl) / vden
-            alpha = -_atan(vt / vden)
-            akin_l[i] = alpha
+            sy = -vt / vden
+            skin_l[i] = sy
             if relax:
-                alpha = alpha_f[i]
+                sy = slip_y[i]
             fz = fzs[i]
             if fz < 0.0:
                 fz = 0.0
-            dmax = mus[i] * fz  # D = mu Fz
-            kn = kappa / kpk
-            an = alpha / apk
-            rho = _sqrt(kn * kn + an * an)
-            if rho > _RHO_EPS:
-                u = rho * xpk  # B s of the longitudinal MF at the combined slip
-                phi = u - ex * (u - _atan(u))
-                theta = cx * _atan(phi)
-                fx0 = dmax * _sin(theta)
-                u2 = rho * ypk
-                fy0 = dmax * _sin(cy * _atan(u2 - ey * (u2 - _atan(u2))))
-                fx = kn / rho * fx0
-                fy = an / rho * fy0
-                ksec = fx0 * bx / u  # secant Fx / kappa = Fx0(rho kpk) / (rho kpk)
-                # tangent dFx/dkappa of the combined force: an^2/rho^2 ksec + kn^2/rho^2 dFx0/ds
-                slope = dmax * cx * bx * _cos(theta) * (1.0 - ex + ex / (1.0 + u * u)) / (1.0 + phi * phi)
-                wk = kn * kn / (rho * rho)
-                k = ksec + wk * (slope - ksec)
-                # smallest stiffness with which the implicit step cannot overshoot zero slip
-                k_min = ksec - vden * inv_h
+            fx, fy, k, dmax = combined_forces(kappa, sy, fz, mus[i], tyres[i])
+            # smallest stiffness with which the implicit step cannot overshoot zero slip
+            if kappa != 0.0:
+                k_min = fx / kappa - vden * inv_h
                 if k < k_min:
                     k = k_min
-                if k < 0.0:
-                    k = 0.0
-            else:
-                fx = fy = 0.0
-                k = bx * cx * dmax  # initial slope B C D
+            if k < 0.0:
+                k = 0.0
             fx_l[i] = fx
             fy_l[i] = fy
             fz_l[i] = fz
             k_l[i] = k
             vden_l[i] = vden
+            dmax_l[i] = dmax
             if i < 2:  # wheel frame -> body frame
                 fxb = fx * cd - fy * sd
                 fyb = fx * sd + fy * cd
@@ -353,7 +327,42 @@ class Plant:
         elif roll < -1.0:
             roll = -1.0
         FX -= self._cdrag * vx * (vx if vx >= 0.0 else -vx) + self._froll * roll
-        return FX, FY, MZ, fx_l, fy_l, fz_l, k_l, vden_l, akin_l
+        return FX, FY, MZ, fx_l, fy_l, fz_l, k_l, vden_l, skin_l, dmax_l
+
+    def _actuators(self, t0: float, t1: float, t2: float, t3: float) -> None:
+        """One step of the motors and brakes towards the commands (module docstring, PlantParams)."""
+        tmax, bmax = self._t_drive, self._t_brake
+        gm, sm, gb, sb = self._motor_gain, self._motor_step, self._brake_gain, self._brake_step
+        p_max = self._p_drive
+        motor, brake, s = self._motor, self._brake, self._s
+        cmds = (t0, t1, t2, t3)
+        for i in range(4):
+            c = cmds[i]
+            if c >= 0.0:
+                tm = c if c < tmax else tmax
+                tb = 0.0
+            else:
+                tm = 0.0
+                tb = -c if -c < bmax else bmax
+            d = (tm - motor[i]) * gm
+            if d > sm:
+                d = sm
+            elif d < -sm:
+                d = -sm
+            m_i = motor[i] + d
+            w = s[6 + i]
+            w = w if w >= 0.0 else -w
+            if w < _OMEGA_POWER_MIN_RADPS:
+                w = _OMEGA_POWER_MIN_RADPS
+            if m_i * w > p_max:  # power limit of the motor
+                m_i = p_max / w
+            motor[i] = m_i
+            d = (tb - brake[i]) * gb
+            if d > sb:
+                d = sb
+            elif d < -sb:
+                d = -sb
+            brake[i] += d
 
     def _step(
         self,
@@ -369,10 +378,14 @@ class Plant:
     ) -> None:
         s = self._s
         dt = self._dt
-        FX, FY, MZ, fx_l, _fy, fz_l, k_l, vden_l, akin_l = self._forces(s, mu0, mu1, mu2, mu3, self._ax, self._ay)
+        self._actuators(t0, t1, t2, t3)
+        FX, FY, MZ, fx_l, _fy, _fz, k_l, vden_l, skin_l, dmax_l = self._forces(
+            s, mu0, mu1, mu2, mu3, self._ax, self._ay
+        )
         X, Y, psi, vx, vy, r = s[0], s[1], s[2], s[3], s[4], s[5]
         m, R, J = self._m, self._R, self._J
         cd = _cos(s[10])
+        motor, brake = self._motor, self._brake
 
         # Longitudinal subsystem (vx and the four wheel speeds), linearly implicit Euler.
         # Per wheel i with stiffness k_i = dFx/dkappa and g_i = dt k_i / vden_i [kg]:
@@ -382,11 +395,10 @@ class Plant:
         # so dw_i = (b_i + R g_i e_i dvx) / (J + R^2 g_i), and dvx from the arrow-shaped system.
         # Friction brake: Coulomb torque opposing rotation with stiction; it can stop a wheel but
         # not reverse it. The lock decision uses dvx from a first pass that treats the brake as a
-        # plain torque; dvx is then recomputed from the body equation with the final wheel speeds,
-        # and a wheel whose linearised force Fx_i' would leave [-mu Fz, mu Fz] (e.g. a wheel
-        # that locked within the step) enters the body with that clamped force instead.
-        tmax, tmin = self._t_drive, -self._t_brake
-        ts = [t0, t1, t2, t3]
+        # plain torque against the present rotation; dvx is then recomputed from the body equation
+        # with the final wheel speeds, and a wheel whose linearised force Fx_i' would leave
+        # [-D_x, D_x] (e.g. a wheel that locked within the step) enters the body with that clamped
+        # force instead.
         gs = [0.0, 0.0, 0.0, 0.0]
         js = [0.0, 0.0, 0.0, 0.0]
         bs = [0.0, 0.0, 0.0, 0.0]
@@ -395,52 +407,42 @@ class Plant:
         num = b0
         den = m
         for i in range(4):
-            t = ts[i]
-            if t > tmax:
-                t = tmax
-            elif t < tmin:
-                t = tmin
-            ts[i] = t
             e = cd if i < 2 else 1.0
             g = dt * k_l[i] / vden_l[i]
             ji = J + R * R * g
-            b = dt * (t - R * fx_l[i])
+            b = dt * (motor[i] - R * fx_l[i])  # motor torque and tyre force, without the brake
             gs[i] = g
             js[i] = ji
             bs[i] = b
-            # eliminate dw_i from the body equation
-            num += e * g * R * b / ji
+            tb = brake[i] if s[6 + i] >= 0.0 else -brake[i]
+            # eliminate dw_i from the body equation (brake as a plain torque in this first pass)
+            num += e * g * R * (b - dt * tb) / ji
             den += e * e * g * J / ji
         dvx = num / den  # first pass
         num = b0
         den = m
         for i in range(4):
-            t = ts[i]
             e = cd if i < 2 else 1.0
             g, ji = gs[i], js[i]
             w = s[6 + i]
-            if t >= 0.0:
-                w_n = w + (bs[i] + R * g * e * dvx) / ji
+            w_free = w + (bs[i] + R * g * e * dvx) / ji  # without the brake
+            db = dt * brake[i] / ji
+            if w_free > db:
+                w_n = w_free - db
+            elif w_free < -db:
+                w_n = w_free + db
             else:
-                w_free = w + (bs[i] - dt * t + R * g * e * dvx) / ji  # without the brake
-                db = -dt * t / ji
-                if w_free > db:
-                    w_n = w_free - db
-                elif w_free < -db:
-                    w_n = w_free + db
-                else:
-                    w_n = 0.0
+                w_n = 0.0
             s[6 + i] = w_n
             dws[i] = w_n - w
             num += e * g * R * (w_n - w)
             den += e * e * g
         dvx = num / den
-        mus = (mu0, mu1, mu2, mu3)
         for i in range(4):
             e = cd if i < 2 else 1.0
             g = gs[i]
             f_new = fx_l[i] + g * (R * dws[i] - e * dvx) / dt
-            f_max = mus[i] * fz_l[i]
+            f_max = dmax_l[i]
             if f_new > f_max or f_new < -f_max:
                 f_new = f_max if f_new > 0.0 else -f_max
                 # replace the wheel's linear term by the clamped force change (same dvx pass)
@@ -465,11 +467,12 @@ class Plant:
         self._ax = dvx / dt - r * vy
         self._ay = FY / m
 
-        # lateral relaxation: exact first-order lag with time constant sigma / v [P]
-        if self._sigma > 0.0:
-            af = self._alpha_f
+        # lateral relaxation: exact first-order lag with time constant sigma / v [P ch. 7]
+        if self._relax:
+            sl = self._slip_y
+            inv_sig = self._inv_sigma
             for i in range(4):
-                af[i] += (akin_l[i] - af[i]) * (1.0 - _exp(-dt * vden_l[i] / self._sigma))
+                sl[i] += (skin_l[i] - sl[i]) * (1.0 - _exp(-dt * vden_l[i] * inv_sig[i]))
 
         # steering actuator: saturate command, first-order lag, slew limit, saturate angle
         smax = self._steer_max
@@ -525,7 +528,7 @@ class Plant:
         current load transfer, i.e. exactly what the next step will apply for the same mu
         (mu = 1 before the first step)."""
         s = self._s
-        FX, FY, _mz, fx, fy, fz, _k, _v, _a = self._forces(s, *self._mu, self._ax, self._ay)
+        FX, FY, _mz, fx, fy, fz, _k, _v, _a, _d = self._forces(s, *self._mu, self._ax, self._ay)
         return VehicleMeasurement(
             X=s[0],
             Y=s[1],

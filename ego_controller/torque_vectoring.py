@@ -88,6 +88,7 @@ import numpy as np
 from .errors import ConfigError
 from .params import G_MPS2, PlantParams, TVParams, TyreParams, VehicleParams
 from .types import VehicleMeasurement, Wheels4
+from .tyres import linear_understeer_gradient
 
 YAW_RATE_TAU_S = 0.1
 """s, time constant of the yaw-rate tracking in G_z* = I_z (r_ref - r) / tau. Chosen below the
@@ -218,14 +219,10 @@ class TorqueVectoring:
 
         m = vehicle.mass_kg
         length = vehicle.wheelbase_m
-        # understeer gradient K_us [rad/(m/s^2)] at mu = 1 (Rajamani 2012 sec. 3.5):
-        # K_us = (M / L) (l_r / C_f - l_f / C_r), C = B C D (MF slope at zero slip) per axle at
-        # the static load; with D = mu F_z, K_us(mu) = K_us(1) / mu.
-        fz_front = m * G_MPS2 * vehicle.lr_m / length
-        fz_rear = m * G_MPS2 * vehicle.lf_m / length
-        c_front = tyre.by * tyre.cy * fz_front  # N/rad at mu = 1
-        c_rear = tyre.by * tyre.cy * fz_rear
-        k_us = (m / length) * (vehicle.lr_m / c_front - vehicle.lf_m / c_rear)
+        # understeer gradient K_us [rad/(m/s^2)] of the linear single-track model at the static
+        # axle loads, K_us = (M / L) (l_r / C_f - l_f / C_r) (Rajamani 2012 sec. 3.5), from the
+        # plant's tyres (ego_controller/tyres.py)
+        k_us = linear_understeer_gradient(vehicle, tyre)
         self.k_us_mu1 = 0.0 if abs(k_us) < 1e-12 else k_us  # exactly neutral: rounding noise only
         self._c = (
             m,

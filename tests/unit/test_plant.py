@@ -14,12 +14,17 @@ from hypothesis import strategies as st
 
 from ecas.ego_controller.errors import EcasError
 from ecas.ego_controller.params import G_MPS2, PlantParams, TyreParams, VehicleParams
+from ecas.ego_controller.tyres import linear_understeer_gradient
 from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.types import VehicleMeasurement
 
 VEH = VehicleParams()
 TYRE = TyreParams()
 PAR = PlantParams()
+# actuators without lag or rate limit (the wheel torques act within the step, as a command)
+INSTANT = PlantParams(
+    motor_time_constant_s=0.0, brake_time_constant_s=0.0, max_motor_rate_nmps=1e7, max_brake_rate_nmps=1e7
+)
 MU1 = (1.0, 1.0, 1.0, 1.0)
 ZERO_T = (0.0, 0.0, 0.0, 0.0)
 
@@ -58,18 +63,15 @@ def test_initial_state_and_api():
 
 def test_steady_state_cornering_matches_linear_bicycle():
     """At 20 m/s and ~1 m/s^2 the tyres are linear, so the yaw rate must follow the linear
-    bicycle gain r/delta = v / (L + K_us v^2), K_us = m/L (lr/C_af - lf/C_ar), with axle
-    cornering stiffness C_a = 2 By Cy mu Fz_static (the MF slope at zero slip). 5 % tolerance
-    (brief); the expected residual from two-track geometry, small nonlinearity and the 0.04 %
-    speed drift is < 1 %. Note: with equal tyres and D = mu Fz both axles' C_a are proportional
-    to their static loads, so K_us = 0 for this plant (neutral steer)."""
+    bicycle gain r/delta = v / (L + K_us v^2), K_us = m/L (lr/C_af - lf/C_ar), with the axle
+    cornering stiffnesses C_a of the MF tyres at the static loads (tyres.axle_cornering_stiffness).
+    5 % tolerance; the expected residual from two-track geometry, the lateral load transfer of
+    1 m/s^2 (it lowers an axle's stiffness by the curvature of K_y(Fz), ~1 %) and the speed drift is
+    a few per cent at most."""
     v0 = 20.0
-    L, m = VEH.wheelbase_m, VEH.mass_kg
-    fz_f = m * G_MPS2 * VEH.lr_m / (2 * L)
-    fz_r = m * G_MPS2 * VEH.lf_m / (2 * L)
-    c_af = 2 * TYRE.by * TYRE.cy * fz_f
-    c_ar = 2 * TYRE.by * TYRE.cy * fz_r
-    k_us = m / L * (VEH.lr_m / c_af - VEH.lf_m / c_ar)
+    L = VEH.wheelbase_m
+    k_us = linear_understeer_gradient(VEH, TYRE)
+    assert k_us > 0.0  # the plant understeers (params.TyreParams.lky_front)
     delta = 1.0 * (L + k_us * v0**2) / v0**2  # ay = v r = 1 m/s^2
     torque = resistance_n(v0) * VEH.wheel_radius_m / 4.0  # balance drag and rolling resistance
     p = Plant(vx=v0)
@@ -82,10 +84,10 @@ def test_steady_state_cornering_matches_linear_bicycle():
 
 
 def test_lateral_acceleration_bounded_by_friction():
-    """On mu = 0.4 the combined-slip tyres can give at most 0.4 m g in total, so a steering
-    ramp at 20 m/s must not produce |ay| > 0.4 g (5 % margin from the brief; by construction
-    the bound is exact, |F| <= mu Fz per tyre, and the loads sum to m g without wheel lift).
-    It must also get close (> 0.9 * 0.4 g) to show the test is not vacuous."""
+    """On mu = 0.4 the tyres can give at most mu mu_y(Fz) Fz each (mu_y < 0.95 at every load of this
+    car), so a steering ramp at 20 m/s must not produce |ay| > 0.4 g (5 % margin for the front
+    wheels' longitudinal forces turned by the steering angle). It must also get close (> 0.8 * 0.4 g,
+    the lower end of a passenger car's maximum lateral acceleration) to show the test is not vacuous."""
     mu = (0.4,) * 4
     p = Plant(vx=20.0)
     ay_max = 0.0
@@ -96,12 +98,13 @@ def test_lateral_acceleration_bounded_by_friction():
         ay_max = max(ay_max, abs(p.measure().ay))
     assert np.all(np.isfinite(p.state_vector()))
     assert ay_max <= 0.4 * G_MPS2 * 1.05
-    assert ay_max >= 0.9 * 0.4 * G_MPS2
+    assert ay_max >= 0.8 * 0.4 * G_MPS2
 
 
 def test_friction_bound_per_tyre_any_state():
     """Property: for any state and friction the combined-slip forces of every tyre stay
-    inside the friction circle, sqrt(fx^2 + fy^2) <= mu Fz (1e-9 relative: rounding only)."""
+    inside the friction ellipse, (fx / D_x)^2 + (fy / D_y)^2 <= 1 with D = mu mu_x,y(Fz) Fz
+    (1e-9 relative: rounding only)."""
 
     @settings(max_examples=200, deadline=None)
     @given(
@@ -124,7 +127,12 @@ def test_friction_bound_per_tyre_any_state():
         m = p.measure()
         for i in range(4):
             assert m.fz[i] >= 0.0
-            assert math.hypot(m.fx[i], m.fy[i]) <= mu[i] * m.fz[i] * (1 + 1e-9) + 1e-9
+            mux, muy = p._tyres[i].friction(m.fz[i])
+            dx, dy = mu[i] * mux * m.fz[i], mu[i] * muy * m.fz[i]
+            if dx <= 1e-9:
+                assert abs(m.fx[i]) <= 1e-9 and abs(m.fy[i]) <= 1e-9
+                continue
+            assert math.hypot(m.fx[i] / dx, m.fy[i] / dy) <= 1.0 + 1e-9
 
     check()
 
@@ -153,13 +161,13 @@ def test_straight_coasting_stays_straight_and_slows_by_resistance_only():
 def test_hard_braking_stops_without_reversing(mu):
     """Full brake torque from 20 m/s: the car stops, no wheel ever turns backwards, the car
     never rolls backwards, and it stays stopped. The deceleration cannot exceed
-    mu g + (drag + rolling resistance)/m (tyre force <= mu Fz, loads sum to m g): 1 % margin
-    for the one-step-late load transfer. Locked wheels give less than the peak, so the mean
+    mu mu_x,max g + (drag + rolling resistance)/m (tyre force <= mu mu_x(Fz) Fz, mu_x(Fz) <= mu_x(0)
+    as it falls with load; loads sum to m g): 1 % margin for the one-step-late load transfer. Locked wheels give less than the peak, so the mean
     deceleration lies between 0.5 mu g and the bound."""
     p = Plant(vx=20.0)
     mus = (mu,) * 4
     brake = (-PAR.max_brake_torque_nm * 2,) * 4  # beyond the limit: saturated
-    bound = mu * G_MPS2 + resistance_n(20.0) / VEH.mass_kg
+    bound = (mu * (TYRE.pdx1 - TYRE.pdx2)) * G_MPS2 + resistance_n(20.0) / VEH.mass_kg
     t_stop = None
     ax_min = 0.0
     for _ in range(round(10.0 / p.dt_s)):
@@ -219,8 +227,9 @@ def test_no_chatter_after_brake_release_at_low_speed():
     """Regression: releasing a locked brake at 0.25 m/s jumps the slip across the whole tyre
     curve in one step; a plain tangent linearisation then limit-cycles between +-0.13 m/s slip.
     The floored stiffness must let the slip settle monotonically (no step-to-step sign
-    alternation of its change) to the rolling-resistance-free rolling slip (~1e-5 m/s)."""
-    p = Plant(vx=1.0)
+    alternation of its change) to the rolling-resistance-free rolling slip (~1e-5 m/s). Instant
+    actuators (no lag, no rate limit) so that the brake torque jumps as in the regression."""
+    p = Plant(params=INSTANT, vx=1.0)
     p.advance(0.1, 0.0, (-PAR.max_brake_torque_nm,) * 4, MU1)
     assert p.state_vector()[6] == 0.0  # locked
     slip = []
@@ -283,12 +292,12 @@ def test_torque_saturation():
 
 
 def test_lateral_relaxation_same_steady_state_slower_response():
-    """With relax_len_m = 0.5 the slip angles lag (time constant 0.5 m / 20 m/s = 25 ms): the
-    yaw rate after 50 ms is lower than without relaxation, the steady state is the same
-    (0.5 %: only the slightly different speed drift)."""
+    """With the MF relaxation length (~0.4 m at the static loads: time constant ~20 ms at 20 m/s) the
+    slips lag: the yaw rate after 50 ms is lower than without relaxation (lsgal = 0), the steady
+    state is the same (0.5 %: only the slightly different speed drift)."""
     res = []
-    for sigma in (0.0, 0.5):
-        p = Plant(tyre=TyreParams(relax_len_m=sigma), vx=20.0)
+    for scale in (0.0, 1.0):
+        p = Plant(tyre=TyreParams(lsgal=scale), vx=20.0)
         p.advance(0.05, 0.0066, ZERO_T, MU1)
         r_early = p.measure().r
         p.advance(3.0, 0.0066, ZERO_T, MU1)
@@ -334,8 +343,8 @@ def test_bad_construction_and_duration():
 
 @pytest.mark.bench
 def test_step_cost_smoke():
-    """Performance guard, generous against machine load: one step must cost < 100 us (the
-    budget is 30 us; ~13 us measured on the development machine)."""
+    """Performance guard, generous against machine load: one step must cost < 100 us (`ecas bench
+    run` measures the real figures)."""
     p = Plant(vx=20.0)
     torques = (50.0,) * 4
     best = math.inf
