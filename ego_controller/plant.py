@@ -67,13 +67,14 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from .errors import ConfigError, EcasError
 from .params import G_MPS2, PlantParams, TyreParams, VehicleParams
-from .types import VehicleMeasurement
+from .types import VehicleMeasurement, Wheels4
 from .tyres import AxleTyre, combined_forces, relaxation_length_m, static_wheel_loads
 
 _sin = math.sin
@@ -82,6 +83,15 @@ _exp = math.exp
 
 _V_ROLL_MPS = 0.1  # rolling resistance fades linearly to 0 below this speed (no chatter at rest)
 _OMEGA_POWER_MIN_RADPS = 1.0  # the motor power limit P / |omega| is evaluated at |omega| >= this
+
+
+@dataclass(frozen=True)
+class ActuatorTorques:
+    """Applied torques per wheel (FL, FR, RL, RR) [N m]: motor drive torque (>= 0) and brake torque
+    magnitude (>= 0, opposing the wheel's rotation)."""
+
+    motor_nm: Wheels4
+    brake_nm: Wheels4
 
 
 def _lag_gain(tau_s: float, dt_s: float) -> float:
@@ -178,6 +188,11 @@ class Plant:
     @property
     def dt_s(self) -> float:
         return self._dt
+
+    def actuator_torques(self) -> ActuatorTorques:
+        """The wheel actuators' present torques (what acts on the wheels in the next step's update)."""
+        m, b = self._motor, self._brake
+        return ActuatorTorques((m[0], m[1], m[2], m[3]), (b[0], b[1], b[2], b[3]))
 
     def state_vector(self) -> np.ndarray:
         """Copy of the 11 states: X, Y, psi, vx, vy, r, omega FL, FR, RL, RR, delta."""

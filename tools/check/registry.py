@@ -12,7 +12,7 @@ from .determinism import case_pool_vs_dask, case_two_processes
 from .limits import case_limits
 from .soak import case_soak
 from .solver_faults import case_infeasible, case_solver
-from .standard_manoeuvres import case_fmvss, case_iso
+from .standard_manoeuvres import case_fmvss, case_iso, case_iso4138, case_iso7401
 from .sumo_faults import SUMO_CASES, case_sumo
 
 
@@ -100,4 +100,9 @@ def campaign(quick: bool = False, soak_minutes: float = 2.0) -> list[Case]:
         ("manoeuvre.iso3888_2_tv_off", False, "... TV off"),
     ):
         cases.append(Case(name, "manoeuvre", what, case_iso, {"tv": tv}))
+    for mu in (1.0, 0.4):
+        what = f"ISO 4138 steady-state circular driving, R 100 m, mu {mu:g}: understeer gradient"
+        cases.append(Case(f"manoeuvre.iso4138_mu{mu * 10:02.0f}", "manoeuvre", what, case_iso4138, {"mu": mu}))
+        what = f"ISO 7401 step steer at 80 km/h, mu {mu:g}: yaw-rate response time"
+        cases.append(Case(f"manoeuvre.iso7401_mu{mu * 10:02.0f}", "manoeuvre", what, case_iso7401, {"mu": mu}))
     return cases

@@ -1,6 +1,8 @@
 """Cases `manoeuvre.*`: FMVSS 126 sine with dwell with torque vectoring (must pass) and without (reported);
 ISO 3888-2 double lane change at 80 km/h with torque vectoring (must pass: no cone touched) and without
-(reported), each with its series 40..80 km/h (ecas.tools.manoeuvres)."""
+(reported), each with its series 40..80 km/h; the plant's own characteristics: ISO 4138 steady-state
+circular driving (the understeer gradient must lie in a passenger car's range, KUS_RANGE_DEG_PER_G) and
+ISO 7401 step steer (the yaw-rate response time in T_R_RANGE_S) (ecas.tools.manoeuvres)."""
 
 from __future__ import annotations
 
@@ -8,6 +10,9 @@ import json
 from pathlib import Path
 
 from .common import CaseResult
+
+KUS_RANGE_DEG_PER_G = (1.5, 4.0)  # a passenger car's understeer gradient (road-wheel angle per g)
+T_R_RANGE_S = (0.1, 0.5)  # yaw-rate response time of a passenger car's step steer at 80 km/h (loose)
 
 
 def case_fmvss(out: str, tv: bool) -> CaseResult:
@@ -59,4 +64,46 @@ def case_iso(out: str, tv: bool) -> CaseResult:
         "holds": r["pass"] if tv else True,
         "outcome": outcome,
         "details": {**r, "series_highest_passed_kmh": highest},
+    }
+
+
+def case_iso4138(out: str, mu: float) -> CaseResult:
+    from ecas.tools.manoeuvres.figures import iso4138_plot
+    from ecas.tools.manoeuvres.steady_circle import iso4138
+
+    r = iso4138(mu)
+    Path(out).mkdir(parents=True, exist_ok=True)
+    (Path(out) / "iso4138.json").write_text(json.dumps(r, indent=2))
+    iso4138_plot(Path(out) / "iso4138.png", [r])
+    k = r["understeer_gradient_deg_per_g"]
+    lo, hi = KUS_RANGE_DEG_PER_G
+    ay = r["max_steady_ay_mps2"]
+    return {
+        "injected": f"{len(r['points'])} speed steps on R = {r['radius_target_m']:.0f} m, mu {mu:g}",
+        "detected": f"K = {k:.2f} deg/g",
+        "holds": lo <= k <= hi,
+        "outcome": f"understeer gradient {k:.2f} deg/g (range {lo:g}..{hi:g}), max steady a_y {ay:.2f} m/s^2 "
+        f"= {ay / (mu * 9.81):.2f} mu g",
+        "details": {k2: v for k2, v in r.items() if k2 != "points"},
+    }
+
+
+def case_iso7401(out: str, mu: float) -> CaseResult:
+    from ecas.tools.manoeuvres.figures import iso7401_plot
+    from ecas.tools.manoeuvres.step_steer import iso7401
+
+    r = iso7401(mu, with_series=True)
+    Path(out).mkdir(parents=True, exist_ok=True)
+    iso7401_plot(Path(out) / "iso7401.png", [r])
+    slim = {k: v for k, v in r.items() if k != "series"}
+    (Path(out) / "iso7401.json").write_text(json.dumps(slim, indent=2))
+    t_r = r["yaw_rate_response_time_s"]
+    lo, hi = T_R_RANGE_S
+    return {
+        "injected": f"road-wheel step to {r['steady_ay_mps2']:.2f} m/s^2 at {r['speed_kmh']:.0f} km/h, mu {mu:g}",
+        "detected": f"T_r {t_r:.3f} s",
+        "holds": lo <= t_r <= hi,
+        "outcome": f"yaw-rate response time {t_r:.3f} s (range {lo:g}..{hi:g}), peak response time "
+        f"{r['yaw_rate_peak_response_time_s']:.3f} s, overshoot {100 * r['yaw_rate_overshoot']:.1f} %",
+        "details": slim,
     }

@@ -27,6 +27,12 @@ corners where they are) keeps ISO_CLEARANCE_M from the limits, with the nominal 
 single-track prediction (ISO_MPC), the free space around the line as its road.
 At a constant 80 km/h the course has no line for this car within mu g (`best_line` at zero clearance),
 hence the braking profile.
+
+ISO 4138 steady-state circular driving, `iso4138` (steady_circle.py): constant radius 100 m, speed
+stepped (a_y 0.5 m/s^2 apart, finer towards the limit); the points, the understeer gradient fitted
+over a_y <= 0.4 mu g and the maximum steady lateral acceleration; torque vectoring off.
+ISO 7401 step steer, `iso7401` (step_steer.py): 80 km/h, a road-wheel step to 4 m/s^2 steady (at most
+0.45 mu g); yaw-rate response time, peak response time, overshoot; torque vectoring off.
 """
 
 from __future__ import annotations
@@ -46,7 +52,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(
         prog="ecas manoeuvre", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
-    ap.add_argument("name", choices=("fmvss126", "iso3888-2"))
+    ap.add_argument("name", choices=("fmvss126", "iso3888-2", "iso4138", "iso7401"))
     ap.add_argument("--speed-kmh", type=float, default=80.0, help="iso3888-2 entry speed")
     ap.add_argument(
         "--series",
@@ -58,7 +64,7 @@ def main(argv: list[str] | None = None) -> int:
         type=Path,
         default=None,
         help="write DIR/fmvss126.json, or DIR/iso3888_2.json and DIR/iso3888_2.png "
-        "(with --series: DIR/iso3888_2_series.json)",
+        "(with --series: DIR/iso3888_2_series.json), or DIR/iso4138.json and .png, or DIR/iso7401.json and .png",
     )
     ap.add_argument(
         "--mu", type=float, default=1.0, help=f"road friction coefficient, ({FRICTION.lo:g}, {FRICTION.hi:g}]"
@@ -71,6 +77,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if args.name == "iso3888-2":
         return _iso_cli(args)
+    if args.name in ("iso4138", "iso7401"):
+        return _vehicle_cli(args)
     results = [fmvss126(True, args.mu), fmvss126(False, args.mu)]
     for res in results:
         print(
@@ -88,6 +96,51 @@ def main(argv: list[str] | None = None) -> int:
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / "fmvss126.json").write_text(json.dumps(results, indent=2))
+    return 0
+
+
+def _vehicle_cli(args: argparse.Namespace) -> int:
+    """ISO 4138 or ISO 7401 at --mu: print the characteristic values; --out writes the JSON and the figure."""
+    from ecas.tools.manoeuvres import figures
+
+    if args.name == "iso4138":
+        from ecas.tools.manoeuvres.steady_circle import iso4138
+
+        res = iso4138(args.mu)
+        print(
+            f"ISO 4138 constant radius {res['radius_target_m']:.0f} m, mu {args.mu:g}: understeer gradient "
+            f"{res['understeer_gradient_deg_per_g']:.2f} deg/g (road wheel, fit a_y <= "
+            f"{res['fit_ay_max_mps2']:.2f} m/s^2), max steady a_y {res['max_steady_ay_mps2']:.2f} m/s^2 = "
+            f"{res['max_steady_ay_mps2'] / (args.mu * 9.81):.2f} mu g"
+        )
+        print("   v [m/s]  R [m]   a_y [m/s^2]  delta [rad]  beta [rad]  r [rad/s]  steady")
+        for p in res["points"]:
+            print(
+                f"  {p['v_mps']:7.2f}  {p['radius_m']:6.1f}  {p['ay_mps2']:8.3f}    {p['delta_rad']:8.4f}   "
+                f"{p['beta_rad']:8.4f}   {p['r_radps']:7.4f}   {'yes' if p['steady'] else 'NO'}"
+            )
+        if args.out:
+            args.out.mkdir(parents=True, exist_ok=True)
+            (args.out / "iso4138.json").write_text(json.dumps(res, indent=2))
+            png = figures.iso4138_plot(args.out / "iso4138.png", [res])
+            print(f"wrote {args.out / 'iso4138.json'} and {png}")
+        return 0
+    from ecas.tools.manoeuvres.step_steer import iso7401
+
+    res = iso7401(args.mu, with_series=args.out is not None)
+    print(
+        f"ISO 7401 step steer at {res['speed_kmh']:.0f} km/h, mu {args.mu:g}, a_y {res['steady_ay_mps2']:.2f} m/s^2: "
+        f"yaw-rate response time {res['yaw_rate_response_time_s']:.3f} s, peak response time "
+        f"{res['yaw_rate_peak_response_time_s']:.3f} s, overshoot {100 * res['yaw_rate_overshoot']:.1f} %, "
+        f"a_y response time {res['lateral_acceleration_response_time_s']:.3f} s, yaw-rate gain "
+        f"{res['yaw_rate_gain_per_s']:.2f} 1/s"
+    )
+    if args.out:
+        args.out.mkdir(parents=True, exist_ok=True)
+        png = figures.iso7401_plot(args.out / "iso7401.png", [res])
+        slim = {k: v for k, v in res.items() if k != "series"}
+        (args.out / "iso7401.json").write_text(json.dumps(slim, indent=2))
+        print(f"wrote {args.out / 'iso7401.json'} and {png}")
     return 0
 
 

@@ -164,7 +164,11 @@ def iso4138(mu: float = 1.0, vehicle: VehicleParams | None = None, tyre: TyrePar
         "mu": mu,
         "radius_target_m": RADIUS_M,
         "points": [
-            {k: v for k, v in asdict(p).items() if k in ("v_mps", "radius_m", "ay_mps2", "delta_rad", "beta_rad", "r_radps")}
+            {
+                k: v
+                for k, v in asdict(p).items()
+                if k in ("v_mps", "radius_m", "ay_mps2", "delta_rad", "beta_rad", "r_radps")
+            }
             | {"steady": p.steady}
             for p in pts
         ],
