@@ -14,9 +14,9 @@ from hypothesis import strategies as st
 
 from ecas.ego_controller.errors import EcasError
 from ecas.ego_controller.params import G_MPS2, PlantParams, TyreParams, VehicleParams
-from ecas.ego_controller.tyres import linear_understeer_gradient
 from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.types import VehicleMeasurement
+from ecas.ego_controller.tyres import linear_understeer_gradient
 
 VEH = VehicleParams()
 TYRE = TyreParams()
@@ -162,7 +162,8 @@ def test_hard_braking_stops_without_reversing(mu):
     """Full brake torque from 20 m/s: the car stops, no wheel ever turns backwards, the car
     never rolls backwards, and it stays stopped. The deceleration cannot exceed
     mu mu_x,max g + (drag + rolling resistance)/m (tyre force <= mu mu_x(Fz) Fz, mu_x(Fz) <= mu_x(0)
-    as it falls with load; loads sum to m g): 1 % margin for the one-step-late load transfer. Locked wheels give less than the peak, so the mean
+    as it falls with load; loads sum to m g): 1 % margin for the one-step-late load transfer.
+    Locked wheels give less than the peak, so the mean
     deceleration lies between 0.5 mu g and the bound."""
     p = Plant(vx=20.0)
     mus = (mu,) * 4

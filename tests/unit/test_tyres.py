@@ -159,8 +159,8 @@ def test_actuator_lag_rate_and_power_limit():
     """Motor: a step to 800 N m at low wheel speed is rate limited for the first steps (30 kN m/s: 60 N m
     per 2 ms) and reaches 63 % of the step within the lag and the rate ramp (< 0.06 s), ~100 % by 0.2 s;
     at 30 m/s (96.8 rad/s) the 1200 N m request is held at the power limit P / omega (50 kW: 517 N m,
-    0.1 %: the limit uses the wheel speed at the start of the step). Brake: a 2000 N m request builds at most 12.5 kN m/s (25 N m
-    per step) and is at least 90 % there after 0.3 s."""
+    0.1 %: the limit uses the wheel speed at the start of the step). Brake: a 2000 N m request builds
+    at most 12.5 kN m/s (25 N m per step) and is at least 90 % there after 0.3 s."""
     par = PlantParams()
     p = Plant(vx=2.0)
     p.step(0.0, (800.0,) * 4, (1.0,) * 4)
