@@ -13,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.params import G_MPS2, PlantParams, TVParams, VehicleParams
+from ecas.ego_controller.params import G_MPS2, PlantParams, TVParams, TyreParams, VehicleParams
 from ecas.ego_controller.torque_vectoring import (
     YAW_RATE_TAU_S,
     TorqueVectoring,
@@ -22,6 +22,7 @@ from ecas.ego_controller.torque_vectoring import (
     cg_forces,
 )
 from ecas.ego_controller.types import VehicleMeasurement
+from ecas.ego_controller.tyres import linear_understeer_gradient
 
 VEH = VehicleParams()
 R = VEH.wheel_radius_m
@@ -159,13 +160,14 @@ def test_yaw_rate_excess_gives_counter_moment():
 
 
 def test_cim_desired_forces():
-    """CIM: r_ref = v delta / (L + K_us v^2) (K_us = 0 for the default tyres: stiffness
-    proportional to load), F_y* = M v r_ref, G_z* = I_z (r_ref - r) / tau, bounded r_ref.
-    Exact formulas, tolerance rel 1e-12 (rounding)."""
+    """CIM: r_ref = v delta / (L + K_us v^2) (K_us of the plant's tyres: the linear single-track
+    model at the static loads, tyres.linear_understeer_gradient), F_y* = M v r_ref, G_z* = I_z (r_ref -
+    r) / tau, bounded r_ref. Exact formulas, tolerance rel 1e-12 (rounding)."""
     tv = TorqueVectoring()
-    assert tv.k_us_mu1 == 0.0
+    k_us = linear_understeer_gradient(VEH, TyreParams())
+    assert k_us > 0.0 and tv.k_us_mu1 == pytest.approx(k_us, rel=1e-12)
     v, delta, r = 15.0, 0.01, 0.02
-    r_ss = v * delta / VEH.wheelbase_m
+    r_ss = v * delta / (VEH.wheelbase_m + k_us * v * v)
     assert r_ss < 0.85 * G_MPS2 / v  # inside the friction bound
     cmd = tv.step(delta, v, 0.0, meas(vx=v, r=r, delta=delta), MU1)
     assert cmd.r_ref_radps == pytest.approx(r_ss, rel=1e-12)
