@@ -6,9 +6,13 @@ inputs held over each tick. Within one planner period starting at t:
   1. plan from the plant's state at t, with the obstacles the world reported extrapolated at constant
      velocity to t; judge the plan (bridge/failures.py: PLAN, LANE_HOLD, EBRAKE or the latched MRM);
   2. ticks of 10 ms: the torque vectoring from the held plan (delta* = u_0 held, zero-order hold as the
-     MPC's discrete model assumes; v* interpolated linearly along the planned speed; a_x* = u_0), or the
-     engine's own command (lane-keeping steering; with EBRAKE and MRM braking at the road's limit,
-     -mu g under the ego), the command guard, the plant advanced 10 ms; KPIs and the trace after each.
+     MPC's discrete model assumes; a_x* = u_0; v* continuous along the plan, integrated from a_x* without
+     a restart from the measured speed each period: speed_loop.SpeedTarget), or the engine's own command
+     (lane-keeping steering; with EBRAKE and MRM braking at the believed limit, -mu g under the ego), the
+     command guard, the plant advanced 10 ms; KPIs and the trace after each.
+Friction: the plant drives on the road's; the planner, the torque vectoring and the engine's own laws work
+with what the controller believes, EstimationParams.mu_scale times the road's (the torque vectoring's
+`est`).
 With a CAN channel (bridge/can/channel.py) each tick's command goes, after the command guard, over the
 bus to the target-ECU emulator, the plant gets what the ECU accepted, and the torque vectoring reads the
 sensor feedback frames; channel=None is the direct call. Deterministic: nothing depends on wall-clock
@@ -31,7 +35,8 @@ from ecas.ego_controller.mpc.base import Plan, Planner
 from ecas.ego_controller.params import G_MPS2, MPCParams, PlantParams, VehicleParams
 from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.reference import Reference
-from ecas.ego_controller.torque_vectoring import TorqueVectoring
+from ecas.ego_controller.speed_loop import SpeedTarget
+from ecas.ego_controller.torque_vectoring import TV_PERIOD_S, TorqueVectoring
 from ecas.ego_controller.types import EgoState, Obstacle
 
 from .failures import MRM_AFTER_FAILURES, FailureMonitor, PeriodMode
@@ -42,7 +47,6 @@ from .summary import RunSummary
 if TYPE_CHECKING:
     from .loop import LoopResult
 
-TV_PERIOD_S = 0.01  # s, torque vectoring / CAN cycle (100 Hz)
 RETURNED_EY_M = 0.5  # m, the manoeuvre ends once the ego is this close to its lane centre again
 PROJECT_WINDOW_M = 8.0  # m, projection search window per tick (the ego moves < 0.7 m per 10 ms below 250 km/h)
 MRM_STANDSTILL_MPS = 0.05  # m/s, below this the MRM holds the ego (minimal-risk condition reached)
@@ -87,9 +91,7 @@ class HeldCommand:
     delta_rad and ax_mps2 every tick in LANE_HOLD, EBRAKE and MRM)."""
 
     delta_rad: float = 0.0  # steering command
-    ax_mps2: float = 0.0  # longitudinal acceleration command
-    v0_mps: float = 0.0  # planned speed at the period's start ...
-    v1_mps: float = 0.0  # ... and at its end (v* is interpolated between them)
+    ax_mps2: float = 0.0  # longitudinal acceleration command (v* integrates it: speed_loop.SpeedTarget)
 
 
 @dataclass
@@ -200,6 +202,12 @@ class EgoEngine:
         self.guard = CommandGuard(plant_params or PlantParams())
         self.channel = channel
         self.mu_override = friction_override
+        est = getattr(tv, "est", None)
+        self.mu_scale = float(est.mu_scale) if est is not None else 1.0  # the controller's belief / the road's
+        # the planner's reference: the road's friction as the controller believes it
+        self._plan_ref = ref if self.mu_scale == 1.0 else _scaled_friction(ref, self.mu_scale, friction_override)
+        self._speed = SpeedTarget(tv.tv.speed_target_band_mps if hasattr(tv, "tv") else 0.5)
+        self._applied: tuple[float, float, float, float] | None = None  # the plant's torques of the last tick
         self.ts = planner.p.ts_s
         self.ticks_per_plan = int(round(self.ts / TV_PERIOD_S))
         self.keep_plans_every = keep_plans_every
@@ -286,10 +294,16 @@ class EgoEngine:
         return n
 
     def _mu(self, s: float) -> tuple[float, float, float, float]:
+        """The road's friction at s (what the plant drives on)."""
         if self.mu_override is not None:
             m = self.mu_override
         else:
             m = float(np.interp(s, self.ref.s, self.ref.friction))
+        return (m, m, m, m)
+
+    def _mu_ctrl(self, s: float) -> tuple[float, float, float, float]:
+        """The friction at s as the controller believes it (mu_scale times the road's)."""
+        m = self._mu(s)[0] * self.mu_scale
         return (m, m, m, m)
 
     def _visible(self, t: float) -> list[Obstacle]:
@@ -311,7 +325,7 @@ class EgoEngine:
             self._mrm_plan(t_plan)
             return
         tp = time.perf_counter()
-        plan = self.planner.plan(EgoState(m.X, m.Y, m.psi, m.vx, m.vy, m.r), self.ref, self._plan_obstacles)
+        plan = self.planner.plan(EgoState(m.X, m.Y, m.psi, m.vx, m.vy, m.r), self._plan_ref, self._plan_obstacles)
         dt_plan = time.perf_counter() - tp
         self._dt_plan = dt_plan
         self.timings.planner_s += dt_plan
@@ -329,7 +343,8 @@ class EgoEngine:
         cmd = self._cmd
         if mode is not PeriodMode.EBRAKE:  # (else the MRM's command, and with LANE_HOLD its steering, in _tick)
             cmd.ax_mps2 = float(plan.u[0, 1])
-            cmd.v0_mps, cmd.v1_mps = float(plan.states[0, 2]), float(plan.states[1, 2])
+            if not math.isfinite(self._speed.v_mps):  # the first plan: v* starts at the plan's (measured) speed
+                self._speed.follow(float(plan.states[0, 2]))
             if mode is not PeriodMode.LANE_HOLD:
                 cmd.delta_rad = float(plan.u[0, 0])
         # what the ego will follow this period: the plan, or the engine's own command (MRM law, lane hold)
@@ -347,8 +362,9 @@ class EgoEngine:
 
     # ------------------------------------------------------------------ the engine's own commands
     def _mrm_brake(self) -> float:
-        """a_x [m/s^2] of the MRM: the road's braking limit under the ego, zero once at standstill."""
-        return -self._mu(self.s_hint)[0] * G_MPS2 if self.meas.vx > MRM_STANDSTILL_MPS else 0.0
+        """a_x [m/s^2] of the MRM: the road's braking limit under the ego as the controller believes it, zero
+        once at standstill."""
+        return -self._mu_ctrl(self.s_hint)[0] * G_MPS2 if self.meas.vx > MRM_STANDSTILL_MPS else 0.0
 
     def _mrm_states(self) -> np.ndarray:
         """(N+1, 4) the MRM's predicted states: braking at the road's limit along the lane centre."""
@@ -386,7 +402,7 @@ class EgoEngine:
         p, ref, L = self.planner.p, self.ref, self.vehicle.wheelbase_m
         pr = self._pr  # the ego on the reference after the previous tick
         kap = float(np.interp(pr.s, ref.s, ref.kappa))
-        mu = self._mu(pr.s)[0]
+        mu = self._mu_ctrl(pr.s)[0]
         v = max(self.meas.vx, 1.0)
         d_max = min(p.max_steer_rad, p.max_lat_accel_frac * mu * G_MPS2 * L / (v * v))
         step = p.max_steer_rate_radps * TV_PERIOD_S
@@ -403,7 +419,7 @@ class EgoEngine:
         if a == 0.0 and mrm is not None and mrm.standstill_t_s is None:
             mrm.standstill_t_s = t - TV_PERIOD_S
         self._cmd.ax_mps2 = a
-        return max(vx + a * TV_PERIOD_S, 0.0)
+        return self._speed.follow(vx + a * TV_PERIOD_S)  # v* continues from here when the plan takes over
 
     # ------------------------------------------------------------------ one 10 ms tick
     def _tick(self) -> None:
@@ -414,12 +430,13 @@ class EgoEngine:
         if self._mode is PeriodMode.MRM or self._mode is PeriodMode.EBRAKE:
             v_cmd = self._mrm_tick(t)
         else:
-            v_cmd = cmd.v0_mps + (cmd.v1_mps - cmd.v0_mps) * (tick + 1) / self.ticks_per_plan
+            v_cmd = self._speed.step(cmd.ax_mps2, self._meas_c.vx, TV_PERIOD_S)
             if self._mode is PeriodMode.LANE_HOLD:  # the plan's speed, no lateral move into what it would hit
                 self._lane_keep()
         mu = self._mu(self.s_hint)  # friction under the ego (last tick's s)
         t0 = time.perf_counter()
-        tv_cmd = self.tv.step(cmd.delta_rad, v_cmd, cmd.ax_mps2, self._meas_c, mu)
+        mu_c = mu if self.mu_scale == 1.0 else self._mu_ctrl(self.s_hint)
+        tv_cmd = self.tv.step(cmd.delta_rad, v_cmd, cmd.ax_mps2, self._meas_c, mu_c, self._applied)
         steer, torques = self.guard(cmd.delta_rad, tv_cmd.torques_nm)
         t1 = time.perf_counter()
         if ch is not None:  # over CAN to the target ECU: the plant gets what the ECU accepted
@@ -427,6 +444,7 @@ class EgoEngine:
         if self._on_plant_input is not None:
             self._on_plant_input(steer, torques)
         plant.advance(TV_PERIOD_S, steer, torques, mu)
+        self._applied = (torques[0], torques[1], torques[2], torques[3])
         meas = self.meas = plant.measure()
         self._meas_c = meas if ch is None else ch.feedback(t, meas)
         t2 = time.perf_counter()
@@ -602,3 +620,9 @@ class EgoEngine:
             realtime=rt,
         )
         return LoopResult(summary.to_dict(), trace, self.paths, self.plans)
+
+
+def _scaled_friction(ref: Reference, scale: float, override: float | None) -> Reference:
+    """A copy of `ref` whose friction is `scale` times the road's (the override's when given)."""
+    mu = np.full_like(ref.friction, override) if override is not None else ref.friction
+    return Reference(ref.s, ref.x, ref.y, ref.psi, ref.kappa, ref.left_width, ref.right_width, mu * scale)

@@ -118,6 +118,14 @@ class VehicleParams(Validated):
     length_m: float = p(4.5, 1.0, 20.0, "m", "footprint length (overall), C-segment")
     width_m: float = p(1.8, 0.5, 3.0, "m", "footprint width (overall), C-segment")
     front_overhang_m: float = p(0.93, 0.0, 3.0, "m", "front axle to front bumper; with lf gives the bumper")
+    steering_ratio: float = p(
+        15.0,
+        1.0,
+        40.0,
+        "-",
+        "overall steering ratio, steering-wheel / road-wheel angle (passenger cars 15-20:1, Gillespie 1992, "
+        "'Fundamentals of Vehicle Dynamics', ch. 8); KPI iaca_delta_sw_rad only",
+    )
     drag_coef_n_per_mps2: float = p(0.38, 0.0, 10.0, "N/(m/s)^2", "0.5 rho cd A = 0.5*1.2*0.30*2.1")
     rolling_resistance: float = p(0.012, 0.0, 0.1, "-", "rolling resistance coefficient, asphalt")
 
@@ -319,6 +327,83 @@ class TVParams(Validated):
     w_f: float = p(0.01, 0.0, 1e6, "1/N^2", "W_f: weight on the total tyre force")
     max_correction_nm: float = p(1500.0, 0.0, 1e5, "N m", "per wheel corrective torque bound")
     friction_use: float = p(0.95, 0.1, 1.0, "-", "share of the friction circle a wheel may use")
+    # speed loop (torque_vectoring.speed_torque, speed_loop.SpeedTarget)
+    ff_road_load: float = p(
+        1.0, 0.0, 2.0, "-", "feed-forward of the road load (drag + rolling resistance, VehicleParams), 0: off"
+    )
+    ki_speed_nm_per_m: float = p(
+        1000.0,
+        0.0,
+        1e6,
+        "N m/m",
+        "K_i in T_i = K_i integral (v* - v) dt, total: grade, wind and model errors of the road-load "
+        "feed-forward; K_i / K_p = 0.5 1/s puts the PI zero below the P loop's bandwidth (~4.7 1/s)",
+    )
+    integral_max_nm: float = p(
+        830.0, 0.0, 1e5, "N m", "bound of |T_i|, total: a 20 % grade's m g sin(atan 0.2) R at the default mass"
+    )
+    speed_target_band_mps: float = p(
+        0.5,
+        0.0,
+        10.0,
+        "m/s",
+        "the continuous speed target (integrated planned a_x) is kept within this band of the measured speed",
+    )
+    # yaw-rate reference and tyre forces (module torque_vectoring, estimation)
+    yaw_reference: str = "applied"
+    forces: str = "estimated"
+
+    def _check(self) -> None:
+        if not isinstance(self.enabled, bool):
+            raise ConfigError(f"TVParams.enabled: expected true or false, got {self.enabled!r}")
+        if self.yaw_reference not in YAW_REFERENCES:
+            raise ConfigError(
+                f"TVParams.yaw_reference: {self.yaw_reference!r} is not one of {', '.join(YAW_REFERENCES)}"
+                f"{nearest(str(self.yaw_reference), YAW_REFERENCES)}"
+            )
+        if self.forces not in FORCE_SOURCES:
+            raise ConfigError(
+                f"TVParams.forces: {self.forces!r} is not one of {', '.join(FORCE_SOURCES)}"
+                f"{nearest(str(self.forces), FORCE_SOURCES)}"
+            )
+
+
+YAW_REFERENCES = ("applied", "command")
+"""TVParams.yaw_reference: the road-wheel angle the CIM's yaw-rate reference is computed from. "applied":
+the measured road-wheel angle (what the steering actuator delivers); "command": the held planner command
+(a 10 Hz staircase, 50 ms ahead of the road wheels: a yaw-moment pulse at every planner step)."""
+
+FORCE_SOURCES = ("estimated", "ideal")
+"""TVParams.forces: the tyre forces the WLS starts from. "estimated": estimation.ForceEstimator from the
+sensor feedback (yaw rate, a_x, a_y, wheel speeds, road-wheel angle) and the applied torques; "ideal":
+the plant's own forces as VehicleMeasurement reports them (a perfect estimator, for comparisons)."""
+
+
+@dataclass(frozen=True)
+class EstimationParams(Validated):
+    """What the controller believes of the road, and how it estimates the tyre forces
+    (ego_controller/estimation.py).
+
+    mu_scale: the planner's and the torque vectoring's friction is mu_scale times the road's (1: known
+    exactly; < 1 a cautious, > 1 an optimistic misjudgement), for studies of misjudged friction. The
+    plant always drives on the road's friction."""
+
+    mu_scale: float = p(1.0, 0.1, 3.0, "-", "controller's friction / road's friction")
+    lateral_transfer_front: float = p(
+        -1.0,
+        -1.0,
+        1.0,
+        "-",
+        "front axle's share of the lateral load transfer in the F_z estimate; -1: the static axle-load "
+        "share l_r / L (a rigid body without a roll-stiffness distribution)",
+    )
+
+    def _check(self) -> None:
+        if self.lateral_transfer_front != -1.0 and self.lateral_transfer_front < 0.0:
+            raise ConfigError(
+                f"EstimationParams.lateral_transfer_front: {self.lateral_transfer_front} must be in [0, 1], "
+                "or -1 for the static axle-load share"
+            )
 
 
 def deg_to_rad(deg: float) -> float:

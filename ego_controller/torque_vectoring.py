@@ -10,12 +10,22 @@ friction coefficients. Output: four wheel torques [N m] (drive > 0, brake < 0; F
 Pipeline of one step (each stage cites its source beside the code):
 
 1. Speed control (paper eq. T_ff, after Jalali et al. 2012): T_ff = K_p (v* - v_x), total over the
-   car, plus a feed-forward of the planned acceleration, ff_accel * M * a_x* * R_eff. The paper has
-   the P term only; with it alone the speed lags every planned braking by a Kp-dependent error
-   (at K_p = 2000 N m/(m/s), 5 m/s^2 of braking needs ~1 m/s of error). ff_accel = 0 restores the
-   paper's form. The total is split equally to the four wheels (paper: "equally distributed").
+   car, plus three terms the paper does not have:
+   * a feed-forward of the planned acceleration, ff_accel * M_eq * a_x* * R_eff (M_eq = M + 4 J / R^2,
+     speed_loop.equivalent_mass_kg); with the P term alone the speed lags every planned braking by a
+     Kp-dependent error (at K_p = 2000 N m/(m/s), 5 m/s^2 of braking needs ~1 m/s of error);
+   * a feed-forward of the road load, ff_road_load * R_eff * F_rl(v_x) (speed_loop.road_load_n, the
+     plant's own drag and rolling resistance); without it the planner pays for the road load with its
+     own a_x and the speed settles T_rl / K_p below its target (0.55 km/h at 80 km/h);
+   * an integral term K_i integral (v* - v_x) dt, bounded by integral_max_nm and not integrated while
+     the longitudinal request is cut by the friction or actuator bound (conditional integration against
+     wind-up; Astrom & Hagglund 2006, "Advanced PID Control", sec. 3.5), for grade, wind and the
+     feed-forward's model errors.
+   ff_accel = ff_road_load = K_i = 0 restores the paper's form. v* is continuous along the plan
+   (speed_loop.SpeedTarget, owned by the loop). The total is split equally to the four wheels (paper:
+   "equally distributed").
 2. Command interpreter (CIM, paper eq. F_des): desired CG forces F_des = [F_x*, F_y*, G_z*]:
-   * yaw-rate reference: steady-state linear bicycle r_ss = v delta* / (L + K_us v^2) (Rajamani
+   * yaw-rate reference: steady-state linear bicycle r_ss = v delta / (L + K_us v^2) (Rajamani
      2012, "Vehicle Dynamics and Control", 2nd ed., sec. 3.5 steady-state cornering and ch. 8,
      the ESC target yaw rate; K_us from the tyres' linear cornering stiffness B C D at the static
      axle loads), bounded by yaw_rate_margin * mu g / v (the yaw rate a friction-limited steady
@@ -23,6 +33,9 @@ Pipeline of one step (each stage cites its source beside the code):
      Note: with the simplified Magic Formula (stiffness proportional to Fz) the static-load
      stiffnesses give K_us = 0 exactly (neutral steer); load transfer and combined slip make the
      plant understeer near the limit, which is what the correction then compensates.
+     delta is the road-wheel angle actually applied (the measured one, TVParams.yaw_reference
+     "applied"): the held planner command is a 10 Hz staircase the road wheels follow 50 ms late, and a
+     reference from it fires a yaw-moment pulse at every planner step ("command", for comparisons).
    * F_y* = M v r_ref (steady-state lateral force of that yaw rate, a_y = v r).
    * G_z* = I_z (r_ref - r) / YAW_RATE_TAU_S. In a steady turn the yaw moment is zero, so the
      only desired moment is the one that brings r to r_ref with a first-order time constant.
@@ -32,7 +45,8 @@ Pipeline of one step (each stage cites its source beside the code):
 3. Weighted least squares (paper eq. theta f; Chen et al. 2012):
    theta_f = [W_df + W_f + grad_F^T W_E grad_F]^-1 [grad_F^T W_E E - W_f f],  E = F_des - F(f),
    the minimiser of |theta|^2_Wdf + |f + theta|^2_Wf + |E - grad_F theta|^2_WE.
-   f are the measured tyre forces (ideal estimator), grad_F the Jacobian of F = [F_x, F_y, G_z]
+   f are the tyre forces estimated from the sensor feedback (estimation.ForceEstimator; TVParams.forces
+   "ideal": the plant's own, a perfect estimator), grad_F the Jacobian of F = [F_x, F_y, G_z]
    with respect to the tyre forces (front forces rotated by the actual road-wheel angle).
    Only the longitudinal corrections are solved for (a 4x4 system): the lateral tyre forces are
    not actuated (no rear or individual steering), and solving all 8 would let the least squares
@@ -86,8 +100,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import ConfigError
-from .params import G_MPS2, PlantParams, TVParams, TyreParams, VehicleParams
+from .estimation import ForceEstimator, TyreForces, plant_forces
+from .params import G_MPS2, EstimationParams, PlantParams, TVParams, TyreParams, VehicleParams
+from .speed_loop import equivalent_mass_kg, road_load_n
 from .types import VehicleMeasurement, Wheels4
+
+TV_PERIOD_S = 0.01
+"""s, the lower-level control period (100 Hz): the torque vectoring, the command guard, the CAN cycle."""
 
 YAW_RATE_TAU_S = 0.1
 """s, time constant of the yaw-rate tracking in G_z* = I_z (r_ref - r) / tau. Chosen below the
@@ -110,6 +129,8 @@ class TVCommand:
     t_ff_nm: speed controller's total torque T_ff = K_p (v* - v) + feed-forward [N m] (unbounded).
     f_des: CIM's desired CG forces (F_x* [N], F_y* [N], G_z* [N m]).
     r_ref_radps: the CIM's yaw-rate reference [rad/s] (for logs).
+    t_int_nm: the speed loop's integral term [N m] (part of t_ff_nm).
+    forces: the tyre forces the step worked from (estimated or ideal), None after a fault.
     """
 
     torques_nm: Wheels4
@@ -117,6 +138,8 @@ class TVCommand:
     t_ff_nm: float
     f_des: tuple[float, float, float]
     r_ref_radps: float = 0.0
+    t_int_nm: float = 0.0
+    forces: TyreForces | None = None
 
 
 def wheel_positions(vehicle: VehicleParams) -> tuple[tuple[float, float], ...]:
@@ -193,8 +216,9 @@ def _solve_spd4(a: list[float], b: list[float]) -> list[float]:
 
 
 class TorqueVectoring:
-    """Speed control + CIM + WLS torque vectoring (module docstring). Stateless between steps
-    apart from `fault_count`, so it can be stepped from any state (e.g. after a planner reset)."""
+    """Speed control + CIM + WLS torque vectoring (module docstring). State between steps: the speed
+    loop's integral, the force estimator's previous feedback, the torques of the last step (what was
+    applied, unless the owner reports otherwise) and `fault_count`; `reset()` clears the first three."""
 
     def __init__(
         self,
@@ -202,19 +226,28 @@ class TorqueVectoring:
         tyre: TyreParams = TyreParams(),
         tv: TVParams = TVParams(),
         plant: PlantParams = PlantParams(),
+        est: EstimationParams = EstimationParams(),
+        period_s: float = TV_PERIOD_S,
     ) -> None:
         for name, value, cls in (
             ("vehicle", vehicle, VehicleParams),
             ("tyre", tyre, TyreParams),
             ("tv", tv, TVParams),
             ("plant", plant, PlantParams),
+            ("est", est, EstimationParams),
         ):
             if not isinstance(value, cls):
                 raise ConfigError(f"TorqueVectoring.{name}: expected {cls.__name__}, got {value!r}")
-        self.vehicle, self.tyre, self.tv, self.plant = vehicle, tyre, tv, plant
+        if not (isinstance(period_s, (int, float)) and 0.0 < period_s <= 1.0):
+            raise ConfigError(f"TorqueVectoring.period_s: expected a period in (0, 1] s, got {period_s!r}")
+        self.vehicle, self.tyre, self.tv, self.plant, self.est = vehicle, tyre, tv, plant, est
+        self.period_s = float(period_s)
+        self.estimator = ForceEstimator(vehicle, est)
         self.fault_count = 0
         """Steps with a non-finite input (or an overflow inside), answered with zero torque:
         the loop goes on and the owner can count or log the faults."""
+        self._m_eq = equivalent_mass_kg(vehicle)
+        self.reset()
 
         m = vehicle.mass_kg
         length = vehicle.wheelbase_m
@@ -237,13 +270,34 @@ class TorqueVectoring:
             0.5 * vehicle.track_rear_m,
         )
 
+    def reset(self) -> None:
+        """Forget the speed loop's integral, the estimator's history and the last torques."""
+        self.t_int_nm = 0.0
+        self.estimator.reset()
+        self._last_torques: Wheels4 = (0.0, 0.0, 0.0, 0.0)
+
     # ------------------------------------------------------------------ pieces (also for tests)
     def speed_torque(self, v_cmd_mps: float, ax_cmd_mps2: float, vx_mps: float) -> float:
-        """T_ff [N m], total: paper eq. T_ff = K_p (v* - v_x) (Jalali et al. 2012) plus the
-        planned-acceleration feed-forward ff_accel * M * a_x* * R_eff."""
+        """T_ff [N m], total: paper eq. T_ff = K_p (v* - v_x) (Jalali et al. 2012) plus the feed-forwards
+        of the planned acceleration, ff_accel * M_eq * a_x* * R_eff, and of the road load,
+        ff_road_load * R_eff * F_rl(v_x), plus the integral term as it stands (module docstring, stage 1)."""
         tv = self.tv
-        m, _iz, _l, radius = self._c[:4]
-        return tv.kp_speed_nm_per_mps * (v_cmd_mps - vx_mps) + tv.ff_accel * m * ax_cmd_mps2 * radius
+        radius = self._c[3]
+        return (
+            tv.kp_speed_nm_per_mps * (v_cmd_mps - vx_mps)
+            + tv.ff_accel * self._m_eq * ax_cmd_mps2 * radius
+            + tv.ff_road_load * radius * road_load_n(vx_mps, self.vehicle)
+            + self.t_int_nm
+        )
+
+    def _integrate(self, err_mps: float, saturated: bool) -> None:
+        """T_i += K_i e dt unless the request was cut (conditional integration), within +-integral_max."""
+        if saturated:
+            return
+        tv = self.tv
+        lim = tv.integral_max_nm
+        t_i = self.t_int_nm + tv.ki_speed_nm_per_m * err_mps * self.period_s
+        self.t_int_nm = min(max(t_i, -lim), lim)
 
     def yaw_rate_reference(self, delta_cmd_rad: float, vx_mps: float, mu_eff: float) -> float:
         """r_ref [rad/s]: steady-state bicycle r_ss = v delta / (L + K_us v^2), bounded by
@@ -260,17 +314,32 @@ class TorqueVectoring:
 
     # ------------------------------------------------------------------ the 100 Hz step
     def step(
-        self, delta_cmd_rad: float, v_cmd_mps: float, ax_cmd_mps2: float, meas: VehicleMeasurement, mu: Sequence[float]
+        self,
+        delta_cmd_rad: float,
+        v_cmd_mps: float,
+        ax_cmd_mps2: float,
+        meas: VehicleMeasurement,
+        mu: Sequence[float],
+        applied_nm: Sequence[float] | None = None,
     ) -> TVCommand:
-        """One lower-level step (module docstring, stages 1-5)."""
+        """One lower-level step (module docstring, stages 1-5). mu: the friction the controller believes
+        in (FL, FR, RL, RR); applied_nm: the wheel torques the plant got over the last period (after the
+        command guard and the ECU), default the last command."""
         if len(mu) != 4:
             raise ConfigError(
                 f"TorqueVectoring.step: mu must hold 4 friction coefficients (FL, FR, RL, RR), got {mu!r}"
             )
-        fx, fy, fz = meas.fx, meas.fy, meas.fz
+        applied = self._last_torques if applied_nm is None else applied_nm
+        if self.tv.forces == "ideal":
+            forces = plant_forces(meas)
+        else:
+            forces = self.estimator.update(meas, applied, self.period_s)
+        fx, fy, fz = forces.fx, forces.fy, forces.fz
+        delta_ref = meas.delta if self.tv.yaw_reference == "applied" else delta_cmd_rad
         # one sum detects any NaN/inf among the inputs (finite values that overflow count too)
         probe = (
             delta_cmd_rad
+            + delta_ref
             + v_cmd_mps
             + ax_cmd_mps2
             + meas.vx
@@ -320,7 +389,7 @@ class TorqueVectoring:
         mu_eff = mu_fz / fz_sum if fz_sum > 0.0 else 0.25 * (mu[0] + mu[1] + mu[2] + mu[3])
 
         # 2. command interpreter: F_des = [F_x*, F_y*, G_z*] (paper eq. F_des)
-        r_ref = self.yaw_rate_reference(delta_cmd_rad, meas.vx, mu_eff)
+        r_ref = self.yaw_rate_reference(delta_ref, meas.vx, mu_eff)
         v = max(meas.vx, plant.min_speed_mps)
         fy_des = m * v * r_ref  # steady state a_y = v r
         gz_des = iz * (r_ref - meas.r) / YAW_RATE_TAU_S
@@ -330,12 +399,15 @@ class TorqueVectoring:
             fx_lo -= min(fx_max[i], t_brake / radius)
         fx_des = min(max(t_ff / radius, fx_lo), fx_hi)
         f_des = (fx_des, fy_des, gz_des)
+        t_int = self.t_int_nm
+        self._integrate(v_cmd_mps - meas.vx, fx_des != t_ff / radius)
 
         if not tv.enabled:
             t = min(max(share, -t_brake), t_drive)
             if not math.isfinite(t_ff + fx_des + fy_des + gz_des + r_ref):
                 return self._fault()
-            return TVCommand((t, t, t, t), 0.0, t_ff, f_des, r_ref)
+            self._last_torques = (t, t, t, t)
+            return TVCommand((t, t, t, t), 0.0, t_ff, f_des, r_ref, t_int, forces)
 
         # 3. weighted least squares on the 4 longitudinal corrections (paper eq. theta f)
         c, s = math.cos(meas.delta), math.sin(meas.delta)
@@ -400,9 +472,13 @@ class TorqueVectoring:
         # absurd but finite inputs (e.g. 1e300 N) can overflow on the way: answer as a fault
         if not math.isfinite(mz + out[0] + out[1] + out[2] + out[3] + t_ff + fx_des + fy_des + gz_des + r_ref):
             return self._fault()
-        return TVCommand((out[0], out[1], out[2], out[3]), mz, t_ff, f_des, r_ref)
+        torques = (out[0], out[1], out[2], out[3])
+        self._last_torques = torques
+        return TVCommand(torques, mz, t_ff, f_des, r_ref, t_int, forces)
 
     def _fault(self) -> TVCommand:
-        """Answer to a non-finite input or intermediate: zero torque (coast), counted."""
+        """Answer to a non-finite input or intermediate: zero torque (coast), counted; the speed loop's
+        integral and the estimator's history are cleared (they may hold the bad value)."""
         self.fault_count += 1
+        self.reset()
         return TVCommand((0.0, 0.0, 0.0, 0.0), 0.0, 0.0, (0.0, 0.0, 0.0), 0.0)
