@@ -1,7 +1,10 @@
 """Torque vectoring (ego_controller/torque_vectoring.py): speed control, CIM, WLS correction,
 friction circle, the paper's "without torque vectoring" mode.
 
-Measurements are built by hand (no plant): tyre forces are what an ideal estimator reports."""
+Measurements are built by hand (no plant): tyre forces are what an ideal estimator reports, so these
+tests run the torque vectoring with TVParams.forces "ideal" and the speed loop's P and a_x
+feed-forward terms only (TVP); the road-load feed-forward, the integral and the estimator have their
+own tests (test_speed_loop.py, test_estimation.py)."""
 
 from __future__ import annotations
 
@@ -33,6 +36,13 @@ FZ_STATIC = (
     0.5 * M * G_MPS2 * VEH.lf_m / VEH.wheelbase_m,
 )
 MU1 = (1.0, 1.0, 1.0, 1.0)
+
+
+def TVP(**kw) -> TVParams:
+    """TVParams with the plant's forces (the hand-made ones below) and the paper's speed loop plus the a_x
+    feed-forward (no road load, no integral), changed by kw."""
+    base = {"forces": "ideal", "ff_road_load": 0.0, "ki_speed_nm_per_m": 0.0}
+    return TVParams(**{**base, **kw})
 
 
 def meas(vx=20.0, r=0.0, delta=0.0, fx=(0.0,) * 4, fy=(0.0,) * 4, fz=FZ_STATIC, vy=0.0):
@@ -72,7 +82,7 @@ def fx_budget(m: VehicleMeasurement, mu, tv: TVParams = TVParams()) -> list[floa
 def test_straight_line_at_commanded_speed_gives_no_correction_and_equal_torques():
     """v* = v, a_x* = 0, no steering, no yaw rate, tyres unloaded longitudinally: F_des = F(f) = 0,
     so theta = 0. Tolerance 1e-9 N m: the only error is floating-point rounding."""
-    cmd = TorqueVectoring().step(0.0, 20.0, 0.0, meas(vx=20.0), MU1)
+    cmd = TorqueVectoring(tv=TVP()).step(0.0, 20.0, 0.0, meas(vx=20.0), MU1)
     assert cmd.t_ff_nm == 0.0
     assert cmd.torques_nm == pytest.approx((0.0,) * 4, abs=1e-9)
     assert cmd.mz_nm == pytest.approx(0.0, abs=1e-9)
@@ -83,7 +93,7 @@ def test_cruise_with_consistent_tyre_forces_keeps_equal_torques():
     """At v* > v with the wheels already transmitting the equal share (steady state), the torques
     stay equal (symmetry) and the correction stays tiny: only the W_f pull on the total force is
     left, w_f / (w_df + w_f + 4 w_Ex) of the share (0.25 %); tolerance 1 % of the share."""
-    tv = TorqueVectoring()
+    tv = TorqueVectoring(tv=TVP())
     t_ff = tv.speed_torque(20.5, 0.0, 20.0)
     f_share = 0.25 * t_ff / R
     cmd = tv.step(0.0, 20.5, 0.0, meas(vx=20.0, fx=(f_share,) * 4), MU1)
@@ -100,7 +110,7 @@ def test_speed_deficit_gives_positive_total_torque_proportional_to_kp(enabled):
     penalty); accepted range 0.95..1."""
     ratios = []
     for kp in (500.0, 1000.0, 2000.0):  # shares below the 1200 N m drive limit
-        tvp = TVParams(kp_speed_nm_per_mps=kp, ff_accel=0.0, enabled=enabled)
+        tvp = TVP(kp_speed_nm_per_mps=kp, ff_accel=0.0, enabled=enabled)
         cmd = TorqueVectoring(tv=tvp).step(0.0, 21.0, 0.0, meas(vx=20.0), MU1)
         total = sum(cmd.torques_nm)
         assert cmd.t_ff_nm == pytest.approx(kp * 1.0, rel=1e-12)
@@ -114,11 +124,12 @@ def test_speed_deficit_gives_positive_total_torque_proportional_to_kp(enabled):
 
 
 def test_acceleration_feed_forward_adds_m_a_r():
-    """T_ff = K_p (v* - v) + ff_accel M a_x* R_eff (documented feed-forward); ff_accel = 0 gives
-    the paper's P-only form. Exact up to rounding (rel 1e-12)."""
-    tv = TorqueVectoring(tv=TVParams(ff_accel=1.0))
-    assert tv.speed_torque(20.0, -3.0, 20.0) == pytest.approx(M * -3.0 * R, rel=1e-12)
-    paper = TorqueVectoring(tv=TVParams(ff_accel=0.0))
+    """T_ff = K_p (v* - v) + ff_accel M_eq a_x* R_eff (documented feed-forward, M_eq = M + 4 J / R^2 with
+    the wheels' inertia); ff_accel = 0 gives the paper's P-only form. Exact up to rounding (rel 1e-12)."""
+    tv = TorqueVectoring(tv=TVP(ff_accel=1.0))
+    m_eq = M + 4.0 * VEH.wheel_inertia_kgm2 / R**2
+    assert tv.speed_torque(20.0, -3.0, 20.0) == pytest.approx(m_eq * -3.0 * R, rel=1e-12)
+    paper = TorqueVectoring(tv=TVP(ff_accel=0.0))
     assert paper.speed_torque(20.0, -3.0, 20.0) == 0.0
 
 
@@ -137,7 +148,7 @@ def _turn(r_measured, delta=0.04, vx=20.0):
 def test_yaw_rate_deficit_gives_outer_wheels_more_drive():
     """Understeer in a left turn (r below r_ref): G_z* > 0, so the correction drives the outer
     (right) wheels more and the inner (left) wheels less, mz > 0. Sign checks only."""
-    tv = TorqueVectoring()
+    tv = TorqueVectoring(tv=TVP())
     m = _turn(r_measured=0.1)
     r_ref = tv.yaw_rate_reference(0.04, 20.0, 1.0)
     assert r_ref > 0.2  # the bicycle reference asks for more than 0.1 rad/s
@@ -151,7 +162,7 @@ def test_yaw_rate_deficit_gives_outer_wheels_more_drive():
 def test_yaw_rate_excess_gives_counter_moment():
     """Oversteer in a left turn (r above r_ref): the correction's yaw moment is negative (outer
     wheels braked relative to the inner ones). Sign checks only."""
-    tv = TorqueVectoring()
+    tv = TorqueVectoring(tv=TVP())
     r_ref = tv.yaw_rate_reference(0.02, 20.0, 1.0)
     cmd = tv.step(0.02, 20.0, 0.0, _turn(r_measured=r_ref + 0.15, delta=0.02), MU1)
     assert cmd.mz_nm < 0.0
@@ -162,7 +173,7 @@ def test_cim_desired_forces():
     """CIM: r_ref = v delta / (L + K_us v^2) (K_us = 0 for the default tyres: stiffness
     proportional to load), F_y* = M v r_ref, G_z* = I_z (r_ref - r) / tau, bounded r_ref.
     Exact formulas, tolerance rel 1e-12 (rounding)."""
-    tv = TorqueVectoring()
+    tv = TorqueVectoring(tv=TVP())
     assert tv.k_us_mu1 == 0.0
     v, delta, r = 15.0, 0.01, 0.02
     r_ss = v * delta / VEH.wheelbase_m
@@ -174,7 +185,7 @@ def test_cim_desired_forces():
     # the friction bound: yaw_rate_margin * mu g / v
     for mu in (1.0, 0.4):
         r_big = tv.yaw_rate_reference(0.3, 25.0, mu)
-        assert r_big == pytest.approx(TVParams().yaw_rate_margin * mu * G_MPS2 / 25.0, rel=1e-12)
+        assert r_big == pytest.approx(TVP().yaw_rate_margin * mu * G_MPS2 / 25.0, rel=1e-12)
         assert tv.yaw_rate_reference(-0.3, 25.0, mu) == pytest.approx(-r_big, rel=1e-12)
 
 
@@ -184,7 +195,7 @@ def test_realised_command_is_a_fixed_point():
     cancelling it. Iterating converges monotonically: each step leaves (1 - k) of the previous
     change, k ~ 0.97 at the default weights; tolerance: after 10 iterations the change is
     below 1e-3 of the first correction."""
-    tv = TorqueVectoring()
+    tv = TorqueVectoring(tv=TVP())
     base = _turn(r_measured=0.1)
     fx = [0.0] * 4
     first = None
@@ -207,7 +218,7 @@ def test_realised_command_is_a_fixed_point():
 def test_enabled_false_gives_equal_split_and_no_moment():
     """The paper's "without torque vectoring": T_ff / 4 per wheel, mz = 0, even in an
     understeering turn. Exact (rounding only)."""
-    tv = TorqueVectoring(tv=TVParams(enabled=False))
+    tv = TorqueVectoring(tv=TVP(enabled=False))
     cmd = tv.step(0.04, 21.0, 1.0, _turn(r_measured=0.1), MU1)
     share = 0.25 * cmd.t_ff_nm
     assert cmd.torques_nm == pytest.approx((share,) * 4, rel=1e-12)
@@ -217,7 +228,7 @@ def test_enabled_false_gives_equal_split_and_no_moment():
 def test_correction_and_actuator_bounds():
     """A huge yaw error: each wheel's correction stays within max_correction_nm (friction
     budget made irrelevant by a huge mu); torques stay within the PlantParams limits."""
-    tvp = TVParams(max_correction_nm=300.0)
+    tvp = TVP(max_correction_nm=300.0)
     tv = TorqueVectoring(tv=tvp)
     cmd = tv.step(0.3, 20.0, 0.0, meas(vx=20.0, r=-1.0, delta=0.3), (50.0,) * 4)
     assert max(abs(c) for c in correction(cmd)) <= 300.0 + 1e-9
@@ -232,7 +243,7 @@ def test_saturated_lateral_force_leaves_no_longitudinal_budget():
     """A wheel whose lateral force already exceeds friction_use * mu * Fz gets zero torque
     (friction circle), the others still act. Exact."""
     fy = (0.99 * FZ_STATIC[0], 0.0, 0.0, 0.0)
-    cmd = TorqueVectoring().step(0.0, 25.0, 0.0, meas(vx=20.0, fy=fy), MU1)
+    cmd = TorqueVectoring(tv=TVP()).step(0.0, 25.0, 0.0, meas(vx=20.0, fy=fy), MU1)
     assert cmd.torques_nm[0] == 0.0
     assert all(t > 0.0 for t in cmd.torques_nm[1:])
 
@@ -240,7 +251,7 @@ def test_saturated_lateral_force_leaves_no_longitudinal_budget():
 def test_non_finite_input_gives_zero_torque_and_counts():
     """A NaN anywhere in the inputs: zero torques, fault counted, no exception (the loop goes
     on, ARCHITECTURE). A wrong number of friction values is a wiring error: ConfigError."""
-    tv = TorqueVectoring()
+    tv = TorqueVectoring(tv=TVP())
     cmd = tv.step(float("nan"), 20.0, 0.0, meas(), MU1)
     assert cmd.torques_nm == (0.0,) * 4 and tv.fault_count == 1
     cmd = tv.step(0.0, 20.0, 0.0, meas(fx=(0.0, math.inf, 0.0, 0.0)), MU1)
@@ -281,7 +292,7 @@ def test_every_wheel_stays_inside_its_friction_circle(sc):
     Fz_i)^2 - fy_i^2) (0 if negative), and within the actuator limits. Tolerance 1e-9 relative
     (the clamp is exact; sqrt/multiply rounding only)."""
     (delta, v, ax), m, mu = sc
-    cmd = TorqueVectoring().step(delta, v, ax, m, mu)
+    cmd = TorqueVectoring(tv=TVP()).step(delta, v, ax, m, mu)
     plant = PlantParams()
     for t, cap in zip(cmd.torques_nm, fx_budget(m, mu), strict=True):
         assert abs(t) / R <= cap * (1 + 1e-9) + 1e-9
@@ -306,7 +317,7 @@ def test_outputs_finite_for_finite_inputs(delta, v, ax, vx, r, d_meas, fx, fy, f
     """Any finite input (including extreme and negative values) gives finite outputs: torques,
     mz, T_ff (as long as T_ff itself does not overflow), F_des. An overflowing combination is
     answered as a fault (zero torques), which is finite too."""
-    tv = TorqueVectoring(tv=TVParams(enabled=enabled))
+    tv = TorqueVectoring(tv=TVP(enabled=enabled))
     cmd = tv.step(delta, v, ax, meas(vx=vx, r=r, delta=d_meas, fx=fx, fy=fy, fz=fz), mu)
     values = [*cmd.torques_nm, cmd.mz_nm, cmd.t_ff_nm, *cmd.f_des, cmd.r_ref_radps]
     assert all(math.isfinite(x) for x in values), cmd
@@ -340,7 +351,7 @@ def test_step_uses_the_same_cg_force_model():
     squares sense, so F(f + theta) matches F_des on the F_x and G_z rows (the F_y row is only
     reachable through sin(delta); it gets weight 0 here). Tolerance 1e-3 of |F_des| (the
     remaining regularisation)."""
-    tvp = TVParams(w_df=1e-9, w_f=0.0, w_error_fy=0.0, max_correction_nm=1e5, kp_speed_nm_per_mps=300.0)
+    tvp = TVP(w_df=1e-9, w_f=0.0, w_error_fy=0.0, max_correction_nm=1e5, kp_speed_nm_per_mps=300.0)
     plant = PlantParams(max_drive_torque_nm=1e5, max_brake_torque_nm=1e5)
     tv = TorqueVectoring(tv=tvp, plant=plant)
     fx = (120.0, -40.0, 300.0, 50.0)
@@ -363,7 +374,7 @@ def test_any_allowed_weights_give_finite_commands_inside_the_friction_circle(sc,
     ill-conditioned 4x4 system): finite torques inside each friction circle (tolerance as in
     the friction-circle test)."""
     (delta, v, ax), m, mu = sc
-    tvp = TVParams(w_df=wdf, w_error_fx=wx, w_error_fy=wy, w_error_gz=wz, w_f=10.0**lwf)
+    tvp = TVP(w_df=wdf, w_error_fx=wx, w_error_fy=wy, w_error_gz=wz, w_f=10.0**lwf)
     cmd = TorqueVectoring(tv=tvp).step(delta, v, ax, m, mu)
     assert all(math.isfinite(t) for t in cmd.torques_nm) and math.isfinite(cmd.mz_nm)
     for t, cap in zip(cmd.torques_nm, fx_budget(m, mu, tvp), strict=True):
