@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from typing import Any, NamedTuple
 
 from ecas.ego_controller.mpc.registry import make_planner
-from ecas.ego_controller.params import MPCParams, PlantParams, TVParams, TyreParams, VehicleParams
+from ecas.ego_controller.params import EstimationParams, MPCParams, PlantParams, TVParams, TyreParams, VehicleParams
 from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.torque_vectoring import TorqueVectoring
 
@@ -23,6 +23,7 @@ class StackConfig:
     mpc: MPCParams = field(default_factory=MPCParams)
     tv: TVParams = field(default_factory=TVParams)
     plant: PlantParams = field(default_factory=PlantParams)
+    est: EstimationParams = field(default_factory=EstimationParams)  # the controller's belief (friction)
 
 
 class Stack(NamedTuple):
@@ -37,6 +38,6 @@ def build_stack(cfg: StackConfig, x: float, y: float, psi: float, v_mps: float, 
     planner = make_planner(cfg.planner, solver=cfg.solver, vehicle=cfg.vehicle, mpc=cfg.mpc)
     if probes is not None and probes.wrap_planner is not None:
         planner = probes.wrap_planner(planner)
-    tv = TorqueVectoring(cfg.vehicle, cfg.tyre, cfg.tv.with_(enabled=cfg.torque_vectoring), cfg.plant)
+    tv = TorqueVectoring(cfg.vehicle, cfg.tyre, cfg.tv.with_(enabled=cfg.torque_vectoring), cfg.plant, cfg.est)
     plant = Plant(cfg.vehicle, cfg.tyre, cfg.plant, x=x, y=y, psi=psi, vx=v_mps)
     return Stack(planner, tv, plant)

@@ -25,7 +25,7 @@ from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.sumo import SumoWorld
 from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.params import KMH
+from ecas.ego_controller.params import KMH, EstimationParams
 from ecas.ego_controller.reference import Reference
 from ecas.tools.output import format_summary, write_run
 from ecas.tools.progress import Progress
@@ -39,7 +39,13 @@ def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
 
 def stack_config(sc: Scenario) -> StackConfig:
     """The ego stack's settings of a scenario."""
-    return StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring, mpc=sc.mpc_params())
+    return StackConfig(
+        planner=sc.planner,
+        solver=sc.solver,
+        torque_vectoring=sc.torque_vectoring,
+        mpc=sc.mpc_params(),
+        est=sc.estimation or EstimationParams(),
+    )
 
 
 def run_scenario(

@@ -22,6 +22,7 @@ from ecas.ego_controller.params import (
     VEHICLE_LENGTH_M,
     VEHICLE_SPEED_KMH,
     VEHICLE_WIDTH_M,
+    EstimationParams,
     Limit,
     MPCParams,
     nearest,
@@ -88,6 +89,9 @@ class Scenario:
     extra: dict = field(default_factory=dict)
     # [mpc]: planner settings (ecas.ego_controller.params.MPCParams fields), validated at load; None: the defaults
     mpc: MPCParams | None = None
+    # [estimation]: what the controller believes of the road (EstimationParams fields: mu_scale, a misjudged
+    # friction), validated at load; None: the defaults
+    estimation: EstimationParams | None = None
 
     def mpc_params(self) -> MPCParams:
         """The planner settings: [mpc] (or the defaults) with [controller] horizon / t_gap_s over them."""
@@ -202,6 +206,7 @@ SCHEMA: dict[str, dict[str, Check]] = {
     },
     "run": {"duration": _num(Limit(0.0, 86400.0, "s", lo_open=True))},
     "mpc": {},  # any MPCParams field, checked by MPCParams.from_dict
+    "estimation": {},  # any EstimationParams field, checked by EstimationParams.from_dict
 }
 
 
@@ -306,6 +311,11 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
             if key in data["mpc"] and key in ctrl:
                 raise ConfigError(f"{src}: mpc.{key}: also given as controller.{key}; give it once")
         mpc = MPCParams.from_dict(data["mpc"], where=f"{src}: mpc")
+    estimation = None
+    if "estimation" in data:
+        if not isinstance(data["estimation"], dict):
+            raise ConfigError(f"{src}: estimation: expected a table, got {data['estimation']!r}")
+        estimation = EstimationParams.from_dict(data["estimation"], where=f"{src}: estimation")
     base = path.resolve().parent
     if "config" in sumo and ("net" in sumo or "routes" in sumo):
         raise ConfigError(f"{src}: sumo.config: give either a .sumocfg (config) or net/routes, not both")
@@ -347,4 +357,5 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
         t_gap_s=ctrl.get("t_gap_s"),
         duration_s=float(run.get("duration", 20.0)),
         mpc=mpc,
+        estimation=estimation,
     )
