@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING, Protocol
 import numpy as np
 
 from ecas.ego_controller.angles import wrap_angle
-from ecas.ego_controller.kpi import KPIAccumulator, footprint, rect_gap
+from ecas.ego_controller.kpi import KPIAccumulator, PlanTracker, footprint, rect_gap
 from ecas.ego_controller.lane_keeping import lane_keeping_steer, limit_steer
 from ecas.ego_controller.mpc.base import Plan, Planner
 from ecas.ego_controller.params import G_MPS2, MPCParams, PlantParams, VehicleParams
@@ -222,7 +222,8 @@ class EgoEngine:
         self._periods = 0
         self._perceived = 0
         # what the run records
-        self.kpi = KPIAccumulator()
+        self.kpi = KPIAccumulator(self.vehicle.steering_ratio)
+        self.tracker = PlanTracker(self.ts, planner.horizon)  # the plans over their horizon, in the window
         self._trace = TraceBuffer()
         self.paths: dict[str, list[tuple[float, float, float, float, float, float]]] = {}
         self.plans: list[tuple[float, np.ndarray]] = []
@@ -359,6 +360,8 @@ class EgoEngine:
         if plan.info.get("engaged", False):
             w.engaged_once, w.returned = True, False
         w.active = w.engaged_once and not w.returned
+        self.tracker.update(t_plan, m.X, m.Y, m.psi, w.active)
+        self.tracker.add(t_plan, ref_states)
 
     # ------------------------------------------------------------------ the engine's own commands
     def _mrm_brake(self) -> float:
@@ -387,6 +390,9 @@ class EgoEngine:
         states = self._mrm_states()
         N, a = states.shape[0] - 1, self._mrm_brake()
         self._track.p0, self._track.p1 = states[0].tolist(), states[1].tolist()
+        m = self.meas
+        self.tracker.update(t_plan, m.X, m.Y, m.psi, self._window.active)
+        self.tracker.add(t_plan, states)
         u = np.column_stack([np.full(N, self._cmd.delta_rad), np.full(N, a)])
         self._plan = Plan("mrm", u, states, "brake", s0=self.s_hint, info={"engaged": False, "mrm": True})
         self._dt_plan = 0.0
@@ -577,10 +583,13 @@ class EgoEngine:
             max_abs_beta_rad=k["max_abs_beta_rad"],
             max_abs_plan_ey_m=self._track.ey_max,
             max_abs_plan_epsi_rad=self._track.epsi_max,
+            max_abs_track_ey_m=self.tracker.ey_max,
+            max_abs_track_epsi_rad=self.tracker.epsi_max,
             max_abs_ey_after_m=k["max_abs_ey_after_m"],
             max_abs_epsi_after_rad=k["max_abs_epsi_after_rad"],
             manoeuvre_window_s=[k["t_in_s"], k["t_fin_s"]],
             iaca_delta_rad=k["iaca_delta_rad"],
+            iaca_delta_sw_rad=k["iaca_delta_sw_rad"],
             iaca_ax_mps2=k["iaca_ax_mps2"],
             iaca_mz_nm=k["iaca_mz_nm"],
             planner=getattr(planner, "name", "?"),

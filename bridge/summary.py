@@ -40,16 +40,27 @@ class RunSummary:
     max_abs_beta_rad: float = _f("rad", "peak |sideslip angle| over the run")
     max_abs_plan_ey_m: float = _f("m", "peak |lateral error| of the actual path to the planned one (its own frame)")
     max_abs_plan_epsi_rad: float = _f("rad", "peak |heading error| of the actual path to the planned one")
-    max_abs_ey_after_m: float | None = _f(
-        "m", "peak |lateral error| after the manoeuvre window; null without a window or if it never closed"
+    max_abs_track_ey_m: float = _f(
+        "m",
+        "the paper's tracking error: peak |lateral error| of the actual path to every plan's prediction over its "
+        "whole horizon, within the manoeuvre window (kpi.PlanTracker); 0 without a window",
     )
-    max_abs_epsi_after_rad: float | None = _f("rad", "peak |heading error| after the manoeuvre window; as above")
+    max_abs_track_epsi_rad: float = _f("rad", "the same for the heading")
+    max_abs_ey_after_m: float | None = _f(
+        "m",
+        "peak |lateral error| to the lane centre after the manoeuvre, from the first local minimum of |e_y| after "
+        "the window on (the last value if it only fell); null without a window or if it never closed",
+    )
+    max_abs_epsi_after_rad: float | None = _f("rad", "peak |heading error| after the manoeuvre; as above")
     manoeuvre_window_s: list[float | None] = _f(
         "s",
         "[t_in, t_fin]: while the planner is engaged with an obstacle and until the ego is back near its lane "
         "centre (the whole run without an engagement)",
     )
-    iaca_delta_rad: float | None = _f("rad", "mean |steering command| over the manoeuvre window (IACA)")
+    iaca_delta_rad: float | None = _f("rad", "mean |road-wheel steering command| over the manoeuvre window (IACA)")
+    iaca_delta_sw_rad: float | None = _f(
+        "rad", "the same as a steering-wheel angle: iaca_delta_rad times VehicleParams.steering_ratio (the paper's)"
+    )
     iaca_ax_mps2: float | None = _f("m/s^2", "mean |a_x command| over the manoeuvre window (IACA)")
     iaca_mz_nm: float | None = _f("N m", "mean |yaw moment of the torque vectoring| over the manoeuvre window (IACA)")
     # the stack

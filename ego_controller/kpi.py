@@ -6,11 +6,14 @@
   IACA_u = 1 / (t_fin - t_in) * integral_{t_in}^{t_fin} |u| dt, trapezoidal.
 * `KPIAccumulator`: fed once per control step, keeps running integrals and extrema only
   (O(1) memory per step; O(number of obstacles) for the per-obstacle minimum gaps).
+* `PlanTracker`: the actual path against the planned trajectories over their whole horizon (the paper's
+  tracking error: the generated trajectory against the actual one, over the manoeuvre).
 """
 
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -228,11 +231,20 @@ class KPIAccumulator:
 
     IACA of delta [rad], a_x [m/s^2] and M_z [N m] over the manoeuvre window: from the first
     step marked in_manoeuvre=True to the last such step (steps in between count whether marked
-    or not); the whole run if no step is marked. The peaks |e_y|, |e_psi|, |beta| and the gaps
-    are over the whole run. A non-finite value makes its KPI NaN for the rest of the run (a
-    broken run must not look good)."""
+    or not); the whole run if no step is marked. IACA of the steering-wheel angle is the road-wheel
+    one times `steering_ratio` (VehicleParams.steering_ratio: the paper's 0.09-0.14 rad are
+    steering-wheel angles; a road-wheel mean of 0.09 rad at 60-80 km/h would need 12.6-17 m/s^2).
+    The peaks |e_y|, |e_psi|, |beta| and the gaps are over the whole run. The peaks after the
+    manoeuvre start at the first local minimum of |e_y| after the last marked step (the end of the
+    return: the lane-centre crossing, or the closest approach), so that they measure the overshoot
+    and the tracking that follow, not the window's own end condition; the final |e_y|, |e_psi| when
+    |e_y| only decreased. A non-finite value makes its KPI NaN for the rest of the run (a broken run
+    must not look good)."""
 
-    def __init__(self) -> None:
+    def __init__(self, steering_ratio: float = 1.0) -> None:
+        if not (isinstance(steering_ratio, (int, float)) and math.isfinite(steering_ratio) and steering_ratio > 0):
+            raise ConfigError(f"KPIAccumulator.steering_ratio: expected a positive number, got {steering_ratio!r}")
+        self.steering_ratio = float(steering_ratio)
         self.n_steps = 0
         self._t0 = self._t_prev = math.nan
         self._prev = (0.0, 0.0, 0.0)  # |delta|, |ax|, |mz| at the previous step
@@ -241,7 +253,9 @@ class KPIAccumulator:
         self._win_first: tuple[float, float, float] | None = None
         self._win_last = (0.0, 0.0, 0.0)
         self._max = [0.0, 0.0, 0.0]  # |e_y|, |e_psi|, |beta|
-        self._after = [0.0, 0.0]  # |e_y|, |e_psi| since the last marked step (tracking after the manoeuvre)
+        self._after = [0.0, 0.0]  # |e_y|, |e_psi| peaks after the return (tracking after the manoeuvre)
+        self._after_started = False  # the first local minimum of |e_y| after the last marked step passed
+        self._after_prev = (math.nan, math.nan)  # |e_y|, |e_psi| at the previous unmarked step
         self._last_marked = False
         self._gap_min: dict[Any, float] = {}
         self._collision = False
@@ -279,11 +293,20 @@ class KPIAccumulator:
         self._last_marked = in_manoeuvre
         if in_manoeuvre:
             self._after = [0.0, 0.0]
+            self._after_started = False
+            self._after_prev = (math.nan, math.nan)
         else:
-            af = self._after
-            for k, v in enumerate((abs(e_y), abs(e_psi))):
-                if af[k] == af[k] and not v <= af[k]:
-                    af[k] = v
+            cur_after = (abs(e_y), abs(e_psi))
+            prev_ey = self._after_prev[0]
+            if not self._after_started and (cur_after[0] > prev_ey or cur_after[0] != cur_after[0]):
+                self._after_started = True  # |e_y| rises again (or is NaN): the minimum was the previous step
+                self._after = [prev_ey, self._after_prev[1]]
+            if self._after_started:
+                af = self._after
+                for k, v in enumerate(cur_after):
+                    if af[k] == af[k] and not v <= af[k]:
+                        af[k] = v
+            self._after_prev = cur_after
         if in_manoeuvre:
             snap = (self._int[0], self._int[1], self._int[2])
             if self._win_first is None:
@@ -319,13 +342,17 @@ class KPIAccumulator:
         span = t_fin - t_in if self.n_steps else 0.0
         for name, integral in zip(_IACA_NAMES, ints, strict=True):
             out[name] = integral / span if span > 0.0 else None
+        d = out["iaca_delta_rad"]
+        out["iaca_delta_sw_rad"] = None if d is None else d * self.steering_ratio
         out["max_abs_ey_m"], out["max_abs_epsi_rad"], out["max_abs_beta_rad"] = self._max
         # tracking after the manoeuvre (the paper's "maximum lateral / heading error" after the avoidance):
-        # the peaks after the last marked step; None when no step was marked
-        # (None as well while the window is still open at the end: the ego never got back to its lane)
+        # the peaks from the first local minimum of |e_y| after the last marked step on (the last values if
+        # |e_y| only fell); None when no step was marked (None as well while the window is still open at the
+        # end: the ego never got back to its lane)
         marked = self._win_first is not None and not self._last_marked
-        out["max_abs_ey_after_m"] = self._after[0] if marked else None
-        out["max_abs_epsi_after_rad"] = self._after[1] if marked else None
+        after = self._after if self._after_started else list(self._after_prev)
+        out["max_abs_ey_after_m"] = after[0] if marked else None
+        out["max_abs_epsi_after_rad"] = after[1] if marked else None
         by_obs = dict(self._gap_min)
         out["min_gap_by_obstacle"] = by_obs
         if by_obs:
@@ -335,3 +362,43 @@ class KPIAccumulator:
             out["min_gap_m"] = None
         out["collision"] = self._collision
         return out
+
+
+class PlanTracker:
+    """The actual pose against every live plan's prediction for now: the paper's tracking error between
+    the generated (planned) trajectory and the actual one, over the plans' whole horizon, not only the
+    first step of each (a plan restarted from the measured state every period is close to the car after
+    one step by construction).
+
+    `add(t, states)` registers a plan made at t (states (N+1, 4): x, y, v, psi in the fixed frame, one
+    row per ts); `update(t, x, y, psi, active)` compares the pose at t with state j = (t - t_k) / ts of
+    every plan made at t_k = t - j ts, j = 1..N: the lateral error in that state's own frame,
+    n_j . (p - p_j) with n_j = (-sin psi_j, cos psi_j), and the heading error. Peaks are kept over the
+    calls with active True (the manoeuvre window); a non-finite error sets NaN."""
+
+    def __init__(self, ts_s: float, horizon: int):
+        self.ts_s = float(ts_s)
+        self.horizon = int(horizon)
+        self._plans: deque[tuple[float, np.ndarray]] = deque(maxlen=self.horizon)
+        self.ey_max = 0.0  # m
+        self.epsi_max = 0.0  # rad
+        self.n_compared = 0
+
+    def add(self, t_s: float, states: np.ndarray) -> None:
+        self._plans.append((t_s, np.asarray(states, dtype=float)))
+
+    def update(self, t_s: float, x: float, y: float, psi: float, active: bool) -> None:
+        if not active:
+            return
+        for t_k, st in self._plans:
+            j = int(round((t_s - t_k) / self.ts_s))
+            if j < 1 or j >= st.shape[0]:
+                continue
+            px, py, _v, ppsi = st[j]
+            e_y = abs(-math.sin(ppsi) * (x - px) + math.cos(ppsi) * (y - py))
+            e_psi = abs(math.atan2(math.sin(psi - ppsi), math.cos(psi - ppsi)))
+            self.n_compared += 1
+            if self.ey_max == self.ey_max and not e_y <= self.ey_max:
+                self.ey_max = e_y
+            if self.epsi_max == self.epsi_max and not e_psi <= self.epsi_max:
+                self.epsi_max = e_psi
