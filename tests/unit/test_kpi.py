@@ -306,3 +306,76 @@ def test_accumulator_edge_cases():
         return len(pickle.dumps(a))
 
     assert run(1000) == run(20000)
+
+
+# ---------------------------------------------------------------------------------- paper-defined KPIs
+
+
+def test_steering_wheel_iaca_is_the_road_wheel_one_times_the_ratio():
+    """A hand-made trace: |delta| = 0.006 rad constant over the window; with the ratio 15 the steering-wheel
+    IACA is 0.09 rad (the paper's magnitude) beside the road-wheel 0.006 rad. Exact to rounding (1e-12);
+    a non-positive ratio is a ConfigError."""
+    acc = KPIAccumulator(steering_ratio=15.0)
+    ts = np.arange(200) * 0.01
+    _feed(acc, ts, np.full(200, 0.006), marked=(20, 180))
+    s = acc.summary()
+    assert s["iaca_delta_rad"] == pytest.approx(0.006, rel=1e-12)
+    assert s["iaca_delta_sw_rad"] == pytest.approx(0.09, rel=1e-12)
+    with pytest.raises(ConfigError, match="steering_ratio"):
+        KPIAccumulator(steering_ratio=0.0)
+
+
+def _after_trace(ey_after):
+    """A window marked for 1 s with |e_y| = 3 m, then the given e_y samples unmarked (10 ms apart)."""
+    acc = KPIAccumulator()
+    t = 0.0
+    for _ in range(100):
+        acc.update(t, 0.0, 0.0, 0.0, 3.0, 0.05, 0.0, in_manoeuvre=True)
+        t += 0.01
+    for e in ey_after:
+        acc.update(t, 0.0, 0.0, 0.0, float(e), 0.1 * float(e), 0.0)
+        t += 0.01
+    return acc.summary()
+
+
+def test_after_manoeuvre_peak_starts_at_the_end_of_the_return():
+    """Hand-made return: e_y falls from 0.5 m (the window's end condition) through the lane centre to an
+    overshoot of -0.2 m, then settles at 0.05 m. The peak after is the overshoot, 0.2 m (exact), not the
+    0.5 m the window ended at. A return that only approaches (0.5 -> 0.1 m, monotone) gives the last value,
+    0.1 m; a second bump after the minimum (0.5 -> 0.1 -> 0.3 -> 0.2) gives 0.3 m. The heading peak is
+    taken over the same steps (here 0.1 e_y)."""
+    dip = np.concatenate([np.linspace(0.5, -0.2, 71), np.linspace(-0.2, 0.05, 51)[1:]])
+    s = _after_trace(dip)
+    assert s["max_abs_ey_after_m"] == pytest.approx(0.2, abs=1e-12)
+    assert s["max_abs_epsi_after_rad"] == pytest.approx(0.02, abs=1e-12)
+    s = _after_trace(np.linspace(0.5, 0.1, 41))
+    assert s["max_abs_ey_after_m"] == pytest.approx(0.1, abs=1e-12)
+    bump = np.concatenate([np.linspace(0.5, 0.1, 41), np.linspace(0.1, 0.3, 21)[1:], np.linspace(0.3, 0.2, 11)[1:]])
+    s = _after_trace(bump)
+    assert s["max_abs_ey_after_m"] == pytest.approx(0.3, abs=1e-12)
+
+
+def test_plan_tracker_measures_the_whole_horizon():
+    """Hand-made plans heading +x, one per 0.1 s, 10 steps each; the actual path drifts sideways with
+    y = 0.05 t^2 from t = 0. (a) Plans along y = 0: the error at t is y(t), peak y(2 s) = 0.2 m. (b) Plans
+    restarted at the measured y(t_k): the peak is against the oldest live plan (1 s ahead),
+    y(2) - y(1) = 0.15 m, where a one-step comparison sees only y(2) - y(1.9) = 0.0195 m (the issue's
+    "small by construction"). Exact to 1e-12. Calls with active False are not counted."""
+    from ecas.ego_controller.kpi import PlanTracker
+
+    for restart, expected in ((False, 0.2), (True, 0.05 * (2.0**2 - 1.0**2))):
+        tr = PlanTracker(0.1, 10)
+        for k in range(21):
+            t = 0.1 * k
+            y = 0.05 * t * t
+            tr.update(t, 20.0 * t, y, 0.0, active=True)
+            y0 = y if restart else 0.0
+            tr.add(
+                t, np.column_stack([20.0 * (t + 0.1 * np.arange(11)), np.full(11, y0), np.full(11, 20.0), np.zeros(11)])
+            )
+        assert tr.ey_max == pytest.approx(expected, abs=1e-12)
+        assert tr.epsi_max == 0.0
+    idle = PlanTracker(0.1, 10)
+    idle.add(0.0, np.zeros((11, 4)))
+    idle.update(0.1, 0.0, 5.0, 0.0, active=False)
+    assert idle.ey_max == 0.0 and idle.n_compared == 0
