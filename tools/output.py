@@ -55,7 +55,10 @@ KPI_LINES = (
     ("max_abs_ey_m", "max |e_y| [m]", "{:.3f}"),
     ("max_abs_epsi_rad", "max |e_psi| [rad]", "{:.4f}"),
     ("max_abs_beta_rad", "max |beta| [rad]", "{:.4f}"),
+    ("max_abs_track_ey_m", "tracking |e_y| [m]", "{:.3f}"),
+    ("max_abs_ey_after_m", "max |e_y| after [m]", "{:.3f}"),
     ("iaca_delta_rad", "IACA_delta [rad]", "{:.4f}"),
+    ("iaca_delta_sw_rad", "IACA_delta_sw [rad]", "{:.4f}"),
     ("iaca_ax_mps2", "IACA_ax [m/s^2]", "{:.3f}"),
     ("iaca_mz_nm", "IACA_Mz [N m]", "{:.1f}"),
 )

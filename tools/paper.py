@@ -7,9 +7,13 @@ tuning to force agreement):
 2. mu = 0.4, 75 km/h, R = 500..750 m in 50 m steps x the planners x torque vectoring on and off.
 Writes table_speed.csv, table_radius.csv, claims.md and the figures into DIR (the runs themselves
 in DIR/runs/<experiment>/cases/). The lateral / heading errors compared with the paper's are, as
-the paper's, between the planned and the actual trajectory (max_abs_plan_ey_m, max_abs_plan_epsi_rad:
-how well the vehicle with or without torque vectoring follows what the MPC planned); the errors to
-the lane centre (max_abs_ey_m) include the lane change itself.
+the paper's, between the generated (planned) and the actual trajectory over the manoeuvre
+(max_abs_track_ey_m, max_abs_track_epsi_rad: every plan against the actual path over its whole
+horizon, kpi.PlanTracker; the one-step errors max_abs_plan_ey_m, small by construction against a plan
+restarted every period, are kept beside them); the errors to the lane centre (max_abs_ey_m) include the
+lane change itself, the ones after the manoeuvre (max_abs_ey_after_m) do not. IACA_delta is compared
+as a steering-wheel angle (iaca_delta_sw_rad, VehicleParams.steering_ratio), as the paper's values
+can only be.
 `--quick` runs a reduced grid (60/80 km/h; R = 500/750 m).
 """
 
@@ -91,9 +95,12 @@ def write_tables(out: Path, planners, speeds, radii, s_speed: dict, s_radius: di
                     "planner": pl,
                     "speed_kmh": v,
                     "iaca_delta_rad": s.get("iaca_delta_rad"),
+                    "iaca_delta_sw_rad": s.get("iaca_delta_sw_rad"),
                     "iaca_ax_mps2": s.get("iaca_ax_mps2"),
                     "max_abs_ey_m": s.get("max_abs_ey_m"),
+                    "max_abs_track_ey_m": s.get("max_abs_track_ey_m"),
                     "max_abs_plan_ey_m": s.get("max_abs_plan_ey_m"),
+                    "max_abs_ey_after_m": s.get("max_abs_ey_after_m"),
                     "min_gap_m": s.get("min_gap_m"),
                     "collision": s.get("collision"),
                     "paper_iaca_delta_rad": pp.get("iaca_delta_rad"),
@@ -112,8 +119,11 @@ def write_tables(out: Path, planners, speeds, radii, s_speed: dict, s_radius: di
                         "radius_m": r,
                         "torque_vectoring": tv,
                         "iaca_mz_nm": s.get("iaca_mz_nm"),
-                        "ey_max_m": s.get("max_abs_plan_ey_m"),
-                        "epsi_max_rad": s.get("max_abs_plan_epsi_rad"),
+                        "ey_max_m": s.get("max_abs_track_ey_m"),
+                        "epsi_max_rad": s.get("max_abs_track_epsi_rad"),
+                        "ey_plan_step_m": s.get("max_abs_plan_ey_m"),
+                        "ey_after_m": s.get("max_abs_ey_after_m"),
+                        "epsi_after_rad": s.get("max_abs_epsi_after_rad"),
                         "ey_max_whole_run_m": s.get("max_abs_ey_m"),
                         "max_abs_beta_rad": s.get("max_abs_beta_rad"),
                         "collision": s.get("collision"),
@@ -173,10 +183,10 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
     c2 = []
     txt = []
     for pl in planners:
-        v = [x for _, x in sp(pl, "iaca_delta_rad")]
+        v = [x for _, x in sp(pl, "iaca_delta_sw_rad")]
         if None not in v and len(v) > 1:
             c2.append(v[-1] <= v[0] * 1.05)
-            txt.append(f"{pl}: {v[0]:.4f} -> {v[-1]:.4f} rad")
+            txt.append(f"{pl}: {v[0]:.4f} -> {v[-1]:.4f} rad (steering wheel)")
     claims.append(
         (
             "C2",
@@ -214,7 +224,7 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
         )
     # C4: offset-free smallest max e_y (at 80 km/h)
     if "offset_free" in have:
-        at80 = {pl: dict(sp(pl, "max_abs_plan_ey_m")).get(max(speeds)) for pl in planners}
+        at80 = {pl: dict(sp(pl, "max_abs_track_ey_m")).get(max(speeds)) for pl in planners}
         best = min((v, pl) for pl, v in at80.items() if v is not None)[1] if any(at80.values()) else None
         claims.append(
             (
@@ -238,7 +248,7 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
     # C5: max e_y grows with speed
     c5, txt = [], []
     for pl in planners:
-        v = [x for _, x in sp(pl, "max_abs_plan_ey_m")]
+        v = [x for _, x in sp(pl, "max_abs_track_ey_m")]
         if None not in v and len(v) > 1:
             c5.append(v[-1] >= v[0])
             txt.append(f"{pl}: {v[0]:.3f} -> {v[-1]:.3f} m")
@@ -355,7 +365,10 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
         "both axles) where CarMaker's car understeers; our planner weights and time gap (t_gap 1.8 s) are "
         "chosen for this plant, not the paper's (unpublished) ones; the steering values of the paper "
         "(IACA_delta ~0.1 rad at 80 km/h) are far above what a 2.64 m wheelbase car can use at 80 km/h "
-        "(0.05 rad already gives ~9 m/s^2), so they are likely steering-wheel angles.",
+        "(0.05 rad already gives ~9 m/s^2), so they are compared as steering-wheel angles "
+        "(iaca_delta_sw_rad, road-wheel angle times VehicleParams.steering_ratio). The lateral and heading "
+        "errors are the paper's tracking errors: every plan against the actual path over its whole horizon "
+        "within the manoeuvre (max_abs_track_ey_m).",
     ]
     (out / "claims.md").write_text("\n".join(lines) + "\n")
     return out_claims
@@ -390,7 +403,7 @@ def write_figures(out: Path, planners, speeds, radii, rows_s, rows_r, run_speed:
     # 2. IACA bars against speed
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     w = 0.8 / max(len(planners), 1)
-    for k, key in enumerate(("iaca_delta_rad", "iaca_ax_mps2")):
+    for k, key in enumerate(("iaca_delta_sw_rad", "iaca_ax_mps2")):
         for j, pl in enumerate(planners):
             vals = [_num(r[key]) or 0.0 for r in rows_s if r["planner"] == pl]
             axes[k].bar(np.arange(len(speeds)) + j * w, vals, w, color=colours.get(pl), label=pl)
