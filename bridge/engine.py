@@ -361,7 +361,7 @@ class EgoEngine:
             w.engaged_once, w.returned = True, False
         w.active = w.engaged_once and not w.returned
         self.tracker.update(t_plan, m.X, m.Y, m.psi, w.active)
-        self.tracker.add(t_plan, ref_states)
+        self.tracker.add(t_plan, ref_states, w.active)
 
     # ------------------------------------------------------------------ the engine's own commands
     def _mrm_brake(self) -> float:
@@ -392,7 +392,7 @@ class EgoEngine:
         self._track.p0, self._track.p1 = states[0].tolist(), states[1].tolist()
         m = self.meas
         self.tracker.update(t_plan, m.X, m.Y, m.psi, self._window.active)
-        self.tracker.add(t_plan, states)
+        self.tracker.add(t_plan, states, self._window.active)
         u = np.column_stack([np.full(N, self._cmd.delta_rad), np.full(N, a)])
         self._plan = Plan("mrm", u, states, "brake", s0=self.s_hint, info={"engaged": False, "mrm": True})
         self._dt_plan = 0.0

@@ -370,11 +370,13 @@ class PlanTracker:
     first step of each (a plan restarted from the measured state every period is close to the car after
     one step by construction).
 
-    `add(t, states)` registers a plan made at t (states (N+1, 4): x, y, v, psi in the fixed frame, one
-    row per ts); `update(t, x, y, psi, active)` compares the pose at t with state j = (t - t_k) / ts of
-    every plan made at t_k = t - j ts, j = 1..N: the lateral error in that state's own frame,
+    `add(t, states, active)` registers a plan made at t (states (N+1, 4): x, y, v, psi in the fixed frame,
+    one row per ts) when active (made within the manoeuvre window: a plan from before the engagement did
+    not know of the manoeuvre, and comparing the swerve with it would measure the decision, not the
+    tracking); `update(t, x, y, psi, active)` compares the pose at t with state j = (t - t_k) / ts of
+    every registered plan made at t_k = t - j ts, j = 1..N: the lateral error in that state's own frame,
     n_j . (p - p_j) with n_j = (-sin psi_j, cos psi_j), and the heading error. Peaks are kept over the
-    calls with active True (the manoeuvre window); a non-finite error sets NaN."""
+    calls with active True; a non-finite error sets NaN."""
 
     def __init__(self, ts_s: float, horizon: int):
         self.ts_s = float(ts_s)
@@ -384,8 +386,11 @@ class PlanTracker:
         self.epsi_max = 0.0  # rad
         self.n_compared = 0
 
-    def add(self, t_s: float, states: np.ndarray) -> None:
-        self._plans.append((t_s, np.asarray(states, dtype=float)))
+    def add(self, t_s: float, states: np.ndarray, active: bool = True) -> None:
+        if active:
+            self._plans.append((t_s, np.asarray(states, dtype=float)))
+        else:
+            self._plans.clear()
 
     def update(self, t_s: float, x: float, y: float, psi: float, active: bool) -> None:
         if not active:

@@ -188,7 +188,7 @@ class PlantParams(Validated):
     min_speed_mps: float = p(0.5, 0.01, 5.0, "m/s", "below this the slip uses this speed (regularised)")
 
 
-SLIP_MODELS = ("kinematic", "steady_state", "dynamic")  # MPCParams.slip_model
+SLIP_MODELS = ("auto", "kinematic", "steady_state", "dynamic")  # MPCParams.slip_model (mpc/prediction.py)
 
 
 @dataclass(frozen=True)
@@ -244,14 +244,17 @@ class MPCParams(Validated):
         "target lane keeps when it reaches the ego (constraints.closing_from_behind)",
     )
     pass_window_max_s: float = p(4.0, 0.1, 30.0, "s", "passing-side rule 6: longest pass considered")
-    # nominal planner only, all off by default (the paper's LTI kinematic model):
+    # nominal planner only (the other planners' sets and observer are built on the paper's LTI kinematic model):
     # ltv_heading: linearise the prediction about the guessed heading of each step (models.heading_ltv_matrices)
     # instead of the frame's, for paths that turn by tenths of a radian within the horizon;
-    # slip_model "steady_state": the steering's side-slip and yaw gains of the linear single-track model in
-    # steady cornering (models.steady_state_gains) instead of the kinematic lr/L and 1; "dynamic": the linear
-    # dynamic single-track model with states v_y, r (models.dynamic_ltv_matrices); steer_delay_s below
+    # slip_model "kinematic": the paper's model; "steady_state": the steering's side-slip and yaw gains of the
+    # linear single-track model in steady cornering (models.steady_state_gains) instead of the kinematic lr/L
+    # and 1; "dynamic": the linear dynamic single-track model with states v_y, r (models.dynamic_ltv_matrices);
+    # "auto" (default): "dynamic" for the nominal planner, "kinematic" for the others (prediction.resolve_model:
+    # the kinematic model's plans are not what the car does in an evasive lane change, see docs/loops.md);
+    # steer_delay_s below
     ltv_heading: bool = False
-    slip_model: str = "kinematic"
+    slip_model: str = "auto"
     steer_delay_s: float = p(
         0.0,
         0.0,
@@ -281,7 +284,7 @@ class MPCParams(Validated):
     def _check(self) -> None:
         if not isinstance(self.ltv_heading, bool):
             raise ConfigError(f"MPCParams.ltv_heading: expected true or false, got {self.ltv_heading!r}")
-        if self.yaw_control_tau_s > 0.0 and self.slip_model != "dynamic":
+        if self.yaw_control_tau_s > 0.0 and self.slip_model not in ("dynamic", "auto"):
             raise ConfigError(
                 f'MPCParams.yaw_control_tau_s: {self.yaw_control_tau_s} s needs slip_model "dynamic" '
                 f"(the yaw loop is a state of the dynamic model), not {self.slip_model!r}"

@@ -31,7 +31,7 @@ from .fallback import brake_plan, shifted_plan
 from .frame import Frame, Horizon, Step
 from .input_bounds import bound_rows, input_bounds, steer_bound
 from .obstacle_rows import ObstacleRows
-from .prediction import PredictionModel
+from .prediction import PredictionModel, resolve_model
 from .qp import TrackingQP
 from .solvers import SOLVERS
 
@@ -61,7 +61,7 @@ class NominalMPC:
         """backup_solver: the solver asked when `solver` does not return "solved" ("auto": PIQP behind OSQP,
         none behind PIQP; None: none); its calls and rescues are counted (qp_backup_solves, _rescues)."""
         self.vehicle = vehicle or VehicleParams()
-        self.p = mpc or MPCParams()
+        self.p = resolve_model(mpc or MPCParams(), self.MODEL_OPTIONS)  # slip_model "auto" resolved
         self.lead = lead or LeadVehicleParams()
         self.solver = solver
         self.horizon = self.p.horizon

@@ -33,6 +33,20 @@ from .frame import Frame, Step
 TerminalWeights = tuple[float, float, float, float]  # (p_ey, p_ey_psi, p_psi, p_v): models.terminal_lqr_weights
 
 
+def resolve_model(mpc: MPCParams, model_options: bool) -> MPCParams:
+    """The settings with slip_model "auto" resolved: "dynamic" for a planner that has the model options (the
+    nominal planner), "kinematic" for one built on the paper's LTI kinematic model (offset-free, robust).
+
+    Why "dynamic" by default: in an evasive lane change the car does not do what the kinematic model
+    predicts. Each plan driven open loop through the torque vectoring into the plant (straight road, a
+    stopped car ahead, docs/loops.md): the plant leaves the kinematic plans by 1.1-1.6 m at 80 km/h and
+    1.3-1.7 m at 100 km/h, the dynamic single-track model's by 0.08 m at 80 km/h and 0.23-0.27 m at 100 km/h
+    (tests/integration/test_prediction_limit.py)."""
+    if mpc.slip_model != "auto":
+        return mpc
+    return mpc.with_(slip_model="dynamic" if model_options else "kinematic")
+
+
 class ModelMatrices(NamedTuple):
     """A step's prediction model: xi_{k+1} = A_d xi_k + B_d u_k (+ b1 delta_{k-1}) (+ affine_k)."""
 

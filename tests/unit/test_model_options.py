@@ -248,9 +248,9 @@ def test_model_options_are_refused_by_the_other_planners(cls, opt):
 
 def test_model_option_values_are_validated():
     with pytest.raises(ConfigError, match="yaw_control_tau_s: 0.1 s needs slip_model"):
-        MPCParams(yaw_control_tau_s=0.1)
+        MPCParams(yaw_control_tau_s=0.1, slip_model="kinematic")
     with pytest.raises(ConfigError, match="cornering_stiffness_per_load: 20.0 is not read"):
-        MPCParams(cornering_stiffness_per_load=20.0)
+        MPCParams(cornering_stiffness_per_load=20.0, slip_model="kinematic")
     with pytest.raises(ConfigError, match=r"slip_model: 'dynamc' is not one of .*did you mean \"dynamic\""):
         MPCParams(slip_model="dynamc")
     with pytest.raises(ConfigError, match="steer_delay_s: 0.2 s must not exceed ts_s 0.1"):
@@ -259,13 +259,13 @@ def test_model_option_values_are_validated():
         MPCParams(ltv_heading=1)
 
 
-def test_the_default_planner_builds_the_papers_qp():
-    """The options default to the paper's model: the default planner builds a 4-state QP without the
-    delayed-steering or turned-heading entries, and one (A_d, B_d) pair for the horizon; the steady-state
-    gains at walking pace give the kinematic matrices (1e-6: the gains' own limit)."""
-    pl = NominalMPC("osqp")
+def test_the_papers_model_builds_the_papers_qp():
+    """slip_model "kinematic" is the paper's model: a 4-state QP without the delayed-steering or
+    turned-heading entries, and one (A_d, B_d) pair for the horizon; the steady-state gains at walking pace
+    give the kinematic matrices (1e-6: the gains' own limit)."""
+    pl = NominalMPC("osqp", mpc=MPCParams(slip_model="kinematic"))
     assert pl.qp.NX == 4 and not pl.qp.ltv and not pl.qp.steer_delay
-    assert MPCParams().slip_model == "kinematic" and MPCParams().steer_delay_s == 0.0 and not MPCParams().ltv_heading
+    assert MPCParams().steer_delay_s == 0.0 and not MPCParams().ltv_heading
     _, b_kin = lti_discrete(0.01, 0.1, VEH)
     _, b_ss = lti_discrete(0.01, 0.1, VEH, steady_state_gains(0.01, CF, CR, VEH))
     np.testing.assert_allclose(b_ss, b_kin, atol=1e-6)
@@ -279,6 +279,17 @@ def test_a_non_finite_yaw_rate_is_a_bad_state_only_for_the_dynamic_model():
     ref = Reference.from_polyline(np.column_stack([np.linspace(0, 300, 301), np.zeros(301)]), 3.5, 3.5)
     ego = EgoState(0.0, 0.0, 0.0, 20.0, vy=0.0, r=math.nan)
     assert ego.finite
-    assert NominalMPC("osqp").plan(ego, ref, []).status == "solved"
+    assert NominalMPC("osqp", mpc=MPCParams(slip_model="kinematic")).plan(ego, ref, []).status == "solved"
     plan = NominalMPC("osqp", mpc=MPCParams(slip_model="dynamic")).plan(ego, ref, [])
     assert plan.status == "bad_state" and np.all(np.isfinite(plan.u))
+
+
+def test_auto_resolves_to_the_dynamic_model_for_the_nominal_planner_only():
+    """slip_model "auto" (the default): the nominal planner predicts with the dynamic single-track model
+    (6 states: v_y, r), the offset-free and robust planners, built on the kinematic LTI model, with that
+    one (no error); an explicit choice is kept."""
+    assert MPCParams().slip_model == "auto"
+    assert NominalMPC("osqp").p.slip_model == "dynamic" and NominalMPC("osqp").qp.NX == 6
+    assert OffsetFreeMPC("osqp").p.slip_model == "kinematic"
+    assert RobustMPC("osqp").p.slip_model == "kinematic"
+    assert NominalMPC("osqp", mpc=MPCParams(slip_model="steady_state")).p.slip_model == "steady_state"

@@ -24,6 +24,9 @@ from ecas.ego_controller.params import MPCParams, OffsetFreeParams, VehicleParam
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.types import EgoState
 
+KINEMATIC = MPCParams(slip_model="kinematic")  # the nominal planner on the offset-free one's model
+
+
 VEH = VehicleParams()
 MPC = MPCParams()
 OF = OffsetFreeParams()
@@ -106,7 +109,7 @@ def test_observer_converges_to_a_constant_disturbance_and_the_offset_vanishes():
     out = _model_loop(pl, d, 150, EgoState(100.0, 0.0, 0.0, 22.2))
     np.testing.assert_allclose(pl.d_hat, d, atol=1e-3)
     assert abs(out[-1][0].y) < 5e-3
-    nom = _model_loop(make_planner("nominal"), d, 150, EgoState(100.0, 0.0, 0.0, 22.2))
+    nom = _model_loop(make_planner("nominal", mpc=KINEMATIC), d, 150, EgoState(100.0, 0.0, 0.0, 22.2))
     assert abs(nom[-1][0].y) > 0.05
 
 
@@ -149,7 +152,7 @@ def test_target_on_a_constant_curve_is_the_steady_steering():
     assert plan.ok
     assert plan.u[0, 0] == pytest.approx(-VEH.wheelbase_m / R_CURVE, rel=0.02)
     assert np.max(np.abs(e_y[-20:])) < 5e-3
-    _, e_nom = _kinematic_loop(make_planner("nominal"), CURVE, 300.0, 80)
+    _, e_nom = _kinematic_loop(make_planner("nominal", mpc=KINEMATIC), CURVE, 300.0, 80)
     assert np.mean(np.abs(e_nom[-20:])) > 0.02
 
 
@@ -158,7 +161,7 @@ def test_heading_error_rows_bound_the_plan():
     the planned heading error within 0.02 rad (the nominal plan turns to -0.07 rad); with the default
     bounds the rows are inactive on the same problem and the plan is the nominal one (no slack)."""
     ego = EgoState(100.0, 3.0, 0.0, 22.2)
-    nom = make_planner("nominal").plan(ego, WIDE, [])
+    nom = make_planner("nominal", mpc=KINEMATIC).plan(ego, WIDE, [])
     tight = make_planner("offset_free", offset_free=OffsetFreeParams(e_psi_max_rad=0.02)).plan(ego, WIDE, [])
     assert nom.states[:, 3].min() < -0.05
     assert tight.ok and tight.slack_max_m < 1e-3
@@ -203,7 +206,7 @@ def test_lateral_error_rows_are_the_path_lateral_error():
 # ------------------------------------------------------------------------------ closed loop with the plant
 def _curve_run(planner: str, tv: bool, duration_s: float = 30.0):
     d = CURVE.sample(10.0)
-    cfg = StackConfig(planner=planner, torque_vectoring=tv)
+    cfg = StackConfig(planner=planner, torque_vectoring=tv, mpc=KINEMATIC)
     pl, tvc, plant = build_stack(cfg, float(d["x"]), float(d["y"]), float(d["psi"]), 80.0 / 3.6)
     res = CoSim(AnalyticWorld(CURVE, []), CURVE, pl, tvc, plant, cfg.vehicle, cfg.plant).run(duration_s)
     t = res.trace[:, TRACE_COLUMNS.index("t")]

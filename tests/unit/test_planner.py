@@ -127,7 +127,9 @@ ORACLE_CASES = [
 
 
 def _oracle_plan(solver: str, q_x: float, dv: float, scale: float):
-    mp = MPCParams(r_ddelta=0.0, r_dax=0.0, max_steer_rate_radps=10.0, q_x=q_x, p_terminal_scale=scale)
+    mp = MPCParams(
+        r_ddelta=0.0, r_dax=0.0, max_steer_rate_radps=10.0, q_x=q_x, p_terminal_scale=scale, slip_model="kinematic"
+    )
     pl = make_planner("nominal", solver=solver, mpc=mp, v_ref_mps=V_REF)
     v0 = V_REF + dv  # a multiple of 0.5 m/s: the planner's terminal-weight cache key is exact
     plan = pl.plan(EgoState(100.0, 0.05, 0.001, v0), WIDE, [])
