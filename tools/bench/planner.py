@@ -204,7 +204,11 @@ def _bench_planner(
     max_obstacles: int | None,
     others: bool,
 ) -> dict:
-    mpc = MPCParams() if max_obstacles is None else MPCParams(max_obstacles=max_obstacles)
+    # the paper's kinematic model: the cvxpy baseline and the exact-optimum replica build its 4-state QP
+    # (the nominal planner's default, slip_model "auto", predicts with the dynamic single-track model)
+    mpc = MPCParams(slip_model="kinematic")
+    if max_obstacles is not None:
+        mpc = mpc.with_(max_obstacles=max_obstacles)
     vehicle = VehicleParams()
     t0 = time.perf_counter()
     ref, seq, loop = record_scene(steps, mpc, vehicle)
