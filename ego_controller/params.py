@@ -464,13 +464,16 @@ SLACK_DOC = (
 class OffsetFreeParams(Validated):
     """Offset-free MPC (paper labels off:model, eq:Offset_MPC, off:const, cost:off, prob:off).
 
-    The model mismatch is a constant disturbance d = [d_y, d_psi] (lateral-velocity [m/s] and
-    yaw-rate [rad/s] offsets of the kinematic model) estimated by a steady-state Kalman filter of
+    The model mismatch is a constant disturbance d estimated by a steady-state Kalman filter of
     the random walk d+ = d + w_d from the one-step prediction error of the measured state
-    (Pannocchia & Rawlings 2003; Maeder, Borrelli & Morari 2009). The noise levels below set its
-    gain: the ratio sigma_w / sigma_v places the estimator poles (offset_free.observer_poles); the
-    defaults give poles 0.80 / 0.76 at 80 km/h (time constant ~0.45 s at 10 Hz), fast against a curve
-    entry (~3 s); much faster poles make a limit cycle with the plant without torque vectoring.
+    (Pannocchia & Rawlings 2003; Maeder, Borrelli & Morari 2009). disturbance_model "lateral_yaw":
+    d_lat = [d_y, d_psi] (lateral-velocity [m/s] and yaw-rate [rad/s] offsets of the kinematic model);
+    "curvature": the paper's eq:Offset_MPC, one curvature d_kappa [1/m] the kinematic model misses
+    (psi' += v d_kappa, its e_y, e_psi the QP's road-aligned rows); `longitudinal` adds d_ax [m/s^2]
+    (v' = a_x + d_ax). The noise levels below set the gain: the ratio sigma_w / sigma_v places the
+    estimator poles (offset_free.observer_poles); the defaults give poles 0.80 / 0.76 at 80 km/h for
+    the lateral pair (time constant ~0.45 s at 10 Hz), fast against a curve entry (~3 s); much faster
+    poles make a limit cycle with the plant without torque vectoring.
     """
 
     e_y_max_m: float = p(4.0, 0.1, 50.0, "m", "|e_y| bound (paper off:const)")
@@ -481,6 +484,16 @@ class OffsetFreeParams(Validated):
     sigma_v_psi_rad: float = p(0.0004, 1e-8, 0.1, "rad", "one-step prediction noise of psi")
     d_y_max_mps: float = p(2.0, 0.0, 20.0, "m/s", "clamp of the d_y estimate")
     d_psi_max_radps: float = p(0.2, 0.0, 2.0, "rad/s", "clamp of the d_psi estimate")
+    disturbance_model: str = "lateral_yaw"  # or "curvature" (the paper's eq:Offset_MPC); see the docstring
+    sigma_w_dkappa_pm: float = p(
+        4.5e-5, 1e-9, 0.1, "1/m", "curvature model: process noise of d_kappa per step (sigma_w_dpsi / 22.2 m/s)"
+    )
+    d_kappa_max_pm: float = p(0.01, 0.0, 1.0, "1/m", "clamp of the d_kappa estimate (R = 100 m)")
+    longitudinal: bool = True  # estimate d_ax too (v' = a_x + d_ax)
+    sigma_w_dax_mps2: float = p(0.01, 1e-7, 10.0, "m/s^2", "process noise of d_ax per step (random walk)")
+    sigma_v_v_mps: float = p(0.005, 1e-7, 10.0, "m/s", "one-step prediction noise of v")
+    d_ax_max_mps2: float = p(2.0, 0.0, 20.0, "m/s^2", "clamp of the d_ax estimate")
+    outlier_v_mps: float = p(1.0, 0.01, 100.0, "m/s", "a one-step speed error beyond this is not a disturbance")
     outlier_y_m: float = p(
         0.5,
         0.01,
@@ -497,10 +510,17 @@ class OffsetFreeParams(Validated):
     slack_weight: float = p(1e3, 1.0, 1e9, "1/m", SLACK_DOC)
 
     def _check(self) -> None:
-        if not isinstance(self.hold_during_manoeuvre, bool):
+        for name in ("hold_during_manoeuvre", "longitudinal"):
+            if not isinstance(getattr(self, name), bool):
+                raise ConfigError(f"OffsetFreeParams.{name}: expected true or false, got {getattr(self, name)!r}")
+        if self.disturbance_model not in DISTURBANCE_MODELS:
             raise ConfigError(
-                f"OffsetFreeParams.hold_during_manoeuvre: expected true or false, got {self.hold_during_manoeuvre!r}"
+                f"OffsetFreeParams.disturbance_model: {self.disturbance_model!r} is not one of "
+                f"{', '.join(DISTURBANCE_MODELS)}{nearest(str(self.disturbance_model), DISTURBANCE_MODELS)}"
             )
+
+
+DISTURBANCE_MODELS = ("lateral_yaw", "curvature")  # OffsetFreeParams.disturbance_model
 
 
 @dataclass(frozen=True)

@@ -8,20 +8,29 @@ the nominal planner's. What changes:
 
 * Disturbance model (labels off:model, eq:Offset_MPC). In the local frame the reference's curvature
   is known and already bends the reference, the road rows and e_y / e_psi over the horizon (the
-  paper's d = kappa enters through psi_ref). What the kinematic model gets wrong is the rest: the
-  plant's sideslip and yaw response (tyres, steering lag, torque vectoring), the small-angle and
-  constant-speed linearisation. It is a constant disturbance d = [d_y, d_psi] (a lateral-velocity
-  offset [m/s] and a yaw-rate offset [rad/s]) on the continuous model, y' = v psi + lr/L v delta + d_y,
-  psi' = v delta / L + d_psi; its exact ZOH term per step is c = G d with G = [[0, 0], [ts, v ts^2/2],
-  [0, 0], [0, ts]] (`disturbance_matrix`), and the augmented model is [xi; d]+ = [[A_d, G], [0, I]]
-  [xi; d] + [B_d; 0] u (eq:Offset_MPC). The prediction carries c as an affine term.
+  paper's e_y, e_psi are linear in the local states: the QP's road-aligned rows). What the kinematic
+  model gets wrong is the rest: the plant's sideslip and yaw response (tyres, steering lag, torque
+  vectoring), the small-angle and constant-speed linearisation, and on the longitudinal side what the
+  speed loop does not deliver of the planned a_x. It is a constant disturbance on the continuous model
+  (OffsetFreeParams.disturbance_model):
+  - "lateral_yaw" (default): d_lat = [d_y, d_psi], a lateral-velocity offset [m/s] and a yaw-rate
+    offset [rad/s], y' = v psi + lr/L v delta + d_y, psi' = v delta / L + d_psi;
+  - "curvature": the paper's one disturbance, a curvature d_kappa [1/m] the model misses,
+    psi' = v delta / L + v d_kappa (so d_psi = v d_kappa and d_y = 0: the paper's model is the
+    lateral_yaw one without the sideslip offset);
+  - with `longitudinal`, d_ax [m/s^2]: v' = a_x + d_ax.
+  Its exact ZOH term per step is c = G d (`disturbance_matrix`: d_y -> [0, ts, 0, 0], d_psi ->
+  [0, v ts^2/2, 0, ts], d_kappa -> v times that, d_ax -> [ts^2/2, 0, ts, 0]), and the augmented model
+  is [xi; d]+ = [[A_d, G], [0, I]] [xi; d] + [B_d; 0] u (eq:Offset_MPC). The prediction carries c as an
+  affine term.
 * Observer. The state is measured (the QP starts from it); d is estimated from the one-step
-  prediction error of the measured state, nu = [y, psi]_meas - [y, psi]_pred (both in the previous
+  prediction error of the measured state, nu = [y, (v,) psi]_meas - [y, (v,) psi]_pred (in the previous
   step's local frame, the prediction from the previous measured state with the input actually
   applied and the previous estimate): d+ = d + L nu. L is the steady-state Kalman gain of the random
-  walk d+ = d + w_d (Cov diag(sigma_w^2)) observed through nu = G_lat (d - d_hat) + v (Cov
-  diag(sigma_v^2)), G_lat the (y, psi) rows of G: the disturbance part of the Kalman filter of the
-  augmented model when the state itself is measured. The estimation error obeys e+ = (I - L G_lat) e;
+  walk d+ = d + w_d (Cov diag(sigma_w^2)) observed through nu = G_m (d - d_hat) + v (Cov
+  diag(sigma_v^2)), G_m the measured rows of G (y, psi; v with the longitudinal disturbance): the
+  disturbance part of the Kalman filter of the augmented model when the state itself is measured. The
+  estimation error obeys e+ = (I - L G_m) e;
   with the default noise levels its eigenvalues are 0.80 / 0.76 at 80 km/h (`observer_poles`): a time
   constant of ~0.45 s, fast against a curve entry (~3 s) and slow enough not to pass the plant's
   intra-period transients (50 ms steering lag, yaw dynamics) into the steering (much faster poles, and
@@ -32,8 +41,9 @@ the nominal planner's. What changes:
   tracking needs the cost to be zero on the steady-state trajectory that the disturbed model can
   hold: per step the steering delta_ss,k that turns the model with the reference, (psi_r,k+1 -
   psi_r,k - ts d_psi) / B_d[psi, delta], and the heading psi_ss,k that keeps y on the reference,
-  (y_r,k+1 - y_r,k - B_d[y, delta] delta_ss,k - c_y) / A_d[y, psi]. The cost (cost:off) penalises
-  r_delta (delta - delta_ss)^2 and q_epsi (psi - psi_ss)^2 (the nominal penalises delta^2 and
+  (y_r,k+1 - y_r,k - B_d[y, delta] delta_ss,k - c_y) / A_d[y, psi]; the acceleration that holds the
+  speed against d_ax, a_x,ss = -d_ax. The cost (cost:off) penalises r_delta (delta - delta_ss)^2,
+  r_ax (a_x - a_x,ss)^2 and q_epsi (psi - psi_ss)^2 (the nominal penalises delta^2 and
   (psi - psi_r)^2, which is what holds it ~0.2 m off the lane centre on R = 500 m).
 * State constraints (label off:const): |e_y| <= 4 m and |e_psi| <= 0.15 rad per step, with
   e_y = n_k . (p_k - p_r,k) and e_psi = psi_k - psi_r,k linear in the QP's states; soft, on the road
@@ -77,29 +87,53 @@ class LastStep(NamedTuple):
     u0: np.ndarray
 
 
-def disturbance_matrix(v_nom_mps: float, ts_s: float) -> np.ndarray:
-    """G (4 x 2): the ZOH term of a constant d = [d_y, d_psi] on the kinematic model at v_nom
-    (continuous: y' += d_y, psi' += d_psi; y' = v psi integrates the psi drift: v ts^2 / 2)."""
-    G = np.zeros((4, 2))
-    G[1, 0] = ts_s
-    G[1, 1] = 0.5 * v_nom_mps * ts_s * ts_s
-    G[3, 1] = ts_s
-    return G
+def disturbance_matrix(v_nom_mps: float, ts_s: float, of: OffsetFreeParams = OffsetFreeParams()) -> np.ndarray:
+    """G (4 x n_d): the ZOH term of a constant d on the kinematic model at v_nom (module docstring;
+    continuous: y' += d_y, psi' += d_psi or v d_kappa, v' += d_ax; y' = v psi integrates the psi drift,
+    v ts^2 / 2, and x' = v the speed drift, ts^2 / 2). Columns: the lateral part, then d_ax."""
+    v, ts = v_nom_mps, ts_s
+    yaw = [0.0, 0.5 * v * ts * ts, 0.0, ts]  # d_psi [rad/s]
+    if of.disturbance_model == "curvature":
+        cols = [[v * c for c in yaw]]  # d_kappa [1/m]
+    else:
+        cols = [[0.0, ts, 0.0, 0.0], yaw]  # d_y [m/s], d_psi [rad/s]
+    if of.longitudinal:
+        cols.append([0.5 * ts * ts, 0.0, ts, 0.0])  # d_ax [m/s^2]
+    return np.array(cols).T
+
+
+def measured_rows(of: OffsetFreeParams) -> list[int]:
+    """The state rows whose one-step error the observer reads: y, psi (and v with d_ax)."""
+    return [1, 2, 3] if of.longitudinal else [1, 3]
+
+
+def disturbance_bounds(of: OffsetFreeParams) -> np.ndarray:
+    """The clamp of each component of d (same order as disturbance_matrix's columns)."""
+    lat = [of.d_kappa_max_pm] if of.disturbance_model == "curvature" else [of.d_y_max_mps, of.d_psi_max_radps]
+    return np.array(lat + ([of.d_ax_max_mps2] if of.longitudinal else []))
 
 
 def observer_gain(v_nom_mps: float, ts_s: float, of: OffsetFreeParams) -> np.ndarray:
-    """L (2 x 2): steady-state Kalman gain of d+ = d + w, nu = G_lat d + v (see the module docstring)."""
-    C = disturbance_matrix(v_nom_mps, ts_s)[[1, 3]]
-    Q = np.diag([of.sigma_w_dy_mps**2, of.sigma_w_dpsi_radps**2])
-    R = np.diag([of.sigma_v_y_m**2, of.sigma_v_psi_rad**2])
-    P = solve_discrete_are(np.eye(2), C.T, Q, R)  # a-priori covariance (filter DARE: A = I)
+    """L (n_d x n_m): steady-state Kalman gain of d+ = d + w, nu = G_m d + v (see the module docstring)."""
+    C = disturbance_matrix(v_nom_mps, ts_s, of)[measured_rows(of)]
+    if of.disturbance_model == "curvature":
+        q = [of.sigma_w_dkappa_pm**2]
+    else:
+        q = [of.sigma_w_dy_mps**2, of.sigma_w_dpsi_radps**2]
+    r = [of.sigma_v_y_m**2, of.sigma_v_psi_rad**2]
+    if of.longitudinal:
+        q.append(of.sigma_w_dax_mps2**2)
+        r = [of.sigma_v_y_m**2, of.sigma_v_v_mps**2, of.sigma_v_psi_rad**2]
+    Q, R = np.diag(q), np.diag(r)
+    P = solve_discrete_are(np.eye(len(q)), C.T, Q, R)  # a-priori covariance (filter DARE: A = I)
     return P @ C.T @ np.linalg.inv(C @ P @ C.T + R)
 
 
 def observer_poles(v_nom_mps: float, ts_s: float, of: OffsetFreeParams) -> np.ndarray:
-    """Eigenvalues of the estimation error dynamics I - L G_lat (inside the unit circle)."""
-    C = disturbance_matrix(v_nom_mps, ts_s)[[1, 3]]
-    return np.linalg.eigvals(np.eye(2) - observer_gain(v_nom_mps, ts_s, of) @ C)
+    """Eigenvalues of the estimation error dynamics I - L G_m (inside the unit circle)."""
+    C = disturbance_matrix(v_nom_mps, ts_s, of)[measured_rows(of)]
+    L = observer_gain(v_nom_mps, ts_s, of)
+    return np.linalg.eigvals(np.eye(L.shape[0]) - L @ C)
 
 
 class OffsetFreeMPC(NominalMPC):
@@ -115,13 +149,14 @@ class OffsetFreeMPC(NominalMPC):
 
     def reset(self) -> None:
         super().reset()
-        self.d_hat = np.zeros(2)  # [d_y m/s, d_psi rad/s]
+        self.d_hat = np.zeros(len(disturbance_bounds(self.of)))  # disturbance_matrix's columns
         self._last: LastStep | None = None  # the previous solved step's model and applied input
         self.counters.update(observer_updates=0, observer_outliers=0, observer_held=0)
 
     # ------------------------------------------------------------------ observer
     def _gain(self, v_nom: float) -> np.ndarray:
         key = round(v_nom * 2.0) / 2.0  # cached per 0.5 m/s, like the terminal weights
+        # (the gain reads the disturbance model of self.of, fixed for the planner's life)
         if key not in self._gain_cache:
             self._gain_cache[key] = observer_gain(max(key, self.p.v_min_model_mps), self.p.ts_s, self.of)
         return self._gain_cache[key]
@@ -132,20 +167,21 @@ class OffsetFreeMPC(NominalMPC):
         if last is None:
             return
         (frame, xi0, Ad, Bd, G), u0 = last
+        of = self.of
         pred = Ad @ xi0 + Bd @ u0 + G @ self.d_hat
         ego = st.ego
         _, ly = frame.to_local(ego.x, ego.y)
-        nu = np.array([float(ly) - pred[1], float(wrap_angle(ego.psi - frame.th - pred[3]))])
-        if abs(nu[0]) > self.of.outlier_y_m or abs(nu[1]) > self.of.outlier_psi_rad:
+        e_y, e_psi, e_v = float(ly) - pred[1], float(wrap_angle(ego.psi - frame.th - pred[3])), ego.vx - pred[2]
+        out_v = of.longitudinal and abs(e_v) > of.outlier_v_mps
+        if abs(e_y) > of.outlier_y_m or abs(e_psi) > of.outlier_psi_rad or out_v:
             self.counters["observer_outliers"] += 1
             return
-        if st.engaged and self.of.hold_during_manoeuvre:
+        if st.engaged and of.hold_during_manoeuvre:
             self.counters["observer_held"] += 1
             return
-        d = self.d_hat + self._gain(st.v_nom) @ nu
-        self.d_hat = np.clip(
-            d, [-self.of.d_y_max_mps, -self.of.d_psi_max_radps], [self.of.d_y_max_mps, self.of.d_psi_max_radps]
-        )
+        nu = np.array([e_y, e_v, e_psi] if of.longitudinal else [e_y, e_psi])  # measured_rows' order
+        bound = disturbance_bounds(of)
+        self.d_hat = np.clip(self.d_hat + self._gain(st.v_nom) @ nu, -bound, bound)
         self.counters["observer_updates"] += 1
 
     # ------------------------------------------------------------------ QP hooks
@@ -153,7 +189,7 @@ class OffsetFreeMPC(NominalMPC):
         self._observe(st)
         N, ts = self.horizon, self.p.ts_s
         Ad, Bd = qa["Ad"], qa["Bd"]
-        G = disturbance_matrix(st.v_nom, ts)
+        G = disturbance_matrix(st.v_nom, ts, self.of)
         c = G @ self.d_hat
         qa["affine"] = np.empty((N, 4))
         qa["affine"][:] = c  # eq:Offset_MPC: B_eta,d d(k), d constant over the horizon
@@ -167,7 +203,8 @@ class OffsetFreeMPC(NominalMPC):
         qa["ref"][:, 3] = psi_t
         lo, hi = qa["u_lo"][:, 0], qa["u_hi"][:, 0]
         qa["u_target"] = u_t = np.empty((N, 2))
-        u_t[:, 0], u_t[:, 1] = np.clip(delta_ss, lo, hi), 0.0
+        ax_ss = -self.d_hat[-1] if self.of.longitudinal else 0.0  # the a_x that holds the speed against d_ax
+        u_t[:, 0], u_t[:, 1] = np.clip(delta_ss, lo, hi), np.clip(ax_ss, qa["u_lo"][:, 1], qa["u_hi"][:, 1])
         # off:const as rows on (x, y, psi): |n_k . (p - p_r,k)| <= e_y_max, |psi - psi_r,k| <= e_psi_max
         rpsi = st.rpsi[1:]
         nx, ny = -np.sin(rpsi), np.cos(rpsi)

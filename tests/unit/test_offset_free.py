@@ -54,34 +54,45 @@ def test_offset_free_params_are_frozen_and_validated():
 
 # ------------------------------------------------------------------------------ model and observer
 @pytest.mark.parametrize("v", [5.0, 22.2, 30.0])
-def test_disturbance_matrix_is_the_exact_zoh_of_the_augmented_model(v):
+@pytest.mark.parametrize(
+    "of, cols",
+    [
+        (OF, [[0, 1, 0, 0], [0, 0, 0, 1], [0, 0, 1, 0]]),  # d_y, d_psi, d_ax
+        (OffsetFreeParams(longitudinal=False), [[0, 1, 0, 0], [0, 0, 0, 1]]),
+        (OffsetFreeParams(disturbance_model="curvature"), [[0, 0, 0, "v"], [0, 0, 1, 0]]),  # d_kappa, d_ax
+    ],
+    ids=["lateral_yaw", "lateral_yaw_only", "curvature"],
+)
+def test_disturbance_matrix_is_the_exact_zoh_of_the_augmented_model(v, of, cols):
     """Label eq:Offset_MPC: [xi; d]+ = [[A_d, G], [0, I]] [xi; d] + [B_d; 0] u is the ZOH of the continuous
-    model with y' += d_y, psi' += d_psi (Van Loan's matrix exponential)."""
+    model with y' += d_y, psi' += d_psi (or v d_kappa, the paper's curvature), v' += d_ax (Van Loan's matrix
+    exponential), for every disturbance model. Tolerance 1e-14 (rounding)."""
     A, B = lti_matrices(v, VEH)
-    Bd = np.zeros((4, 2))
-    Bd[1, 0] = 1.0
-    Bd[3, 1] = 1.0
+    Bd = np.array([[v if c == "v" else c for c in col] for col in cols], dtype=float).T
     Ad, BB = zoh(A, np.hstack([B, Bd]), MPC.ts_s)
-    np.testing.assert_allclose(BB[:, 2:], disturbance_matrix(v, MPC.ts_s), atol=1e-14)
+    np.testing.assert_allclose(BB[:, 2:], disturbance_matrix(v, MPC.ts_s, of), atol=1e-14)
     np.testing.assert_allclose(Ad, lti_discrete(v, MPC.ts_s, VEH)[0], atol=1e-14)
 
 
 def test_observer_gain_is_the_steady_state_kalman_gain():
-    """L = P C' (C P C' + R)^-1 with P the filter DARE solution of d+ = d + w, nu = C d + v; the error
-    dynamics I - L C are stable, with poles near 0.8 at 80 km/h (documented choice), and the augmented
-    model is detectable (rank [[I - A, -G], [C, 0]] = n + n_d, Pannocchia & Rawlings 2003)."""
+    """L = P C' (C P C' + R)^-1 with P the filter DARE solution of d+ = d + w, nu = C d + v (C the y, v, psi
+    rows of G); the error dynamics I - L C are stable, with poles near 0.8 at 80 km/h (documented choice:
+    0.80 / 0.76 lateral, 0.82 longitudinal), and the augmented model is detectable (rank
+    [[I - A, -G], [C, 0]] = n + n_d, Pannocchia & Rawlings 2003), for both disturbance models."""
     v = 22.2
-    C = disturbance_matrix(v, MPC.ts_s)[[1, 3]]
-    Q = np.diag([OF.sigma_w_dy_mps**2, OF.sigma_w_dpsi_radps**2])
-    R = np.diag([OF.sigma_v_y_m**2, OF.sigma_v_psi_rad**2])
-    P = solve_discrete_are(np.eye(2), C.T, Q, R)
+    C = disturbance_matrix(v, MPC.ts_s)[[1, 2, 3]]
+    Q = np.diag([OF.sigma_w_dy_mps**2, OF.sigma_w_dpsi_radps**2, OF.sigma_w_dax_mps2**2])
+    R = np.diag([OF.sigma_v_y_m**2, OF.sigma_v_v_mps**2, OF.sigma_v_psi_rad**2])
+    P = solve_discrete_are(np.eye(3), C.T, Q, R)
     np.testing.assert_allclose(observer_gain(v, MPC.ts_s, OF), P @ C.T @ np.linalg.inv(C @ P @ C.T + R))
-    poles = np.abs(observer_poles(v, MPC.ts_s, OF))
-    assert np.all(poles < 1.0) and np.all((poles > 0.7) & (poles < 0.85)), poles
     A = lti_discrete(v, MPC.ts_s, VEH)[0]
-    G = disturbance_matrix(v, MPC.ts_s)
-    M = np.block([[np.eye(4) - A, -G], [np.eye(4), np.zeros((4, 2))]])
-    assert np.linalg.matrix_rank(M) == 6
+    for of in (OF, OffsetFreeParams(disturbance_model="curvature")):
+        poles = np.abs(observer_poles(v, MPC.ts_s, of))
+        assert np.all((poles > 0.7) & (poles < 0.85)), poles
+        G = disturbance_matrix(v, MPC.ts_s, of)
+        nd = G.shape[1]
+        M = np.block([[np.eye(4) - A, -G], [np.eye(4), np.zeros((4, nd))]])
+        assert np.linalg.matrix_rank(M) == 4 + nd
 
 
 def _model_loop(planner, d_true, steps, ego0, ref=STRAIGHT):
@@ -101,23 +112,38 @@ def _model_loop(planner, d_true, steps, ego0, ref=STRAIGHT):
 
 
 def test_observer_converges_to_a_constant_disturbance_and_the_offset_vanishes():
-    """Against the model with d = [0.15 m/s, 0.01 rad/s] (a sideslip and a yaw-rate offset), the estimate
-    converges to d within 1e-3 and the lateral error goes to zero (< 5 mm after 12 s); the nominal
-    planner on the same plant keeps a steady offset."""
-    d = np.array([0.15, 0.01])
+    """Against the model with d = [0.15 m/s, 0.01 rad/s, -0.2 m/s^2] (a sideslip, a yaw-rate offset and a
+    deceleration the plan does not know of), the estimate converges to d within 1e-3 and the lateral and
+    speed errors go to zero (< 5 mm and < 0.01 m/s after 15 s); the nominal planner on the same plant keeps
+    a steady lateral offset and loses speed (> 0.05 m, > 0.1 m/s)."""
+    d = np.array([0.15, 0.01, -0.2])
     pl = make_planner("offset_free")
     out = _model_loop(pl, d, 150, EgoState(100.0, 0.0, 0.0, 22.2))
     np.testing.assert_allclose(pl.d_hat, d, atol=1e-3)
     assert abs(out[-1][0].y) < 5e-3
+    assert abs(out[-1][0].vx - 22.2) < 0.01
     nom = _model_loop(make_planner("nominal", mpc=KINEMATIC), d, 150, EgoState(100.0, 0.0, 0.0, 22.2))
     assert abs(nom[-1][0].y) > 0.05
+    assert 22.2 - nom[-1][0].vx > 0.1
+
+
+def test_the_papers_curvature_disturbance_removes_a_yaw_rate_offset():
+    """disturbance_model "curvature" (eq:Offset_MPC): against the model with a yaw-rate offset of
+    0.01 rad/s (what an unmodelled curvature of 0.01 / 22.2 1/m does), d_kappa converges to 0.01 / v within
+    2 % and the lateral error goes to zero (< 5 mm after 15 s). A pure sideslip offset (d_y) is outside
+    the paper's model: it leaves a heading offset, not a lateral one, so only the yaw case is tested."""
+    of = OffsetFreeParams(disturbance_model="curvature")
+    pl = make_planner("offset_free", offset_free=of)
+    out = _model_loop(pl, np.array([0.0, 0.01, 0.0]), 150, EgoState(100.0, 0.0, 0.0, 22.2))
+    assert pl.d_hat[0] == pytest.approx(0.01 / 22.2, rel=0.02)
+    assert abs(out[-1][0].y) < 5e-3
 
 
 def test_observer_ignores_outliers_and_resets():
     """A one-step prediction error beyond the outlier thresholds (a jump of the ego) keeps the estimate
     and is counted; reset() zeroes it."""
     pl = make_planner("offset_free")
-    _model_loop(pl, np.array([0.1, 0.0]), 40, EgoState(100.0, 0.0, 0.0, 22.2))
+    _model_loop(pl, np.array([0.1, 0.0, 0.0]), 40, EgoState(100.0, 0.0, 0.0, 22.2))
     d_before = pl.d_hat.copy()
     assert abs(d_before[0]) > 0.05
     last = pl._prev.states[1]
@@ -125,7 +151,7 @@ def test_observer_ignores_outliers_and_resets():
     np.testing.assert_array_equal(pl.d_hat, d_before)
     assert pl.counters["observer_outliers"] == 1
     pl.reset()
-    np.testing.assert_array_equal(pl.d_hat, [0.0, 0.0])
+    np.testing.assert_array_equal(pl.d_hat, [0.0, 0.0, 0.0])
 
 
 # ------------------------------------------------------------------------------ targets and constraints
