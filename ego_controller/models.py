@@ -210,9 +210,9 @@ def single_track_matrices(
 
     The last term is the torque vectoring's yaw-rate loop (torque_vectoring: G_z* = I_z (r_ref - r) / tau,
     r_ref the steady-state yaw rate; K_v as in `steady_state_gains`); yaw_tau 0: the passive car.
-    yaw_loop_column: B gets a third column with the loop's term in the steering command (the torque
-    vectoring reads the command, the tyres the road-wheel angle: a steering delay holds only the latter),
-    column 0 then the tyres' part alone."""
+    yaw_loop_column: B gets a third column with the loop's term alone (column 0 then the tyres' part), for a
+    loop that reads another steering angle than the tyres (TVParams.yaw_reference "command": the held
+    command, where the tyres see the road-wheel angle)."""
     m, lf, lr, iz, L = vehicle.mass_kg, vehicle.lf_m, vehicle.lr_m, vehicle.iz_kgm2, vehicle.wheelbase_m
     cf, cr = front_stiffness_npr, rear_stiffness_npr
     v = max(v_mps, 0.5)
@@ -248,7 +248,8 @@ def dynamic_ltv_matrices(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """`single_track_matrices` per step k at v_bar_k, discretised by ZOH with the road wheels delay_s late (as
     `lti_discrete_delayed`: B_0 from the hold over ts - delay, b_1 = A_d(ts - delay) B_d(delay); the torque
-    vectoring's yaw loop reads the command itself, so its term is held over the whole step), in axes
+    vectoring's yaw loop reads the road-wheel angle actually applied (TVParams.yaw_reference "applied", the
+    default), so its term is delayed with the tyres'), in axes
     turned by psi_bar_k, then turned back into the frame like `heading_ltv_matrices`: the position rows
     through R(psi_bar_k), the heading column on psi with the affine term -R A_d[0:2, phi] psi_bar_k.
     State [x, y, v, psi, v_y, r]; stiffness_npr: per step (C_f, C_r) [N/rad]. Returns
@@ -261,15 +262,15 @@ def dynamic_ltv_matrices(
     b1 = np.zeros((n, 6))
     for k in range(n):
         if delay_s > 0.0:
-            # two holds composed, [0, delay] then [delay, ts] (two 9 x 9 expm): the tyres see delta_{k-1} then
-            # delta_k; a_x and the yaw loop's command term (column 2) act over the whole step
-            A, B = single_track_matrices(float(v[k]), *stiffness_npr[k], vehicle, yaw_tau_s, yaw_loop_column=True)
+            # two holds composed, [0, delay] then [delay, ts] (two 8 x 8 expm): the road wheels (tyres and the
+            # yaw loop) see delta_{k-1} then delta_k; a_x acts over the whole step
+            A, B = single_track_matrices(float(v[k]), *stiffness_npr[k], vehicle, yaw_tau_s)
             a_d, b_d = zoh(A, B, delay_s)
             a_rest, b_rest = zoh(A, B, ts_s - delay_s)
             a_k = a_rest @ a_d
             whole = a_rest @ b_d + b_rest
             b1[k] = a_rest @ b_d[:, 0]
-            b_k = np.column_stack([b_rest[:, 0] + whole[:, 2], whole[:, 1]])
+            b_k = np.column_stack([b_rest[:, 0], whole[:, 1]])
         else:
             a_k, b_k = zoh(*single_track_matrices(float(v[k]), *stiffness_npr[k], vehicle, yaw_tau_s), ts_s)
         Ad[k], Bd[k] = a_k, b_k

@@ -155,8 +155,8 @@ def test_dynamic_matrices_are_the_zoh_turned():
 def test_dynamic_step_equals_an_integration_of_the_turned_model(delay):
     """One step of dynamic_ltv_matrices at psi_bar = 0.4 rad from a state off that heading equals an accurate
     integration (RK45, rtol 1e-10) of the continuous single-track model in the axes turned by psi_bar, turned
-    back: the tyres see delta_{k-1} for the delay, then delta_k; the torque vectoring's yaw loop reads the
-    command delta_k over the whole step. 1e-8 absolute (the integration)."""
+    back: the road wheels see delta_{k-1} for the delay, then delta_k, and so does the torque vectoring's yaw
+    loop (it reads the road-wheel angle applied). 1e-8 absolute (the integration)."""
     v, ts, psi_bar, tau = 18.0, 0.1, 0.4, 0.1
     d_prev, d_now, a = 0.06, -0.02, -3.0
     Ad, Bd, b1, c = dynamic_ltv_matrices(np.array([v]), ts, np.array([psi_bar]), [(CF, CR)], VEH, tau, delay)
@@ -167,7 +167,7 @@ def test_dynamic_step_equals_an_integration_of_the_turned_model(delay):
 
     def f(t, x):
         tyre = d_prev if t < delay else d_now
-        return A @ x + B @ np.array([tyre, a, d_now])
+        return A @ x + B @ np.array([tyre, a, tyre])
 
     sol = solve_ivp(f, (0.0, ts), turned, rtol=1e-10, atol=1e-12, max_step=0.01)
     end = sol.y[:, -1]
