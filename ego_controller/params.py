@@ -118,6 +118,14 @@ class VehicleParams(Validated):
     length_m: float = p(4.5, 1.0, 20.0, "m", "footprint length (overall), C-segment")
     width_m: float = p(1.8, 0.5, 3.0, "m", "footprint width (overall), C-segment")
     front_overhang_m: float = p(0.93, 0.0, 3.0, "m", "front axle to front bumper; with lf gives the bumper")
+    steering_ratio: float = p(
+        15.0,
+        1.0,
+        40.0,
+        "-",
+        "overall steering ratio, steering-wheel / road-wheel angle (passenger cars 15-20:1, Gillespie 1992, "
+        "'Fundamentals of Vehicle Dynamics', ch. 8); KPI iaca_delta_sw_rad only",
+    )
     drag_coef_n_per_mps2: float = p(0.38, 0.0, 10.0, "N/(m/s)^2", "0.5 rho cd A = 0.5*1.2*0.30*2.1")
     rolling_resistance: float = p(0.012, 0.0, 0.1, "-", "rolling resistance coefficient, asphalt")
     roll_stiffness_front_share: float = p(
@@ -242,7 +250,7 @@ class PlantParams(Validated):
     min_speed_mps: float = p(0.5, 0.01, 5.0, "m/s", "below this the slip uses this speed (regularised)")
 
 
-SLIP_MODELS = ("kinematic", "steady_state", "dynamic")  # MPCParams.slip_model
+SLIP_MODELS = ("auto", "kinematic", "steady_state", "dynamic")  # MPCParams.slip_model (mpc/prediction.py)
 
 
 @dataclass(frozen=True)
@@ -298,14 +306,17 @@ class MPCParams(Validated):
         "target lane keeps when it reaches the ego (constraints.closing_from_behind)",
     )
     pass_window_max_s: float = p(4.0, 0.1, 30.0, "s", "passing-side rule 6: longest pass considered")
-    # nominal planner only, all off by default (the paper's LTI kinematic model):
+    # nominal planner only (the other planners' sets and observer are built on the paper's LTI kinematic model):
     # ltv_heading: linearise the prediction about the guessed heading of each step (models.heading_ltv_matrices)
     # instead of the frame's, for paths that turn by tenths of a radian within the horizon;
-    # slip_model "steady_state": the steering's side-slip and yaw gains of the linear single-track model in
-    # steady cornering (models.steady_state_gains) instead of the kinematic lr/L and 1; "dynamic": the linear
-    # dynamic single-track model with states v_y, r (models.dynamic_ltv_matrices); steer_delay_s below
+    # slip_model "kinematic": the paper's model; "steady_state": the steering's side-slip and yaw gains of the
+    # linear single-track model in steady cornering (models.steady_state_gains) instead of the kinematic lr/L
+    # and 1; "dynamic": the linear dynamic single-track model with states v_y, r (models.dynamic_ltv_matrices);
+    # "auto" (default): "dynamic" for the nominal planner, "kinematic" for the others (prediction.resolve_model:
+    # the kinematic model's plans are not what the car does in an evasive lane change, see docs/loops.md);
+    # steer_delay_s below
     ltv_heading: bool = False
-    slip_model: str = "kinematic"
+    slip_model: str = "auto"
     steer_delay_s: float = p(
         0.0,
         0.0,
@@ -335,7 +346,7 @@ class MPCParams(Validated):
     def _check(self) -> None:
         if not isinstance(self.ltv_heading, bool):
             raise ConfigError(f"MPCParams.ltv_heading: expected true or false, got {self.ltv_heading!r}")
-        if self.yaw_control_tau_s > 0.0 and self.slip_model != "dynamic":
+        if self.yaw_control_tau_s > 0.0 and self.slip_model not in ("dynamic", "auto"):
             raise ConfigError(
                 f'MPCParams.yaw_control_tau_s: {self.yaw_control_tau_s} s needs slip_model "dynamic" '
                 f"(the yaw loop is a state of the dynamic model), not {self.slip_model!r}"
@@ -381,6 +392,83 @@ class TVParams(Validated):
     w_f: float = p(0.01, 0.0, 1e6, "1/N^2", "W_f: weight on the total tyre force")
     max_correction_nm: float = p(1500.0, 0.0, 1e5, "N m", "per wheel corrective torque bound")
     friction_use: float = p(0.95, 0.1, 1.0, "-", "share of the friction circle a wheel may use")
+    # speed loop (torque_vectoring.speed_torque, speed_loop.SpeedTarget)
+    ff_road_load: float = p(
+        1.0, 0.0, 2.0, "-", "feed-forward of the road load (drag + rolling resistance, VehicleParams), 0: off"
+    )
+    ki_speed_nm_per_m: float = p(
+        1000.0,
+        0.0,
+        1e6,
+        "N m/m",
+        "K_i in T_i = K_i integral (v* - v) dt, total: grade, wind and model errors of the road-load "
+        "feed-forward; K_i / K_p = 0.5 1/s puts the PI zero below the P loop's bandwidth (~4.7 1/s)",
+    )
+    integral_max_nm: float = p(
+        830.0, 0.0, 1e5, "N m", "bound of |T_i|, total: a 20 % grade's m g sin(atan 0.2) R at the default mass"
+    )
+    speed_target_band_mps: float = p(
+        0.5,
+        0.0,
+        10.0,
+        "m/s",
+        "the continuous speed target (integrated planned a_x) is kept within this band of the measured speed",
+    )
+    # yaw-rate reference and tyre forces (module torque_vectoring, estimation)
+    yaw_reference: str = "applied"
+    forces: str = "estimated"
+
+    def _check(self) -> None:
+        if not isinstance(self.enabled, bool):
+            raise ConfigError(f"TVParams.enabled: expected true or false, got {self.enabled!r}")
+        if self.yaw_reference not in YAW_REFERENCES:
+            raise ConfigError(
+                f"TVParams.yaw_reference: {self.yaw_reference!r} is not one of {', '.join(YAW_REFERENCES)}"
+                f"{nearest(str(self.yaw_reference), YAW_REFERENCES)}"
+            )
+        if self.forces not in FORCE_SOURCES:
+            raise ConfigError(
+                f"TVParams.forces: {self.forces!r} is not one of {', '.join(FORCE_SOURCES)}"
+                f"{nearest(str(self.forces), FORCE_SOURCES)}"
+            )
+
+
+YAW_REFERENCES = ("applied", "command")
+"""TVParams.yaw_reference: the road-wheel angle the CIM's yaw-rate reference is computed from. "applied":
+the measured road-wheel angle (what the steering actuator delivers); "command": the held planner command
+(a 10 Hz staircase, 50 ms ahead of the road wheels: a yaw-moment pulse at every planner step)."""
+
+FORCE_SOURCES = ("estimated", "ideal")
+"""TVParams.forces: the tyre forces the WLS starts from. "estimated": estimation.ForceEstimator from the
+sensor feedback (yaw rate, a_x, a_y, wheel speeds, road-wheel angle) and the applied torques; "ideal":
+the plant's own forces as VehicleMeasurement reports them (a perfect estimator, for comparisons)."""
+
+
+@dataclass(frozen=True)
+class EstimationParams(Validated):
+    """What the controller believes of the road, and how it estimates the tyre forces
+    (ego_controller/estimation.py).
+
+    mu_scale: the planner's and the torque vectoring's friction is mu_scale times the road's (1: known
+    exactly; < 1 a cautious, > 1 an optimistic misjudgement), for studies of misjudged friction. The
+    plant always drives on the road's friction."""
+
+    mu_scale: float = p(1.0, 0.1, 3.0, "-", "controller's friction / road's friction")
+    lateral_transfer_front: float = p(
+        -1.0,
+        -1.0,
+        1.0,
+        "-",
+        "front axle's share of the lateral load transfer in the F_z estimate; -1: the static axle-load "
+        "share l_r / L (a rigid body without a roll-stiffness distribution)",
+    )
+
+    def _check(self) -> None:
+        if self.lateral_transfer_front != -1.0 and self.lateral_transfer_front < 0.0:
+            raise ConfigError(
+                f"EstimationParams.lateral_transfer_front: {self.lateral_transfer_front} must be in [0, 1], "
+                "or -1 for the static axle-load share"
+            )
 
 
 def deg_to_rad(deg: float) -> float:
@@ -438,13 +526,16 @@ SLACK_DOC = (
 class OffsetFreeParams(Validated):
     """Offset-free MPC (paper labels off:model, eq:Offset_MPC, off:const, cost:off, prob:off).
 
-    The model mismatch is a constant disturbance d = [d_y, d_psi] (lateral-velocity [m/s] and
-    yaw-rate [rad/s] offsets of the kinematic model) estimated by a steady-state Kalman filter of
+    The model mismatch is a constant disturbance d estimated by a steady-state Kalman filter of
     the random walk d+ = d + w_d from the one-step prediction error of the measured state
-    (Pannocchia & Rawlings 2003; Maeder, Borrelli & Morari 2009). The noise levels below set its
-    gain: the ratio sigma_w / sigma_v places the estimator poles (offset_free.observer_poles); the
-    defaults give poles 0.80 / 0.76 at 80 km/h (time constant ~0.45 s at 10 Hz), fast against a curve
-    entry (~3 s); much faster poles make a limit cycle with the plant without torque vectoring.
+    (Pannocchia & Rawlings 2003; Maeder, Borrelli & Morari 2009). disturbance_model "lateral_yaw":
+    d_lat = [d_y, d_psi] (lateral-velocity [m/s] and yaw-rate [rad/s] offsets of the kinematic model);
+    "curvature": the paper's eq:Offset_MPC, one curvature d_kappa [1/m] the kinematic model misses
+    (psi' += v d_kappa, its e_y, e_psi the QP's road-aligned rows); `longitudinal` adds d_ax [m/s^2]
+    (v' = a_x + d_ax). The noise levels below set the gain: the ratio sigma_w / sigma_v places the
+    estimator poles (offset_free.observer_poles); the defaults give poles 0.80 / 0.76 at 80 km/h for
+    the lateral pair (time constant ~0.45 s at 10 Hz), fast against a curve entry (~3 s); much faster
+    poles make a limit cycle with the plant without torque vectoring.
     """
 
     e_y_max_m: float = p(4.0, 0.1, 50.0, "m", "|e_y| bound (paper off:const)")
@@ -455,6 +546,16 @@ class OffsetFreeParams(Validated):
     sigma_v_psi_rad: float = p(0.0004, 1e-8, 0.1, "rad", "one-step prediction noise of psi")
     d_y_max_mps: float = p(2.0, 0.0, 20.0, "m/s", "clamp of the d_y estimate")
     d_psi_max_radps: float = p(0.2, 0.0, 2.0, "rad/s", "clamp of the d_psi estimate")
+    disturbance_model: str = "lateral_yaw"  # or "curvature" (the paper's eq:Offset_MPC); see the docstring
+    sigma_w_dkappa_pm: float = p(
+        4.5e-5, 1e-9, 0.1, "1/m", "curvature model: process noise of d_kappa per step (sigma_w_dpsi / 22.2 m/s)"
+    )
+    d_kappa_max_pm: float = p(0.01, 0.0, 1.0, "1/m", "clamp of the d_kappa estimate (R = 100 m)")
+    longitudinal: bool = True  # estimate d_ax too (v' = a_x + d_ax)
+    sigma_w_dax_mps2: float = p(0.01, 1e-7, 10.0, "m/s^2", "process noise of d_ax per step (random walk)")
+    sigma_v_v_mps: float = p(0.005, 1e-7, 10.0, "m/s", "one-step prediction noise of v")
+    d_ax_max_mps2: float = p(2.0, 0.0, 20.0, "m/s^2", "clamp of the d_ax estimate")
+    outlier_v_mps: float = p(1.0, 0.01, 100.0, "m/s", "a one-step speed error beyond this is not a disturbance")
     outlier_y_m: float = p(
         0.5,
         0.01,
@@ -471,10 +572,17 @@ class OffsetFreeParams(Validated):
     slack_weight: float = p(1e3, 1.0, 1e9, "1/m", SLACK_DOC)
 
     def _check(self) -> None:
-        if not isinstance(self.hold_during_manoeuvre, bool):
+        for name in ("hold_during_manoeuvre", "longitudinal"):
+            if not isinstance(getattr(self, name), bool):
+                raise ConfigError(f"OffsetFreeParams.{name}: expected true or false, got {getattr(self, name)!r}")
+        if self.disturbance_model not in DISTURBANCE_MODELS:
             raise ConfigError(
-                f"OffsetFreeParams.hold_during_manoeuvre: expected true or false, got {self.hold_during_manoeuvre!r}"
+                f"OffsetFreeParams.disturbance_model: {self.disturbance_model!r} is not one of "
+                f"{', '.join(DISTURBANCE_MODELS)}{nearest(str(self.disturbance_model), DISTURBANCE_MODELS)}"
             )
+
+
+DISTURBANCE_MODELS = ("lateral_yaw", "curvature")  # OffsetFreeParams.disturbance_model
 
 
 @dataclass(frozen=True)
