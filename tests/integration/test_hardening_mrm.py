@@ -17,7 +17,7 @@ from ecas.bridge.loop import CoSim
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticObstacle, AnalyticWorld
 from ecas.ego_controller.mpc.base import Plan
-from ecas.ego_controller.params import KMH, PlantParams
+from ecas.ego_controller.params import KMH, PlantParams, VehicleParams
 from ecas.tools.check.solver_faults import InjectedPlanner
 from ecas.tools.demo import demo_reference
 
@@ -127,10 +127,15 @@ def test_every_lane_blocked_gives_emergency_braking_and_the_impact_speed():
     assert s["impact_obstacle_ahead"] is True
     moving = t < s["mrm_standstill_t_s"]
     assert moving[0] and np.all(tr[moving, COL["ax_cmd"]] < -9.0)  # -mu g from the very first tick to standstill
-    # minimal: no more than 1 km/h above braking at the plant's sustained deceleration from t = 0, no delay
+    # minimal: no more than 1 km/h above braking at the plant's sustained deceleration from t = 0 after the
+    # brake actuator's own delay (its lag plus the ramp to the torque of a -mu g stop: the plant's
+    # PlantParams, no delay of the engine's)
     a = float(np.median(-tr[: i + 1, COL["ax"]]))
     v0, d0 = tr[0, COL["vx"]], tr[0, COL["min_gap_m"]]
-    assert a > 8.5 and s["impact_speed_kmh"] <= 3.6 * math.sqrt(v0 * v0 - 2.0 * a * d0) + 1.0
+    pp = PlantParams()
+    per_wheel = VehicleParams().mass_kg * 9.81 * VehicleParams().wheel_radius_m / 4.0  # N m for -1 g
+    delay = pp.brake_time_constant_s + per_wheel / pp.max_brake_rate_nmps / 2.0  # the ramp's centre of mass
+    assert a > 8.5 and s["impact_speed_kmh"] <= 3.6 * math.sqrt(v0 * v0 - 2.0 * a * (d0 - v0 * delay)) + 1.0
     assert np.all(np.isfinite(tr))  # the obstacles are always in range: even min_gap_m is finite
 
 
