@@ -27,7 +27,7 @@ from ecas.bridge.sumo import SumoWorld
 from ecas.bridge.sumo.junctions import JunctionQueries
 from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.params import KMH
+from ecas.ego_controller.params import KMH, EstimationParams
 from ecas.tools.output import format_summary, write_run
 from ecas.tools.progress import Progress
 from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
@@ -43,7 +43,13 @@ def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
 
 def stack_config(sc: Scenario) -> StackConfig:
     """The ego stack's settings of a scenario."""
-    return StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring, mpc=sc.mpc_params())
+    return StackConfig(
+        planner=sc.planner,
+        solver=sc.solver,
+        torque_vectoring=sc.torque_vectoring,
+        mpc=sc.mpc_params(),
+        est=sc.estimation or EstimationParams(),
+    )
 
 
 def run_scenario(

@@ -169,12 +169,12 @@ def _corridor(lanes: Sequence[LaneFacts], u: np.ndarray, ref_xy: np.ndarray, cur
     lane index cur[i] (the contiguous permitted lanes around it)."""
     n = len(lanes)
     cen = []
-    nor = None
+    tangents = []
     for ln in lanes:
         p, tan = _polyline_at(ln.shape, u)
         cen.append(p)
-        if nor is None or ln.index == 0:
-            nor = np.column_stack([-tan[:, 1], tan[:, 0]])
+        tangents.append(tan)
+    nor = np.column_stack([-tangents[0][:, 1], tangents[0][:, 0]])  # the rightmost lane's normal
     off = np.stack([np.einsum("ij,ij->i", c - ref_xy, nor) for c in cen])  # (n_lanes, n_pts), left positive
     half = np.array([0.5 * ln.width_m for ln in lanes])
     perm = [ln.permitted for ln in lanes]

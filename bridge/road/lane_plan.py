@@ -121,16 +121,16 @@ def plan_lanes(
         for n in range(len(lanes[k])):
             if not lanes[k][n].permitted:
                 continue
-            for x, (c_next, lk) in enumerate(best_exit):
-                if lk is None or not _crossable(lanes[k], n, x):
+            for x, (c_next, via_link) in enumerate(best_exit):
+                if via_link is None or not _crossable(lanes[k], n, x):
                     continue
-                ch = abs(n - x)
-                c = c_next + ch * (1.0 + LATE_BONUS * (m - 1 - k))
-                if ch and ch * step_len > room:
+                n_changes = abs(n - x)
+                c = c_next + n_changes * (1.0 + LATE_BONUS * (m - 1 - k))
+                if n_changes and n_changes * step_len > room:
                     c += SHORT_EDGE_PENALTY
                 if c < cost[k][n]:
                     cost[k][n] = c
-                    choice[k][n] = (x, lk)
+                    choice[k][n] = (x, via_link)
         if all(math.isinf(c) for c in cost[k]):
             raise ConfigError(
                 f"{key}: no permitted lane sequence leads from {edges[k]!r} to {nxt!r} at junction"
@@ -141,7 +141,7 @@ def plan_lanes(
         reach = {depart_lane}
         for k in range(m - 1):
             exits = {x for n in reach for x in range(len(lanes[k])) if _crossable(lanes[k], n, x)}
-            nxt = {
+            entries = {
                 lk.to_index
                 for x in exits
                 for lk in links_of(lanes[k][x].id)
@@ -149,13 +149,13 @@ def plan_lanes(
                 and 0 <= lk.to_index < len(lanes[k + 1])
                 and lanes[k + 1][lk.to_index].permitted
             }
-            if not nxt:
+            if not entries:
                 raise ConfigError(
                     f"{key}: from lane {lanes[0][depart_lane].id!r} no permitted lane sequence leads from"
                     f" {edges[k]!r} to {edges[k + 1]!r} at junction {junction_of(edges[k])!r}"
                     f" (vehicle class {vclass})"
                 )
-            reach = nxt
+            reach = entries
         raise ConfigError(
             f"{key}: from lane {lanes[0][depart_lane].id!r} no permitted lane sequence follows the route"
             f" (vehicle class {vclass})"
@@ -163,10 +163,11 @@ def plan_lanes(
     steps: list[EdgeStep] = []
     n = depart_lane
     for k in range(m):
-        ch = choice[k][n]
-        assert ch is not None  # cost[k][n] is finite
-        x, lk = ch
-        steps.append(EdgeStep(edges[k], n, x, lanes[k], lk))
-        if lk is not None:
-            n = lk.to_index
+        chosen = choice[k][n]
+        if chosen is None:  # cannot happen: cost[k][n] is finite along the plan
+            raise ConfigError(f"{key}: no lane plan at edge {edges[k]!r}")
+        x, step_link = chosen
+        steps.append(EdgeStep(edges[k], n, x, lanes[k], step_link))
+        if step_link is not None:
+            n = step_link.to_index
     return LanePlan(tuple(steps))

@@ -205,13 +205,13 @@ def _bench_planner(
     max_obstacles: int | None,
     others: bool,
 ) -> dict:
-    # the cvxpy baseline copies the LTI kinematic QP: no per-step (turning) matrices (the bench's road does
-    # not turn by ltv_turn_rad within a horizon anyway)
-    mpc = (
-        MPCParams(ltv_turn_rad=0.0)
-        if max_obstacles is None
-        else MPCParams(max_obstacles=max_obstacles, ltv_turn_rad=0.0)
-    )
+    # the paper's kinematic model: the cvxpy baseline and the exact-optimum replica build its 4-state QP
+    # (the nominal planner's default, slip_model "auto", predicts with the dynamic single-track model) with
+    # one (A_d, B_d) pair: no per-step (turning) matrices either (the bench's road does not turn by
+    # ltv_turn_rad within a horizon anyway)
+    mpc = MPCParams(slip_model="kinematic", ltv_turn_rad=0.0)
+    if max_obstacles is not None:
+        mpc = mpc.with_(max_obstacles=max_obstacles)
     vehicle = VehicleParams()
     t0 = time.perf_counter()
     ref, seq, loop = record_scene(steps, mpc, vehicle)
