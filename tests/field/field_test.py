@@ -18,7 +18,7 @@ reads back:
   smallest time-to-arrival (distance to the stop line / speed) of the vehicles approaching on the
   junction's other incoming edges, and those already inside it (0), when the ego enters.
 
-Usage: python sumo_nets/roads/tools/field_test.py --out DIR [--md FILE] [SCENARIO_NAME ...]
+Usage: python tests/field/field_test.py --out DIR [--md FILE] [SCENARIO_NAME ...]
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ from pathlib import Path
 import numpy as np
 import sumolib
 
-ROADS = Path(__file__).resolve().parent.parent
+ROADS = Path(__file__).resolve().parents[2] / "sumo_nets" / "roads"
 SCENARIOS = ROADS / "scenarios"
 YIELD_TTA_S = 2.5  # entering with a foe closer than this (s) counts as not yielding
 

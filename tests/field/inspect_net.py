@@ -6,7 +6,7 @@ internal lanes and the outgoing lane's start meet (gap) and how far the heading 
 The plot draws every lane from its shape (centre line and both borders; internal lanes grey), the
 edge ids, and optional zoom windows.
 
-Usage: python sumo_nets/roads/tools/inspect_net.py NET.net.xml [--png OUT.png] [--zoom=x0,y0,x1,y1 ...]
+Usage: python tests/field/inspect_net.py NET.net.xml [--png OUT.png] [--zoom=x0,y0,x1,y1 ...]
 """
 
 from __future__ import annotations

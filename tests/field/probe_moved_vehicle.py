@@ -16,7 +16,7 @@ Cases (each in its own process: libsumo runs one simulation per process):
   offlink  motorway_ramps: the moved vehicle stays in the acceleration lane m1_0 (it has no
            connection) and is pushed on past its end onto m2's position.
 
-Usage: python sumo_nets/roads/tools/probe_moved_vehicle.py [signal|priority|offlink]  (no argument: all,
+Usage: python tests/field/probe_moved_vehicle.py [signal|priority|offlink]  (no argument: all,
 each in a subprocess)
 """
 
@@ -29,7 +29,7 @@ from pathlib import Path
 
 import libsumo as ts
 
-ROADS = Path(__file__).resolve().parent.parent
+ROADS = Path(__file__).resolve().parents[2] / "sumo_nets" / "roads"
 DT = 0.1
 
 

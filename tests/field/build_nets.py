@@ -12,7 +12,7 @@ Each network folder holds a build.toml that states exactly how its .net.xml is m
 The tool runs in the network's folder with relative paths, from the eclipse-sumo wheel next to this
 Python (the venv's bin/), so the written header names only relative files.
 
-Usage: python sumo_nets/roads/tools/build_nets.py [NETWORK ...]   (default: every folder with a build.toml)
+Usage: python tests/field/build_nets.py [NETWORK ...]   (default: every folder with a build.toml)
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ import sys
 import tomllib
 from pathlib import Path
 
-ROADS = Path(__file__).resolve().parent.parent
+ROADS = Path(__file__).resolve().parents[2] / "sumo_nets" / "roads"
 INPUT_OPTIONS = {
     "nodes": "--node-files",
     "edges": "--edge-files",
