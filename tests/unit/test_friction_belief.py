@@ -24,9 +24,9 @@ def test_planner_and_torque_vectoring_believe_scaled_friction_the_plant_drives_o
     seen = {"planner": set(), "tv": set(), "plant": set()}
     plan0, step0, adv0 = planner.plan, tv.step, plant.advance
 
-    def plan(ego, r, obstacles):
+    def plan(ego, r, obstacles, stops=()):
         seen["planner"].update(np.unique(r.friction).tolist())
-        return plan0(ego, r, obstacles)
+        return plan0(ego, r, obstacles, stops=stops)
 
     def step(d, v, a, meas, mu, applied=None):
         seen["tv"].update(mu)
