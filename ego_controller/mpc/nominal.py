@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from typing import Any, cast
 
 import numpy as np
@@ -23,9 +24,10 @@ import numpy as np
 from ..angles import wrap_angle
 from ..constraints import ego_extent, road_rows
 from ..errors import ConfigError
+from ..lane_keeping import lane_keeping_steer, limit_steer
 from ..params import LeadVehicleParams, MPCParams, VehicleParams
 from ..reference import Projection, Reference
-from ..types import EgoState, Obstacle
+from ..types import EgoState, Obstacle, StopLine
 from .base import Plan
 from .fallback import brake_plan, shifted_plan
 from .frame import Frame, Horizon, Step
@@ -33,8 +35,10 @@ from .input_bounds import bound_rows, input_bounds, steer_bound
 from .obstacle_rows import ObstacleRows
 from .prediction import PredictionModel, resolve_model
 from .qp import TrackingQP
+from .road_targets import speed_targets, stop_rows
 from .solvers import SOLVERS
 
+STANDSTILL_STEER_MPS = 0.3  # m/s, steps guessed slower than this hold the lane-keeping steering angle
 # OSQP's iteration cap when a backup solver stands behind it: past it, on the hard steps (an obstacle slack
 # active), the interior-point backup is cheaper than more ADMM iterations (docs/design-notes.md)
 OSQP_MAX_ITER_WITH_BACKUP = 1000
@@ -81,13 +85,16 @@ class NominalMPC:
         if backup_solver is not None and solver == "osqp":
             settings.setdefault("max_iter", OSQP_MAX_ITER_WITH_BACKUP)
         self._dynamic = self.p.slip_model == "dynamic"
+        # the heading-LTV prediction on the steps that turn or change speed much (MPCParams.ltv_turn_rad);
+        # the offset-free and robust planners' observer and sets are built on the LTI model: not for them
+        self._ltv_auto = self.MODEL_OPTIONS and self.p.ltv_turn_rad > 0.0 and not self.p.ltv_heading
         self.qp = TrackingQP(
             self.horizon,
             self.rows_per_step,
             solver,
             state_rows=self.STATE_ROWS,
             backup=backup_solver,
-            ltv=self.p.ltv_heading or self._dynamic,
+            ltv=self.p.ltv_heading or self._dynamic or self._ltv_auto,
             steer_delay=self.p.steer_delay_s > 0.0,
             nx=6 if self._dynamic else 4,
             **settings,
@@ -118,6 +125,7 @@ class NominalMPC:
         self._prev_age = 0
         self._u_applied = np.zeros(2)
         self.obstacle_rows.reset()
+        self._stops: tuple[StopLine, ...] = ()
         self._s_hint: float | None = None
         self._xi_extra: np.ndarray | None = None  # the dynamic model's v_y, r over the last plan (warm start)
         self.v_ref = self.v_ref_fixed
@@ -134,10 +142,12 @@ class NominalMPC:
         }
 
     # ------------------------------------------------------------------ public
-    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle]) -> Plan:
-        """One planner step. Never raises: failures come back as a Plan with a fallback."""
+    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle], stops: Sequence[StopLine] = ()) -> Plan:
+        """One planner step. Never raises: failures come back as a Plan with a fallback. stops: lines
+        the ego's front must not pass (module road_targets)."""
         t0 = time.perf_counter()
         self.counters["steps"] += 1
+        self._stops = tuple(stops)
         try:
             if not ego.finite or (self._dynamic and not (math.isfinite(ego.vy) and math.isfinite(ego.r))):
                 plan = self._fallback(ego, ref, "bad_state")
@@ -191,7 +201,11 @@ class NominalMPC:
         hp[:, 1, 0], hp[:, 1, 1], hp[:, 1, 2] = right
         active[:, :2] = True
         hz = Horizon(frame, s0, xi0, pred, s_pred, rx, ry, rpsi)
-        n_obs, engaged = self.obstacle_rows.fill(hz, ref, proj.e_y, obstacles, hp, active)
+        s_stop = min((st.s_m for st in self._stops), default=math.inf)
+        n_obs, engaged = self.obstacle_rows.fill(hz, ref, proj.e_y, obstacles, hp, active, s_stop=s_stop)
+        if self._stops:
+            horizon_m = float(s_pred[-1] - s0)
+            stop_rows(self._stops, ref, frame, s0, horizon_m, self._front, hp, active, n_obs)
         return Step(
             ego=ego,
             proj=proj,
@@ -218,9 +232,11 @@ class NominalMPC:
         """The TrackingQP.update arguments of the nominal planner (the others add hooks to them)."""
         p, N, ts = self.p, self.horizon, self.p.ts_s
         v_nom = st.v_nom
-        Ad, Bd, b1, affine = self.prediction.matrices(st, self._fresh())
+        turning = self._ltv_auto and self.prediction.turning(st)
+        Ad, Bd, b1, affine = self.prediction.matrices(st, self._fresh(), per_step=self._ltv_auto, heading=turning)
         refm = np.empty((N, 4))
-        v_steps = cast(float, self.v_ref) if self.v_ref_steps is None else self.v_ref_steps  # set by _front_end
+        v_want = cast(float, self.v_ref) if self.v_ref_steps is None else self.v_ref_steps  # set by _front_end
+        v_steps = speed_targets(v_want, st.rs["s"][1:], st.rs["speed_cap"][1:], self._stops, self._front)
         refm[:, 0], refm[:, 1], refm[:, 2], refm[:, 3] = st.rx[1:], st.ry[1:], v_steps, st.rpsi[1:]
         u_lo = bound_rows(N, -st.d_max, st.a_min)
         u_hi = bound_rows(N, st.d_max, st.a_max)
@@ -230,6 +246,19 @@ class NominalMPC:
             u_lo[:, 0], u_hi[:, 0] = -d_k, d_k
         u_prev = self._u_applied.copy()
         u_prev[0] = min(max(float(u_prev[0]), -st.d_max), st.d_max)  # np.clip on a scalar
+        held = st.pred[:N, 2] < STANDSTILL_STEER_MPS
+        if held.any():
+            # (near) standstill: steering has no lateral authority, and the linearised model's floor speed
+            # (v_min_model_mps) would grant it some; the wheels turn to the lane-keeping angle instead, so
+            # the car starts off along its lane, and the plan steers from the first step that moves
+            kappa = float(st.rs["kappa"][0])
+            d_hold = limit_steer(
+                lane_keeping_steer(kappa, st.proj.e_y, st.proj.e_psi, self.vehicle.wheelbase_m),
+                float(u_prev[0]),
+                p.max_steer_rate_radps * ts,
+                st.d_max,
+            )
+            u_lo[held, 0] = u_hi[held, 0] = d_hold
         v_max = max(float(np.max(v_steps)), st.ego.vx) + 5.0
         qa: dict[str, Any] = dict(
             Ad=Ad,
