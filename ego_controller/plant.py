@@ -44,9 +44,9 @@ wheel dynamics).
 * Wheel actuators (PlantParams): a command > 0 asks the in-wheel motor for drive torque, < 0 the
   friction brake for brake torque (the other's target is then 0); each follows its target with a
   first-order lag (exact discretisation) and a rate limit, the motor's torque also within its power,
-  T |omega| <= max_drive_power_w. The brake torque opposes the wheel's rotation and can stop the
-  wheel but never reverse it (Coulomb friction with stiction, resolved inside the implicit update
-  below).
+  T |omega| <= max_drive_power_w (ego_controller/actuators.py). The brake torque opposes the wheel's
+  rotation and can stop the wheel but never reverse it (Coulomb friction with stiction, resolved inside
+  the implicit update below).
 
 Integration: fixed step dt, semi-implicit Euler. The wheel spin is stiff at low speed (its
 eigenvalue is about -R^2 C_kappa / (J v), i.e. ~ -5000 1/s at 1 m/s against 1/dt = 500 1/s), and
@@ -72,6 +72,7 @@ from typing import Any
 
 import numpy as np
 
+from .actuators import WheelActuators, lag_gain
 from .errors import ConfigError, EcasError
 from .params import G_MPS2, PlantParams, TyreParams, VehicleParams
 from .types import VehicleMeasurement, Wheels4
@@ -82,7 +83,6 @@ _cos = math.cos
 _exp = math.exp
 
 _V_ROLL_MPS = 0.1  # rolling resistance fades linearly to 0 below this speed (no chatter at rest)
-_OMEGA_POWER_MIN_RADPS = 1.0  # the motor power limit P / |omega| is evaluated at |omega| >= this
 
 
 @dataclass(frozen=True)
@@ -92,11 +92,6 @@ class ActuatorTorques:
 
     motor_nm: Wheels4
     brake_nm: Wheels4
-
-
-def _lag_gain(tau_s: float, dt_s: float) -> float:
-    """Per-step gain of a first-order lag x += (u - x) * gain, exact for a held input."""
-    return 1.0 if tau_s <= 0.0 else 1.0 - math.exp(-dt_s / tau_s)
 
 
 class Plant:
@@ -156,17 +151,11 @@ class Plant:
         self._inv_h = 1.0 / (self._dt * (self._R**2 / self._J + 4.0 / m))
 
         # steering actuator
-        self._steer_gain = _lag_gain(params.steer_time_constant_s, self._dt)
+        self._steer_gain = lag_gain(params.steer_time_constant_s, self._dt)
         self._steer_step = params.max_steer_rate_radps * self._dt  # max change per step [rad]
         self._steer_max = params.max_steer_rad
-        # wheel actuators: motor (drive) and friction brake
-        self._t_drive = params.max_drive_torque_nm
-        self._t_brake = params.max_brake_torque_nm
-        self._p_drive = params.max_drive_power_w
-        self._motor_gain = _lag_gain(params.motor_time_constant_s, self._dt)
-        self._motor_step = params.max_motor_rate_nmps * self._dt
-        self._brake_gain = _lag_gain(params.brake_time_constant_s, self._dt)
-        self._brake_step = params.max_brake_rate_nmps * self._dt
+        # wheel actuators: motor (drive) and friction brake (actuators.WheelActuators)
+        self._act = WheelActuators(params, self._dt)
 
         w0 = vx / self._R
         # X, Y, psi, vx, vy, r, omega FL, FR, RL, RR, delta
@@ -174,8 +163,6 @@ class Plant:
         self._ax = 0.0  # previous step's body accelerations [m/s^2], for the load transfer
         self._ay = 0.0
         self._slip_y = [0.0, 0.0, 0.0, 0.0]  # relaxed lateral slips tan(alpha) [-] (relaxation on only)
-        self._motor = [0.0, 0.0, 0.0, 0.0]  # applied motor torques [N m], >= 0
-        self._brake = [0.0, 0.0, 0.0, 0.0]  # applied brake torques [N m], >= 0 (magnitude)
         self._mu = (1.0, 1.0, 1.0, 1.0)  # the last step's friction, for measure()
         self._n = 0
 
@@ -191,7 +178,7 @@ class Plant:
 
     def actuator_torques(self) -> ActuatorTorques:
         """The wheel actuators' present torques (what acts on the wheels in the next step's update)."""
-        m, b = self._motor, self._brake
+        m, b = self._act.motor, self._act.brake
         return ActuatorTorques((m[0], m[1], m[2], m[3]), (b[0], b[1], b[2], b[3]))
 
     def state_vector(self) -> np.ndarray:
@@ -344,41 +331,6 @@ class Plant:
         FX -= self._cdrag * vx * (vx if vx >= 0.0 else -vx) + self._froll * roll
         return FX, FY, MZ, fx_l, fy_l, fz_l, k_l, vden_l, skin_l, dmax_l
 
-    def _actuators(self, t0: float, t1: float, t2: float, t3: float) -> None:
-        """One step of the motors and brakes towards the commands (module docstring, PlantParams)."""
-        tmax, bmax = self._t_drive, self._t_brake
-        gm, sm, gb, sb = self._motor_gain, self._motor_step, self._brake_gain, self._brake_step
-        p_max = self._p_drive
-        motor, brake, s = self._motor, self._brake, self._s
-        cmds = (t0, t1, t2, t3)
-        for i in range(4):
-            c = cmds[i]
-            if c >= 0.0:
-                tm = c if c < tmax else tmax
-                tb = 0.0
-            else:
-                tm = 0.0
-                tb = -c if -c < bmax else bmax
-            d = (tm - motor[i]) * gm
-            if d > sm:
-                d = sm
-            elif d < -sm:
-                d = -sm
-            m_i = motor[i] + d
-            w = s[6 + i]
-            w = w if w >= 0.0 else -w
-            if w < _OMEGA_POWER_MIN_RADPS:
-                w = _OMEGA_POWER_MIN_RADPS
-            if m_i * w > p_max:  # power limit of the motor
-                m_i = p_max / w
-            motor[i] = m_i
-            d = (tb - brake[i]) * gb
-            if d > sb:
-                d = sb
-            elif d < -sb:
-                d = -sb
-            brake[i] += d
-
     def _step(
         self,
         steer_cmd: float,
@@ -393,14 +345,15 @@ class Plant:
     ) -> None:
         s = self._s
         dt = self._dt
-        self._actuators(t0, t1, t2, t3)
+        act = self._act
+        act.step(t0, t1, t2, t3, (s[6], s[7], s[8], s[9]))
         FX, FY, MZ, fx_l, _fy, _fz, k_l, vden_l, skin_l, dmax_l = self._forces(
             s, mu0, mu1, mu2, mu3, self._ax, self._ay
         )
         X, Y, psi, vx, vy, r = s[0], s[1], s[2], s[3], s[4], s[5]
         m, R, J = self._m, self._R, self._J
         cd = _cos(s[10])
-        motor, brake = self._motor, self._brake
+        motor, brake = act.motor, act.brake
 
         # Longitudinal subsystem (vx and the four wheel speeds), linearly implicit Euler.
         # Per wheel i with stiffness k_i = dFx/dkappa and g_i = dt k_i / vden_i [kg]:
