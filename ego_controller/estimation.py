@@ -2,14 +2,22 @@
 
 Inputs each control step: the sensor feedback of VehicleMeasurement that a production car has (yaw rate
 r, body accelerations a_x, a_y, wheel speeds omega, road-wheel angle delta; the speed v_x as the ESC's
-reference speed) and the wheel torques applied over the last step. The plant's own tyre forces
-(VehicleMeasurement.fx, fy, fz) are not read.
+reference speed) and the wheel torque commands the actuators got over the last step. The plant's own tyre
+forces and actuator torques (VehicleMeasurement.fx, fy, fz; Plant.actuator_torques) are not read.
 
+* Applied torques: the commands stepped through a copy of the actuator model (actuators.WheelActuators
+  with the vehicle's PlantParams: the motor's and the brake's lag, rate and the motor's power limit), as
+  a motor controller's torque estimate and a brake-pressure model know them; the torque is the one at the
+  end of the last step (the force wanted is the present one: while a torque ramps, the wheel's spin
+  acceleration follows the body's and changes little over a step, so the torque's end value with the
+  step's mean omega' is nearer the present force than the step's mean torque). The model assumes a
+  rolling wheel (the brake against forward rotation).
 * Vertical loads (quasi-static load transfer; Rajamani 2012, "Vehicle Dynamics and Control", 2nd ed.,
   sec. 4.3; Kiencke & Nielsen 2005, "Automotive Control Systems", sec. 7.1):
   F_z,axle = m g l_other / L -/+ m a_x h / L (front -, rear +), each axle's share k_axle of the lateral
-  transfer m a_y h / t_axle moved to the outer wheel. k_front is EstimationParams.lateral_transfer_front
-  (default: the static axle-load share, the rigid body the plant models).
+  transfer m a_y h / t_axle moved to the outer wheel. k_front is EstimationParams.lateral_transfer_front,
+  by default the vehicle's roll-stiffness distribution (VehicleParams.roll_stiffness_front_share, the
+  share the plant applies; Milliken & Milliken 1995, "Race Car Vehicle Dynamics", ch. 18).
 * Longitudinal forces from each wheel's spin equation J omega' = T - R F_x (Rajamani sec. 4.2;
   Kiencke & Nielsen sec. 7.2): F_x,i = (T_i - J omega'_i) / R, omega' the backward difference over the
   last step and T_i the torque applied over it.
@@ -19,14 +27,19 @@ reference speed) and the wheel torques applied over the last step. The plant's o
   m a_y = S_f + sin(delta) (F_x,FL + F_x,FR) + S_r and
   I_z r' = l_f (S_f + sin(delta) (F_x,FL + F_x,FR)) - l_r S_r + (yaw moment of the longitudinal forces),
   S_f = cos(delta) (F_y,FL + F_y,FR) and S_r = F_y,RL + F_y,RR the axles' lateral forces; solved for S_f,
-  S_r and split left/right in proportion to the estimated vertical loads. r' is the backward difference
-  of the yaw rate. The lateral-force terms of the track half-width times sin(delta) are left out (below
-  1 % of the yaw moment at the planner's steering bound, 0.08 rad).
+  S_r. r' is the backward difference of the yaw rate. The lateral-force terms of the track half-width
+  times sin(delta) are left out (below 1 % of the yaw moment at the planner's steering bound, 0.08 rad).
+  Each axle's force is split left/right in proportion to the tyres' cornering stiffness K_y at the
+  estimated loads (tyres.AxleTyre.cornering_stiffness): both wheels of an axle run at nearly the same
+  slip angle, and with load-sensitive tyres K_y grows less than the load (a split by the loads gives the
+  outer wheel too much). Near the friction limit the split tends to the peaks' ratio instead, which
+  this leaves out.
 
 The plant has no sensor noise, so no filter is applied to the differences; a noisy sensor set would
 need one (its lag then enters the torque vectoring's yaw loop). Error sources that remain: the one-step
-lag of the differences, the load transfer's dynamics (the estimate is quasi-static), an applied torque
-that differs from the one reported (actuator dynamics, a locked wheel's brake), the neglected terms.
+lag of the differences, the load transfer's dynamics (the estimate is quasi-static), the tyres'
+relaxation (the lateral split assumes the steady slip), a locked wheel's brake torque (the actuator model
+assumes rolling), the neglected terms.
 """
 
 from __future__ import annotations
@@ -35,8 +48,10 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from .params import G_MPS2, EstimationParams, VehicleParams
+from .actuators import WheelActuators
+from .params import G_MPS2, EstimationParams, PlantParams, TyreParams, VehicleParams
 from .types import VehicleMeasurement, Wheels4
+from .tyres import AxleTyre
 
 
 @dataclass(frozen=True)
@@ -56,14 +71,23 @@ def plant_forces(meas: VehicleMeasurement) -> TyreForces:
 
 class ForceEstimator:
     """Tyre forces from the sensor feedback (module docstring). Keeps the previous wheel speeds and yaw
-    rate for the backward differences; `reset()` forgets them (the first step after it assumes
-    omega' = r' = 0)."""
+    rate for the backward differences and the actuator model's torques; `reset()` forgets them (the first
+    step after it assumes omega' = r' = 0, the actuators at zero torque)."""
 
-    def __init__(self, vehicle: VehicleParams = VehicleParams(), est: EstimationParams = EstimationParams()):
-        self.vehicle, self.est = vehicle, est
+    def __init__(
+        self,
+        vehicle: VehicleParams = VehicleParams(),
+        est: EstimationParams = EstimationParams(),
+        tyre: TyreParams = TyreParams(),
+        plant: PlantParams = PlantParams(),
+    ):
+        self.vehicle, self.est, self.tyre, self.plant = vehicle, est, tyre, plant
         v = vehicle
         L = v.wheelbase_m
-        k_f = v.lr_m / L if est.lateral_transfer_front < 0.0 else est.lateral_transfer_front
+        k_f = v.roll_stiffness_front_share if est.lateral_transfer_front < 0.0 else est.lateral_transfer_front
+        self._front = AxleTyre.of(tyre, tyre.lky_front)
+        self._rear = AxleTyre.of(tyre, tyre.lky_rear)
+        self._actuators = WheelActuators(plant, plant.dt_s)
         self._c = (
             v.mass_kg,
             v.iz_kgm2,
@@ -82,6 +106,21 @@ class ForceEstimator:
     def reset(self) -> None:
         self._omega: Sequence[float] | None = None
         self._r = 0.0
+        self._actuators.reset()
+
+    def applied_torques(
+        self, commands_nm: Sequence[float], omega0: Sequence[float], omega1: Sequence[float], dt_s: float
+    ) -> Wheels4:
+        """Net wheel torques [N m] the actuators hold at the end of the last dt_s, the commands held over it:
+        the actuator model stepped n = round(dt_s / PlantParams.dt_s) times (at least once), the wheel
+        speeds of its power limit interpolated linearly from omega0 (the step's start) to omega1 (its end)."""
+        act = self._actuators
+        c0, c1, c2, c3 = commands_nm
+        n = max(round(dt_s / self.plant.dt_s), 1)
+        for j in range(n):
+            f = j / n
+            act.step(c0, c1, c2, c3, [w0 + f * (w1 - w0) for w0, w1 in zip(omega0, omega1, strict=True)])
+        return act.net_nm(omega1)
 
     def vertical_loads(self, ax_mps2: float, ay_mps2: float) -> Wheels4:
         """Quasi-static F_z [N] at body accelerations a_x, a_y (module docstring), floored at 0."""
@@ -97,15 +136,17 @@ class ForceEstimator:
         fz = (front - df, front + df, rear - dr, rear + dr)
         return (max(fz[0], 0.0), max(fz[1], 0.0), max(fz[2], 0.0), max(fz[3], 0.0))
 
-    def update(self, meas: VehicleMeasurement, applied_nm: Sequence[float], dt_s: float) -> TyreForces:
-        """The forces now, from this step's feedback and the torques applied over the last dt_s."""
+    def update(self, meas: VehicleMeasurement, commands_nm: Sequence[float], dt_s: float) -> TyreForces:
+        """The forces now, from this step's feedback and the wheel torque commands the actuators got over the
+        last dt_s (drive > 0, brake < 0; FL, FR, RL, RR)."""
         m, iz, L, lf, lr, hf, hr, _h, R, J, _k_f = self._c
         omega = meas.omega
         prev = self._omega
+        applied = self.applied_torques(commands_nm, omega if prev is None else prev, omega, dt_s)
         fx = [0.0, 0.0, 0.0, 0.0]
         for i in range(4):
             domega = (omega[i] - prev[i]) / dt_s if prev is not None else 0.0
-            fx[i] = (applied_nm[i] - J * domega) / R
+            fx[i] = (applied[i] - J * domega) / R
         dr = (meas.r - self._r) / dt_s if prev is not None else 0.0
         self._omega = tuple(omega)
         self._r = meas.r
@@ -119,8 +160,9 @@ class ForceEstimator:
         s_f = (lr * a + b) / L
         s_r = (lf * a - b) / L
         fyf = s_f / c if abs(c) > 0.1 else s_f
-        zf, zr = fz[0] + fz[1], fz[2] + fz[3]
-        qf = fz[0] / zf if zf > 0.0 else 0.5
-        qr = fz[2] / zr if zr > 0.0 else 0.5
+        kfl, kfr = self._front.cornering_stiffness(fz[0]), self._front.cornering_stiffness(fz[1])
+        krl, krr = self._rear.cornering_stiffness(fz[2]), self._rear.cornering_stiffness(fz[3])
+        qf = kfl / (kfl + kfr) if kfl + kfr > 0.0 else 0.5
+        qr = krl / (krl + krr) if krl + krr > 0.0 else 0.5
         fy = (fyf * qf, fyf * (1.0 - qf), s_r * qr, s_r * (1.0 - qr))
         return TyreForces((fx[0], fx[1], fx[2], fx[3]), fy, fz)

@@ -27,12 +27,15 @@ Pipeline of one step (each stage cites its source beside the code):
 2. Command interpreter (CIM, paper eq. F_des): desired CG forces F_des = [F_x*, F_y*, G_z*]:
    * yaw-rate reference: steady-state linear bicycle r_ss = v delta / (L + K_us v^2) (Rajamani
      2012, "Vehicle Dynamics and Control", 2nd ed., sec. 3.5 steady-state cornering and ch. 8,
-     the ESC target yaw rate; K_us from the tyres' linear cornering stiffness B C D at the static
-     axle loads), bounded by yaw_rate_margin * mu g / v (the yaw rate a friction-limited steady
-     turn can hold, |a_y| = |v r| <= mu g; Rajamani ch. 8 uses the same bound with 0.85).
-     Note: with the simplified Magic Formula (stiffness proportional to Fz) the static-load
-     stiffnesses give K_us = 0 exactly (neutral steer); load transfer and combined slip make the
-     plant understeer near the limit, which is what the correction then compensates.
+     the ESC target yaw rate), bounded by yaw_rate_margin * mu g / v (the yaw rate a friction-limited
+     steady turn can hold, |a_y| = |v r| <= mu g; Rajamani ch. 8 uses the same bound with 0.85).
+     K_us is the linear single-track gradient of the plant's tyres at the static axle loads
+     (tyres.linear_understeer_gradient, 1.82 deg/g at the defaults; the plant's ISO 4138 gradient over
+     a_y <= 1.5 m/s^2 agrees, tests/integration/test_vehicle_characteristics.py). The tyres' cornering
+     stiffness does not change with the road's friction (friction caps the peak force only), so K_us is
+     the same on every road and mu enters through the bound alone. Beyond the linear range the plant
+     understeers more (the lateral load transfer on load-sensitive tyres), which the correction then
+     compensates up to the bound.
      delta is the road-wheel angle actually applied (the measured one, TVParams.yaw_reference
      "applied"): the held planner command is a 10 Hz staircase the road wheels follow 50 ms late, and a
      reference from it fires a yaw-moment pulse at every planner step ("command", for comparisons).
@@ -111,14 +114,14 @@ TV_PERIOD_S = 0.01
 
 YAW_RATE_TAU_S = 0.1
 """s, time constant of the yaw-rate tracking in G_z* = I_z (r_ref - r) / tau. Chosen below the
-car's own yaw-response time constant (about I_z v / (C_f l_f^2 + C_r l_r^2) = 0.16 s at 80 km/h
-and mu = 1, 0.4 s at mu = 0.4) so the torque vectoring speeds the yaw response up rather than
-holding it back, and equal to one planner period (MPC t_s = 0.1 s, paper table "parameters").
-Candidate for a TVParams field (`yaw_tau_s`)."""
+car's own yaw-response time constant (about I_z v / (C_f l_f^2 + C_r l_r^2) = 0.17 s at 80 km/h with
+the plant's axle stiffnesses, on any road: friction does not change them) so the torque vectoring speeds
+the yaw response up rather than holding it back, and equal to one planner period (MPC t_s = 0.1 s, paper
+table "parameters"). Candidate for a TVParams field (`yaw_tau_s`)."""
 
 MU_MIN = 0.05
-"""-, floor of the effective friction used in the CIM (K_us / mu and the yaw-rate bound); a
-smaller or non-positive estimate would make the reference degenerate, not more cautious."""
+"""-, floor of the effective friction used in the CIM's yaw-rate bound; a smaller or non-positive
+estimate would make the reference degenerate, not more cautious."""
 
 
 @dataclass(frozen=True)
@@ -243,7 +246,7 @@ class TorqueVectoring:
             raise ConfigError(f"TorqueVectoring.period_s: expected a period in (0, 1] s, got {period_s!r}")
         self.vehicle, self.tyre, self.tv, self.plant, self.est = vehicle, tyre, tv, plant, est
         self.period_s = float(period_s)
-        self.estimator = ForceEstimator(vehicle, est)
+        self.estimator = ForceEstimator(vehicle, est, tyre, plant)
         self.fault_count = 0
         """Steps with a non-finite input (or an overflow inside), answered with zero torque:
         the loop goes on and the owner can count or log the faults."""
@@ -255,8 +258,7 @@ class TorqueVectoring:
         # understeer gradient K_us [rad/(m/s^2)] of the linear single-track model at the static
         # axle loads, K_us = (M / L) (l_r / C_f - l_f / C_r) (Rajamani 2012 sec. 3.5), from the
         # plant's tyres (ego_controller/tyres.py)
-        k_us = linear_understeer_gradient(vehicle, tyre)
-        self.k_us_mu1 = 0.0 if abs(k_us) < 1e-12 else k_us  # exactly neutral: rounding noise only
+        self.k_us_rad_per_mps2 = linear_understeer_gradient(vehicle, tyre)
         self._c = (
             m,
             vehicle.iz_kgm2,
@@ -303,10 +305,9 @@ class TorqueVectoring:
         v = max(vx_mps, self.plant.min_speed_mps)
         mu_eff = max(mu_eff, MU_MIN)
         # an oversteering reference has no steady state above its critical speed: keep the
-        # denominator positive (the friction bound below caps the result anyway)
-        # (the plant's cornering stiffness does not scale with friction: friction caps the peak only, so
-        # K_us is the dry one on any road; the friction bound below is what low mu changes)
-        den = max(length + self.k_us_mu1 * v * v, 0.1 * length)
+        # denominator positive (the friction bound below caps the result anyway); K_us is the same on every
+        # road (module docstring, stage 2): the friction bound is what a low mu changes
+        den = max(length + self.k_us_rad_per_mps2 * v * v, 0.1 * length)
         r_ss = v * delta_cmd_rad / den
         r_max = self.tv.yaw_rate_margin * mu_eff * G_MPS2 / v
         return min(max(r_ss, -r_max), r_max)

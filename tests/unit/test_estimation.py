@@ -42,10 +42,11 @@ def _errors(steer, accel, seconds=6.0, skip_after=()):
 
 
 def test_estimate_follows_the_plant_in_a_sine_steer():
-    """0.03 rad, 0.5 Hz sine steer at 80 km/h (a_y up to ~5.6 m/s^2, wheel lateral forces up to ~1.9 kN):
-    the estimate is within 30 N of the plant's longitudinal force, 40 N of its lateral force and 30 N of
-    its vertical load on every wheel (measured 4, 12, 7 N; the bounds keep a margin for the plant's
-    dynamics that the quasi-static estimate leaves out, and are below 1.2 % of a static wheel load)."""
+    """0.03 rad, 0.5 Hz sine steer at 80 km/h (a_y up to ~4 m/s^2 on the understeering plant, wheel
+    lateral forces up to ~1.5 kN): the estimate is within 30 N of the plant's longitudinal force, 40 N of
+    its lateral force and 30 N of its vertical load on every wheel (measured 3, 8, 5 N; the bounds keep a
+    margin for the plant's dynamics that the quasi-static estimate leaves out, the tyres' relaxation and
+    the load transfer's lag, and are below 1.2 % of a static wheel load)."""
     err = _errors(lambda t: 0.03 * math.sin(math.pi * t), lambda t: 0.0)
     assert err["fx"] < 30.0
     assert err["fy"] < 40.0
@@ -53,11 +54,10 @@ def test_estimate_follows_the_plant_in_a_sine_steer():
 
 
 def test_estimate_follows_the_plant_in_a_braking_turn():
-    """A 0.02 rad step steer at 1 s, then -5 m/s^2 braking from 2 s to standstill: outside 0.05 s after
-    each step the estimate is within 100 N (fx), 150 N (fy) and 30 N (fz) of the plant on every wheel
-    (measured 11, 20, 5 N; the bounds leave room for the plant's wheel and load-transfer dynamics, which
-    a new tyre or actuator model makes faster or slower, and are 3 % / 4.5 % / 1 % of a static wheel
-    load)."""
+    """A 0.02 rad step steer at 1 s, then -5 m/s^2 braking from 2 s on: outside 0.05 s after each step the
+    estimate is within 100 N (fx), 150 N (fy) and 30 N (fz) of the plant on every wheel (measured 12, 34,
+    5 N; the bounds leave room for the plant's wheel and load-transfer dynamics, which a new tyre or
+    actuator model makes faster or slower, and are 3 % / 4.5 % / 1 % of a static wheel load)."""
     err = _errors(lambda t: 0.02 if t > 1.0 else 0.0, lambda t: -5.0 if t > 2.0 else 0.0, 5.0, (1.0, 2.0))
     assert err["fx"] < 100.0
     assert err["fy"] < 150.0
@@ -66,7 +66,9 @@ def test_estimate_follows_the_plant_in_a_braking_turn():
 
 def test_vertical_loads_keep_the_weight_and_move_it_the_right_way():
     """The quasi-static loads sum to m g (1e-9 relative) at any a_x, a_y; braking loads the front, a left
-    turn (a_y > 0) the right wheels; the front's share of the lateral transfer is the setting's."""
+    turn (a_y > 0) the right wheels; the front's share of the lateral transfer is the setting's, by default
+    the vehicle's roll-stiffness distribution (the share the plant applies: its loads in a steady turn
+    agree to 1 N, the previous step's a_y against this one's)."""
     est = ForceEstimator(VEH)
     for ax, ay in ((0.0, 0.0), (-6.0, 0.0), (2.0, 5.0), (-3.0, -4.0)):
         assert sum(est.vertical_loads(ax, ay)) == pytest.approx(VEH.mass_kg * G_MPS2, rel=1e-9)
@@ -78,3 +80,27 @@ def test_vertical_loads_keep_the_weight_and_move_it_the_right_way():
     fl, fr, rl, rr = front_only.vertical_loads(0.0, 5.0)
     assert rl == pytest.approx(rr, rel=1e-12)
     assert fr - fl == pytest.approx(2 * VEH.mass_kg * 5.0 * VEH.h_cg_m / VEH.track_front_m, rel=1e-12)
+    fl, fr, rl, rr = est.vertical_loads(0.0, 5.0)
+    share = VEH.roll_stiffness_front_share
+    assert fr - fl == pytest.approx(2 * share * VEH.mass_kg * 5.0 * VEH.h_cg_m / VEH.track_front_m, rel=1e-12)
+    plant = Plant(vx=20.0)
+    plant.advance(4.0, 0.03, (60.0,) * 4, MU1)
+    m = plant.measure()
+    np.testing.assert_allclose(est.vertical_loads(m.ax, m.ay), m.fz, atol=1.0)
+
+
+def test_applied_torques_are_the_plants_actuator_torques():
+    """The estimator's actuator model (actuators.WheelActuators, the plant's own) fed the commands gives
+    the torques the plant's motors and brakes hold after each 10 ms (drive steps, a brake step, a power-
+    limited request at 30 m/s): within 0.5 N m (the power limit's wheel speed, interpolated over the 10 ms
+    from its two ends where the plant has it every 2 ms; 0.1 % of the 500 N m at the limit); the
+    estimate does not read the plant's internals but knows what its actuators did with the commands."""
+    plant, est = Plant(vx=30.0), ForceEstimator(VEH)
+    seq = [(800.0, 800.0, 1200.0, 1200.0)] * 8 + [(-2000.0, -1500.0, -600.0, -600.0)] * 10 + [(0.0,) * 4] * 5
+    for cmd in seq:
+        omega = plant.measure().omega
+        plant.advance(TV_PERIOD_S, 0.0, cmd, MU1)
+        got = est.applied_torques(cmd, omega, plant.measure().omega, TV_PERIOD_S)
+        a = plant.actuator_torques()
+        want = [mo - br for mo, br in zip(a.motor_nm, a.brake_nm, strict=True)]
+        np.testing.assert_allclose(got, want, atol=0.5)

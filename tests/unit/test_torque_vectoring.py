@@ -173,10 +173,11 @@ def test_yaw_rate_excess_gives_counter_moment():
 def test_cim_desired_forces():
     """CIM: r_ref = v delta / (L + K_us v^2) (K_us of the plant's tyres: the linear single-track
     model at the static loads, tyres.linear_understeer_gradient), F_y* = M v r_ref, G_z* = I_z (r_ref -
-    r) / tau, bounded r_ref. Exact formulas, tolerance rel 1e-12 (rounding)."""
+    r) / tau, bounded r_ref; inside the bound the reference is the same at every friction (the tyres'
+    cornering stiffness does not change with it). Exact formulas, tolerance rel 1e-12 (rounding)."""
     tv = TorqueVectoring(tv=TVP())
     k_us = linear_understeer_gradient(VEH, TyreParams())
-    assert k_us > 0.0 and tv.k_us_mu1 == pytest.approx(k_us, rel=1e-12)
+    assert k_us > 0.0 and tv.k_us_rad_per_mps2 == pytest.approx(k_us, rel=1e-12)
     v, delta, r = 15.0, 0.01, 0.02
     r_ss = v * delta / (VEH.wheelbase_m + k_us * v * v)
     assert r_ss < 0.85 * G_MPS2 / v  # inside the friction bound
@@ -184,6 +185,7 @@ def test_cim_desired_forces():
     assert cmd.r_ref_radps == pytest.approx(r_ss, rel=1e-12)
     assert cmd.f_des[1] == pytest.approx(M * v * r_ss, rel=1e-12)
     assert cmd.f_des[2] == pytest.approx(VEH.iz_kgm2 * (r_ss - r) / YAW_RATE_TAU_S, rel=1e-12)
+    assert tv.yaw_rate_reference(delta, v, 0.4) == pytest.approx(tv.yaw_rate_reference(delta, v, 1.0), rel=1e-12)
     # the friction bound: yaw_rate_margin * mu g / v
     for mu in (1.0, 0.4):
         r_big = tv.yaw_rate_reference(0.3, 25.0, mu)
