@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from ecas.ego_controller.params import KMH, TVParams, VehicleParams
+from ecas.ego_controller.params import KMH, PlantParams, TVParams, VehicleParams
 from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.speed_loop import SpeedTarget, road_load_n
 from ecas.ego_controller.torque_vectoring import TV_PERIOD_S, TorqueVectoring
@@ -21,21 +21,27 @@ MU1 = (1.0, 1.0, 1.0, 1.0)
 @pytest.mark.parametrize("v_kmh", [50.0, 70.0, 90.0, 110.0, 130.0])
 def test_road_load_feed_forward_holds_the_plants_speed(v_kmh):
     """Open loop, straight: the four wheels driven with R F_rl(v) / 4 each (the feed-forward alone) hold
-    the plant's speed, so F_rl is the plant's own resistance. Over 5 s the speed must change by less than
-    0.02 km/h (the wheels start at zero slip and lose ~0.002 m/s building it: the plant's own transient);
-    without the feed-forward it falls by F_rl / M * 5 s = 0.9 .. 3.3 km/h, so the test separates the two
-    by two orders of magnitude."""
+    the plant's speed, so F_rl is the plant's own resistance. The plant starts with its motors at zero
+    torque and its tyres at zero slip: over the first second the car loses about F_rl tau_m / M (the
+    motor's 20 ms lag) plus the slip's build-up, 0.013-0.043 km/h measured at 50-130 km/h, within 1.0-1.3
+    times F_rl tau_m / M. After it the speed must change by less than 0.002 km/h over 4 s (measured 0 to
+    rounding); without the feed-forward it falls by F_rl / M * 4 s = 0.7 .. 2.6 km/h, so the test separates
+    the two by more than two orders of magnitude."""
     v0 = v_kmh * KMH
     plant = Plant(vx=v0)
-    t_wheel = 0.25 * VEH.wheel_radius_m * road_load_n(v0, VEH)
-    for _ in range(500):
+    v_1s = v0
+    for k in range(500):
+        if k == 100:
+            v_1s = plant.measure().vx
         m = plant.measure()
         t_wheel = 0.25 * VEH.wheel_radius_m * road_load_n(m.vx, VEH)
         plant.advance(TV_PERIOD_S, 0.0, (t_wheel,) * 4, MU1)
-    dv_kmh = (plant.measure().vx - v0) / KMH
-    assert abs(dv_kmh) < 0.02
-    coast_drop_kmh = road_load_n(v0, VEH) / VEH.mass_kg * 5.0 / KMH
-    assert coast_drop_kmh > 40 * 0.02
+    dv_kmh = (plant.measure().vx - v_1s) / KMH
+    assert abs(dv_kmh) < 0.002
+    lag_loss = road_load_n(v0, VEH) * PlantParams().motor_time_constant_s / VEH.mass_kg
+    assert 1.0 * lag_loss < v0 - v_1s < 1.3 * lag_loss
+    coast_drop_kmh = road_load_n(v0, VEH) / VEH.mass_kg * 4.0 / KMH
+    assert coast_drop_kmh > 300 * 0.002
 
 
 def _closed_loop(v_kmh: float, tv: TorqueVectoring, plant: Plant, seconds: float) -> np.ndarray:
