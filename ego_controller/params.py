@@ -357,15 +357,8 @@ class MPCParams(Validated):
         "slip_model dynamic: time constant of the torque vectoring's "
         "yaw-rate loop in the model (its YAW_RATE_TAU_S with torque vectoring on), 0: passive",
     )
-    cornering_stiffness_per_load: float = p(
-        12.15,
-        1.0,
-        50.0,
-        "1/rad",
-        "slip_model steady_state / dynamic: axle "
-        "cornering stiffness = this * mu * static axle load (TyreParams by * "
-        "cy, the Magic Formula's B C, as D = mu F_z)",
-    )
+    # slip_model steady_state / dynamic: the axle cornering stiffnesses are the plant's tyres' at the static
+    # loads (tyres.axle_cornering_stiffness of the planner's TyreParams), one home with the plant
 
     def _check(self) -> None:
         if not isinstance(self.ltv_heading, bool):
@@ -374,11 +367,6 @@ class MPCParams(Validated):
             raise ConfigError(
                 f'MPCParams.yaw_control_tau_s: {self.yaw_control_tau_s} s needs slip_model "dynamic" '
                 f"(the yaw loop is a state of the dynamic model), not {self.slip_model!r}"
-            )
-        if self.cornering_stiffness_per_load != 12.15 and self.slip_model == "kinematic":
-            raise ConfigError(
-                f"MPCParams.cornering_stiffness_per_load: {self.cornering_stiffness_per_load} is not "
-                f'read by slip_model "kinematic"; set slip_model "steady_state" or "dynamic"'
             )
         if self.steer_delay_s > self.ts_s:
             raise ConfigError(f"MPCParams.steer_delay_s: {self.steer_delay_s} s must not exceed ts_s {self.ts_s} s")
@@ -483,15 +471,15 @@ class EstimationParams(Validated):
         -1.0,
         1.0,
         "-",
-        "front axle's share of the lateral load transfer in the F_z estimate; -1: the static axle-load "
-        "share l_r / L (a rigid body without a roll-stiffness distribution)",
+        "front axle's share of the lateral load transfer in the F_z estimate; -1: the vehicle's own, "
+        "VehicleParams.roll_stiffness_front_share (what the plant applies)",
     )
 
     def _check(self) -> None:
         if self.lateral_transfer_front != -1.0 and self.lateral_transfer_front < 0.0:
             raise ConfigError(
                 f"EstimationParams.lateral_transfer_front: {self.lateral_transfer_front} must be in [0, 1], "
-                "or -1 for the static axle-load share"
+                "or -1 for the vehicle's roll-stiffness distribution"
             )
 
 

@@ -25,7 +25,7 @@ from ..angles import wrap_angle
 from ..constraints import ego_extent, road_rows
 from ..errors import ConfigError
 from ..lane_keeping import lane_keeping_steer, limit_steer
-from ..params import LeadVehicleParams, MPCParams, VehicleParams
+from ..params import LeadVehicleParams, MPCParams, TyreParams, VehicleParams
 from ..reference import Projection, Reference
 from ..types import EgoState, Obstacle, StopLine
 from .base import Plan
@@ -61,10 +61,13 @@ class NominalMPC:
         v_ref_mps: float | None = None,
         solver_settings: dict[str, Any] | None = None,
         backup_solver: str | None = "auto",
+        tyre: TyreParams | None = None,
     ):
         """backup_solver: the solver asked when `solver` does not return "solved" ("auto": PIQP behind OSQP,
-        none behind PIQP; None: none); its calls and rescues are counted (qp_backup_solves, _rescues)."""
+        none behind PIQP; None: none); its calls and rescues are counted (qp_backup_solves, _rescues).
+        tyre: the plant's tyres, whose axle cornering stiffnesses the single-track prediction models use."""
         self.vehicle = vehicle or VehicleParams()
+        self.tyre = tyre or TyreParams()
         self.p = resolve_model(mpc or MPCParams(), self.MODEL_OPTIONS)  # slip_model "auto" resolved
         self.lead = lead or LeadVehicleParams()
         self.solver = solver
@@ -100,7 +103,7 @@ class NominalMPC:
             **settings,
         )
         self.v_ref_fixed = v_ref_mps
-        self.prediction = PredictionModel(self.p, self.vehicle, self.horizon)
+        self.prediction = PredictionModel(self.p, self.vehicle, self.horizon, self.tyre)
         self.obstacle_rows = ObstacleRows(self.p, self.lead, self.vehicle, self.horizon)
         self.reset()
         v = self.vehicle

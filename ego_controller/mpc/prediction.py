@@ -25,8 +25,9 @@ from ..models import (
     steady_state_gains,
     terminal_lqr_weights,
 )
-from ..params import G_MPS2, MPCParams, VehicleParams
+from ..params import G_MPS2, MPCParams, TyreParams, VehicleParams
 from ..types import EgoState
+from ..tyres import axle_cornering_stiffness
 from .base import Plan
 from .frame import Frame, Step
 
@@ -57,16 +58,19 @@ class ModelMatrices(NamedTuple):
 
 
 class PredictionModel:
-    """The prediction model of a planner with MPCParams `mpc` and vehicle `vehicle` over `horizon` steps.
+    """The prediction model of a planner with MPCParams `mpc`, vehicle `vehicle` and tyres `tyre` over
+    `horizon` steps.
 
     `fresh` arguments: the previous plan when it was solved at the previous step (age 0), else None; the
     guesses shift it by one step."""
 
-    def __init__(self, mpc: MPCParams, vehicle: VehicleParams, horizon: int):
+    def __init__(self, mpc: MPCParams, vehicle: VehicleParams, horizon: int, tyre: TyreParams | None = None):
         self.p = mpc
         self.vehicle = vehicle
         self.horizon = horizon
         self.dynamic = mpc.slip_model == "dynamic"
+        # (C_f, C_r) [N/rad]: the plant's axle cornering stiffnesses at the static loads, any friction
+        self.axle_stiffness = axle_cornering_stiffness(vehicle, tyre or TyreParams())
         self._terminal_cache: dict[float, TerminalWeights] = {}
 
     def terminal(self, v_nom: float) -> TerminalWeights:
@@ -168,19 +172,21 @@ class PredictionModel:
 
     def gains(self, v_nom: float, mu: float) -> tuple[float, float] | None:
         """The steering gains of the prediction model (models.lti_discrete): None for the kinematic model,
-        else the single-track steady state at v_nom with cornering stiffnesses for the friction mu."""
+        else the single-track steady state at v_nom with the axle stiffnesses (`stiffness`; at a_x = 0 they
+        do not depend on the friction mu)."""
         if self.p.slip_model == "kinematic":
             return None
         return steady_state_gains(v_nom, *self.stiffness(mu), self.vehicle)
 
     def stiffness(self, mu: float, ax_mps2: float = 0.0) -> tuple[float, float]:
-        """(C_f, C_r) [N/rad]: axle cornering stiffness = cornering_stiffness_per_load * mu * static axle load,
-        scaled by the share of the friction ellipse that a longitudinal acceleration a_x leaves,
-        sqrt(1 - (a_x / mu g)^2) (a braking tyre carries less side force per slip angle). The load transfer
-        of a_x is left out: with it the linear model turns unstable under hard braking (oversteer beyond the
-        critical speed), where the plant's yaw control holds the car."""
-        v = self.vehicle
+        """(C_f, C_r) [N/rad]: the plant's axle cornering stiffnesses at the static loads (`axle_stiffness`,
+        tyres.axle_cornering_stiffness: the Magic Formula's K_y, which the road's friction does not change;
+        friction caps the tyre's force, which the planner's lateral-acceleration bound, max_lat_accel_frac
+        mu g, stands for), scaled by the share of the friction ellipse that a longitudinal acceleration a_x
+        leaves, sqrt(1 - (a_x / mu g)^2) (a braking tyre carries less side force per slip angle). The load
+        transfer of a_x is left out: with it the linear model turns unstable under hard braking (oversteer
+        beyond the critical speed), where the plant's yaw control holds the car."""
         mu = max(mu, 0.05)
         share = math.sqrt(max(1.0 - (ax_mps2 / (mu * G_MPS2)) ** 2, 0.05))
-        c = self.p.cornering_stiffness_per_load * mu * v.mass_kg * G_MPS2 / v.wheelbase_m * share
-        return c * v.lr_m, c * v.lf_m
+        cf, cr = self.axle_stiffness
+        return cf * share, cr * share

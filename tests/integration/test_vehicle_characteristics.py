@@ -82,6 +82,24 @@ def test_iso4138_trend_with_friction(iso4138_runs):
 
 
 @pytest.mark.slow
+def test_torque_vectoring_reference_gradient_is_the_plants_linear_one(iso4138_runs):
+    """The torque vectoring's yaw-rate reference r = v delta / (L + K_us v^2) has K_us of the linear
+    single-track model at the static loads (tyres.linear_understeer_gradient, 1.82 deg/g), the same on
+    every road. The plant's ISO 4138 gradient at small a_y (the first two points, 0.5 and 1.0 m/s^2) is that
+    value within 8 % at mu 1 and 0.4 (measured 1.85 and 1.91 deg/g: +2 %, +5 %; at mu 0.4 the tyres are
+    nearer their peak at the same a_y). Beyond the linear range the plant understeers more than the
+    reference (over a_y <= 0.4 g at mu 1 its gradient is larger, measured 2.14 deg/g: the lateral load
+    transfer on load-sensitive tyres), which the torque vectoring's correction supplies."""
+    from ecas.ego_controller.torque_vectoring import TorqueVectoring
+
+    k_ref = math.degrees(TorqueVectoring().k_us_rad_per_mps2) * G_MPS2
+    for mu, r in iso4138_runs.items():
+        k, n = fit_k(r["points"], 1.2)
+        assert n == 2 and k == pytest.approx(k_ref, rel=0.08), (mu, k, k_ref)
+    assert iso4138_runs[1.0]["understeer_gradient_deg_per_g"] > k_ref
+
+
+@pytest.mark.slow
 def test_iso4138_maximum_steady_lateral_acceleration(iso4138_runs):
     """The highest steady point lies within 0.75-1.0 mu g at mu 1 and 0.4. (A passenger car's range;
     the tyre set's own lateral friction is 0.86-0.92 at this car's loads and the lateral load transfer

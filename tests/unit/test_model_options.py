@@ -27,8 +27,11 @@ from ecas.ego_controller.params import G_MPS2, MPCParams, VehicleParams
 from ecas.ego_controller.types import EgoState
 
 VEH = VehicleParams()
-C = 12.15 * G_MPS2 * VEH.mass_kg / VEH.wheelbase_m  # the default stiffness per unit of axle lever (mu 1)
-CF, CR = C * VEH.lr_m, C * VEH.lf_m  # axle cornering stiffnesses [N/rad] (load-proportional)
+# a hand-made pair of axle cornering stiffnesses [N/rad], proportional to the static axle loads (12.15 per
+# unit load): a neutral-steer car, for the models' algebra (the planner's own pair is the plant's tyres',
+# tests/unit/test_prediction_stiffness.py)
+C = 12.15 * G_MPS2 * VEH.mass_kg / VEH.wheelbase_m
+CF, CR = C * VEH.lr_m, C * VEH.lf_m
 
 
 def test_delayed_steering_splits_the_hold_exactly():
@@ -249,8 +252,6 @@ def test_model_options_are_refused_by_the_other_planners(cls, opt):
 def test_model_option_values_are_validated():
     with pytest.raises(ConfigError, match="yaw_control_tau_s: 0.1 s needs slip_model"):
         MPCParams(yaw_control_tau_s=0.1, slip_model="kinematic")
-    with pytest.raises(ConfigError, match="cornering_stiffness_per_load: 20.0 is not read"):
-        MPCParams(cornering_stiffness_per_load=20.0, slip_model="kinematic")
     with pytest.raises(ConfigError, match=r"slip_model: 'dynamc' is not one of .*did you mean \"dynamic\""):
         MPCParams(slip_model="dynamc")
     with pytest.raises(ConfigError, match="steer_delay_s: 0.2 s must not exceed ts_s 0.1"):

@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from ecas.ego_controller.params import G_MPS2, KMH, VehicleParams
+from ecas.ego_controller.params import G_MPS2, KMH, TyreParams, VehicleParams
 
 RUN_UP_M = 60.0  # m of straight before section 1 where the closed loop starts
 ISO_CLEARANCE_M = 0.02  # best_line's clearance to the track limits for the planner's reference (margin for tracking)
@@ -251,25 +251,26 @@ class SpeedProfile:
 
 
 def course_line(
-    course: Course, vehicle: VehicleParams, prof: SpeedProfile, stiffness_per_load: float = 12.15
+    course: Course, vehicle: VehicleParams, prof: SpeedProfile, tyre: TyreParams = TyreParams()
 ) -> tuple[np.ndarray, np.ndarray, float]:
     """The planner's line for a speed profile: `best_line` at ISO_CLEARANCE_M minimising the peak share of
     the friction its lateral acceleration v(x)^2 y'' uses (weight v^2 / lateral capacity), its curvature
     rate bounded by ISO_LINE_STEER_RATE_RADPS / (L v(x)), the footprint turned by the steady-state side slip
-    at v(x) (models.steady_state_gains, axle stiffness stiffness_per_load * mu * load: MPCParams'
-    cornering_stiffness_per_load), its corners shifted, the sections widened by the cones' base radius.
-    Returns (x, y, peak share of friction)."""
+    at v(x) (models.steady_state_gains with the axle stiffnesses of the tyres at the static loads,
+    tyres.axle_cornering_stiffness: the planner's prediction model's, which friction does not change), its
+    corners shifted, the sections widened by the cones' base radius. Returns (x, y, peak share of friction)."""
     from ecas.ego_controller.models import steady_state_gains
+    from ecas.ego_controller.tyres import axle_cornering_stiffness
 
     front = vehicle.cg_to_front_bumper_m
     rear, hw, L = vehicle.length_m - front, 0.5 * vehicle.width_m, vehicle.wheelbase_m
-    c = stiffness_per_load * prof.mu_g_mps2 * vehicle.mass_kg / L  # per unit of lr, lf: the axle loads
+    cf, cr = axle_cornering_stiffness(vehicle, tyre)
 
     def beta_per_kappa(x: np.ndarray) -> np.ndarray:
-        g = [steady_state_gains(float(v), c * vehicle.lr_m, c * vehicle.lf_m, vehicle) for v in prof.speed(x)]
+        g = [steady_state_gains(float(v), cf, cr, vehicle) for v in prof.speed(x)]
         return np.array([gb * L / gy for gb, gy in g])
 
-    key = (course, vehicle, prof, stiffness_per_load)
+    key = (course, vehicle, prof, tyre)
     if key not in _BOUND_CACHE:
         _BOUND_CACHE[key] = best_line(
             course,
@@ -292,7 +293,7 @@ def course_plan(
     entry_mps: float,
     mu: float,
     brake: bool = True,
-    stiffness_per_load: float = 12.15,
+    tyre: TyreParams = TyreParams(),
 ) -> tuple[SpeedProfile, np.ndarray, np.ndarray, float]:
     """(speed profile, line x, y, the line's peak share of friction). Without `brake` the profile holds the
     entry speed; with it, the course speed is the highest of the entry speed and 5 km/h steps below it
@@ -313,7 +314,7 @@ def course_plan(
             mu_g,
         )
         try:
-            return (prof, *course_line(course, vehicle, prof, stiffness_per_load))
+            return (prof, *course_line(course, vehicle, prof, tyre))
         except ValueError:  # no line at this clearance and curvature rate
             return None
 

@@ -129,7 +129,7 @@ def iso3888_2(
     course = iso3888_2_course(v.width_m)
     front, rear, hw = v.cg_to_front_bumper_m, v.length_m - v.cg_to_front_bumper_m, 0.5 * v.width_m
     v_entry = speed_kmh * KMH
-    prof, x, y, use = course_plan(course, v, v_entry, mu, brake_in_course, cfg.mpc.cornering_stiffness_per_load)
+    prof, x, y, use = course_plan(course, v, v_entry, mu, brake_in_course, cfg.tyre)
     v_course = prof.v_course_mps
     kappa0 = best_line_cached(course, front, rear, hw, 0.0, smooth=0.0)[2]
     left, right = corridor(course, x)
