@@ -46,11 +46,12 @@ def run_soak(minutes: float, out: Path, scenario: Path = SOAK) -> dict[str, Any]
     """The soak scenario for `minutes` simulated minutes, with the trace and the obstacle paths decimated
     to 10 Hz and the RSS sampled every simulated minute (and at 1/6 of the run: minute 5 of 30)."""
     from ecas.bridge.loop import CoSim
+    from ecas.bridge.road.driver import RoadDriver
     from ecas.bridge.stack import build_stack
     from ecas.bridge.sumo import SumoWorld
+    from ecas.bridge.sumo.junctions import JunctionQueries
     from ecas.bridge.world import SumoAdapter
     from ecas.ego_controller.params import KMH
-    from ecas.ego_controller.reference import Reference
     from ecas.tools.output import write_run
     from ecas.tools.run import stack_config
     from ecas.tools.scenario import load_scenario
@@ -67,14 +68,31 @@ def run_soak(minutes: float, out: Path, scenario: Path = SOAK) -> dict[str, Any]
         sw.add_ego(
             sc.ego_id, list(sc.ego_route), sc.ego_lane, sc.ego_depart_pos, sc.ego_speed_kmh * KMH, v.length_m, v.width_m
         )
-        geo = sw.ego_reference(list(sc.ego_route), sc.ego_lane)
-        ref = Reference.from_polyline(geo.xy, geo.left_width_m, geo.right_width_m, geo.friction)
-        d = ref.sample(max(sc.ego_depart_pos - v.cg_to_front_bumper_m, 0.0))
+        # the road model as `ecas run` builds it (tools/run.run_scenario): the lane plan's reference, the CG
+        # that far behind SUMO's depart position (the front bumper's), the road driver
+        road = sw.ego_road(sc.ego_id, sc.ego_lane, sc.ego_depart_pos, sc.ego_speed_kmh * KMH)
+        ref = road.reference()
+        s_front = road.geometry.s_at(f"{sc.ego_route[0]}_{sc.ego_lane}", sc.ego_depart_pos)
+        d = ref.sample(max((s_front or 0.0) - v.cg_to_front_bumper_m, 0.0))
         planner, tv, plant = build_stack(cfg, float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
         world = SumoAdapter(sw, sc.ego_id, v.length_m, v.cg_to_front_bumper_m, sc.perception_range_m)
         world.push_ego(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
         world.step()
-        sim = CoSim(world, ref, planner, tv, plant, v, cfg.plant, trace_every=10, path_every=10, keep_plans_every=50)
+        driver = RoadDriver(road, JunctionQueries(sw.api, sw.network), sc.ego_id, v.length_m, v.cg_to_front_bumper_m)
+        sim = CoSim(
+            world,
+            ref,
+            planner,
+            tv,
+            plant,
+            v,
+            cfg.plant,
+            trace_every=10,
+            path_every=10,
+            keep_plans_every=50,
+            friction_override=sc.friction,
+            road=driver,
+        )
         marks = sorted({t_ref, *(60.0 * k for k in range(1, int(minutes) + 1)), duration})
         nxt = [0]
 
