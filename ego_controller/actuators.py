@@ -92,3 +92,12 @@ class WheelActuators:
             m[2] - (b[2] if omega[2] >= 0.0 else -b[2]),
             m[3] - (b[3] if omega[3] >= 0.0 else -b[3]),
         )
+
+
+def brake_dead_time_s(params: PlantParams, torque_nm: float) -> float:
+    """Dead time [s] equivalent to the brake's build-up for a step command to torque_nm per wheel from zero:
+    the lag's time constant (a first-order lag delays a ramp by tau) plus half the rate-limited ramp's
+    duration, torque_nm / (2 max_brake_rate_nmps) (the centre of a linear ramp). A bound for a stopping
+    distance counts it as travel at the initial speed before full braking."""
+    torque = min(max(torque_nm, 0.0), params.max_brake_torque_nm)
+    return params.brake_time_constant_s + torque / params.max_brake_rate_nmps / 2.0

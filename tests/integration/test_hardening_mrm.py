@@ -16,8 +16,9 @@ from ecas.bridge.failures import MRM_AFTER_FAILURES
 from ecas.bridge.loop import CoSim
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticObstacle, AnalyticWorld
+from ecas.ego_controller.actuators import brake_dead_time_s
 from ecas.ego_controller.mpc.base import Plan
-from ecas.ego_controller.params import KMH, PlantParams, VehicleParams
+from ecas.ego_controller.params import G_MPS2, KMH, PlantParams, VehicleParams
 from ecas.tools.check.solver_faults import InjectedPlanner
 from ecas.tools.demo import demo_reference
 
@@ -133,9 +134,8 @@ def test_every_lane_blocked_gives_emergency_braking_and_the_impact_speed():
     # PlantParams, no delay of the engine's)
     a = float(np.median(-tr[: i + 1, COL["ax"]]))
     v0, d0 = tr[0, COL["vx"]], tr[0, COL["min_gap_m"]]
-    pp = PlantParams()
-    per_wheel = VehicleParams().mass_kg * 9.81 * VehicleParams().wheel_radius_m / 4.0  # N m for -1 g
-    delay = pp.brake_time_constant_s + per_wheel / pp.max_brake_rate_nmps / 2.0  # the ramp's centre of mass
+    veh = VehicleParams()
+    delay = brake_dead_time_s(PlantParams(), veh.mass_kg * G_MPS2 * veh.wheel_radius_m / 4.0)  # per wheel, -1 g
     assert a > 8.5 and s["impact_speed_kmh"] <= 3.6 * math.sqrt(v0 * v0 - 2.0 * a * (d0 - v0 * delay)) + 1.0
     # the obstacles are always in range: even min_gap_m is finite (stop_m: NaN, no stop line here)
     assert np.all(np.isfinite(np.delete(tr, COL["stop_m"], axis=1)))

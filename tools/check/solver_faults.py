@@ -21,9 +21,11 @@ from typing import Any
 import numpy as np
 
 from ecas.bridge.probes import Probes
+from ecas.ego_controller.actuators import brake_dead_time_s
 from ecas.ego_controller.mpc.base import Plan
 from ecas.ego_controller.mpc.registry import make_planner
 from ecas.ego_controller.mpc.solvers import QPResult, QPSolver
+from ecas.ego_controller.params import G_MPS2, PlantParams, VehicleParams
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.types import EgoState, Obstacle, StopLine
 
@@ -213,9 +215,17 @@ def case_infeasible(out: str) -> CaseResult:
     t = tr[:, cols.index("t")]
     until = s["impact_t_s"] if imp is not None else float(t[-1])
     # the plant's sustained full-braking deceleration (median up to the impact: the tyres' limit at the
-    # torque vectoring's friction-circle share), and that deceleration from t = 0 with no delay at all
+    # torque vectoring's friction-circle share), and that deceleration from t = 0 after the brake actuator's
+    # own build-up (its lag and ramp to the torque of a 1 g stop, the default PlantParams the scenario
+    # runs with, as a dead time: actuators.brake_dead_time_s), no delay of the engine's
     a_peak = float(np.median(-tr[(t <= until + 1e-9), cols.index("ax")]))
-    floor_kmh = 3.6 * math.sqrt(max(v0 * v0 - 2.0 * a_peak * d0, 0.0))
+    veh = VehicleParams()
+    dead_s = brake_dead_time_s(PlantParams(), veh.mass_kg * G_MPS2 * veh.wheel_radius_m / 4.0)
+    floor_kmh = 3.6 * math.sqrt(max(v0 * v0 - 2.0 * a_peak * max(d0 - v0 * dead_s, 0.0), 0.0))
+    # the engine's part: the command is full braking (-0.9 mu g or harder, mu 1) from the first tick to standstill
+    moving = t < (s["mrm_standstill_t_s"] if s.get("mrm_standstill_t_s") is not None else float(t[-1]))
+    if not (moving[0] and np.all(tr[moving, cols.index("ax_cmd")] <= -0.9 * G_MPS2)):
+        problems.append("the command is not full braking from the first tick to standstill")
     if detected != calls:
         problems.append(f"{calls} infeasible periods, {detected} counted")
     if not s["mrm"]:
@@ -223,12 +233,15 @@ def case_infeasible(out: str) -> CaseResult:
     if imp is None:
         problems.append("no impact reported (the blocked road cannot be cleared)")
     elif imp > floor_kmh + 1.0:
-        problems.append(f"impact at {imp:.1f} km/h, above full braking from the start ({floor_kmh:.1f} km/h)")
+        problems.append(
+            f"impact at {imp:.1f} km/h, above full braking after the brakes' build-up ({floor_kmh:.1f} km/h)"
+        )
     if s["end_reason"] != "duration":
         problems.append(f"end_reason {s['end_reason']}")
     outcome = (
-        f"exit 0; impact at {imp:.1f} km/h (full braking at {a_peak:.1f} m/s^2 from t = 0 gives "
-        f"{floor_kmh:.1f}; from {3.6 * v0:.0f} km/h, {d0:.1f} m), emergency braking from the first period, "
+        f"exit 0; impact at {imp:.1f} km/h (full braking at {a_peak:.1f} m/s^2 after the brakes' "
+        f"{dead_s * 1000:.0f} ms build-up gives {floor_kmh:.1f}; from {3.6 * v0:.0f} km/h, {d0:.1f} m), "
+        f"emergency braking from the first period, "
         f"MRM at {s['mrm_t_s']:.1f} s; trace finite"
         if imp is not None and s["mrm"]
         else ""
