@@ -35,7 +35,9 @@ class Stack(NamedTuple):
 def build_stack(cfg: StackConfig, x: float, y: float, psi: float, v_mps: float, probes: Probes | None = None) -> Stack:
     """(planner, torque vectoring, plant) with the plant at (x, y, psi) rolling at v_mps; the planner
     passed through probes.wrap_planner when given (bridge/probes.py)."""
-    planner = make_planner(cfg.planner, solver=cfg.solver, vehicle=cfg.vehicle, mpc=cfg.mpc, tyre=cfg.tyre)
+    planner = make_planner(
+        cfg.planner, solver=cfg.solver, vehicle=cfg.vehicle, mpc=cfg.mpc, tyre=cfg.tyre, plant=cfg.plant
+    )
     if probes is not None and probes.wrap_planner is not None:
         planner = probes.wrap_planner(planner)
     tv = TorqueVectoring(cfg.vehicle, cfg.tyre, cfg.tv.with_(enabled=cfg.torque_vectoring), cfg.plant, cfg.est)

@@ -342,12 +342,14 @@ class MPCParams(Validated):
     )
     slip_model: str = "auto"
     steer_delay_s: float = p(
-        0.0,
-        0.0,
+        -1.0,
+        -1.0,
         1.0,
         "s",
         "nominal planner: the road wheels follow the steering command this "
-        "late (<= ts; models.lti_discrete_delayed), 0: at once (the paper)",
+        "late (<= ts; models.lti_discrete_delayed), 0: at once (the paper); -1 (default): the plant's "
+        "steering lag PlantParams.steer_time_constant_s with a slip model, 0 with the kinematic one and for "
+        "the other planners (prediction.resolve_model)",
     )
     yaw_control_tau_s: float = p(
         0.0,
@@ -359,14 +361,23 @@ class MPCParams(Validated):
     )
     # slip_model steady_state / dynamic: the axle cornering stiffnesses are the plant's tyres' at the static
     # loads (tyres.axle_cornering_stiffness of the planner's TyreParams), one home with the plant
+    # slip_model dynamic: secant_stiffness: each step's axle stiffnesses the tyres' secant ones at the step's
+    # guessed lateral acceleration (tyres.SecantStiffness, with the lateral load transfer), else at a_y = 0
+    secant_stiffness: bool = True
 
     def _check(self) -> None:
         if not isinstance(self.ltv_heading, bool):
             raise ConfigError(f"MPCParams.ltv_heading: expected true or false, got {self.ltv_heading!r}")
+        if not isinstance(self.secant_stiffness, bool):
+            raise ConfigError(f"MPCParams.secant_stiffness: expected true or false, got {self.secant_stiffness!r}")
         if self.yaw_control_tau_s > 0.0 and self.slip_model not in ("dynamic", "auto"):
             raise ConfigError(
                 f'MPCParams.yaw_control_tau_s: {self.yaw_control_tau_s} s needs slip_model "dynamic" '
                 f"(the yaw loop is a state of the dynamic model), not {self.slip_model!r}"
+            )
+        if self.steer_delay_s < 0.0 and self.steer_delay_s != -1.0:
+            raise ConfigError(
+                f"MPCParams.steer_delay_s: {self.steer_delay_s} s must be >= 0, or -1 for the plant's lag"
             )
         if self.steer_delay_s > self.ts_s:
             raise ConfigError(f"MPCParams.steer_delay_s: {self.steer_delay_s} s must not exceed ts_s {self.ts_s} s")

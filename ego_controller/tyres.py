@@ -262,3 +262,77 @@ def linear_understeer_gradient(vehicle: VehicleParams, tyre: TyreParams) -> floa
     transfer, which raises the plant's gradient with the lateral acceleration (ISO 4138 measures it)."""
     cf, cr = axle_cornering_stiffness(vehicle, tyre)
     return (vehicle.mass_kg / vehicle.wheelbase_m) * (vehicle.lr_m / cf - vehicle.lf_m / cr)
+
+
+SECANT_MAX_USE = 0.95  # share of an axle's lateral peak up to which `SecantStiffness` follows it (held beyond)
+SECANT_MAX_TAN_ALPHA = 0.3  # tan(slip angle) [-] up to which `SecantStiffness` scans the axle curve
+SECANT_GRID = 150  # points of that scan
+
+
+class SecantStiffness:
+    """The axles' secant cornering stiffness F_y / tan(alpha) at a steady lateral acceleration a_y: the
+    linear single-track model's (C_f, C_r) for an operating point beyond the tyres' linear range.
+
+    Per axle: the steady axle force m a_y l_other / L (Rajamani 2012, "Vehicle Dynamics and Control",
+    sec. 3.5); the wheel loads the static ones with the lateral transfer k_axle m a_y h / t_axle moved to
+    the outer wheel (k_front the roll-stiffness share, as the plant: Milliken & Milliken 1995, ch. 18); both
+    wheels at one slip angle, their pure-slip forces (`combined_forces` at zero slip ratio, the plant's own
+    curve) summed and scanned over tan(alpha) to the angle that carries the axle force. Beyond
+    SECANT_MAX_USE of the axle's peak the stiffness is held at that share. At a_y = 0 it is
+    `axle_cornering_stiffness`. Left out: the longitudinal load transfer and forces (the prediction's
+    friction-ellipse share stands for them), relaxation. Cached per a_y (0.05 m/s^2) and mu (0.01)."""
+
+    def __init__(self, vehicle: VehicleParams, tyre: TyreParams):
+        self.vehicle = vehicle
+        self._static = static_wheel_loads(vehicle)
+        self._tyres = (AxleTyre.of(tyre, tyre.lky_front), AxleTyre.of(tyre, tyre.lky_rear))
+        self._linear = axle_cornering_stiffness(vehicle, tyre)
+        L, m = vehicle.wheelbase_m, vehicle.mass_kg
+        self._m_share = (m * vehicle.lr_m / L, m * vehicle.lf_m / L)
+        k_f = vehicle.roll_stiffness_front_share
+        self._transfer = (
+            k_f * m * vehicle.h_cg_m / vehicle.track_front_m,
+            (1.0 - k_f) * m * vehicle.h_cg_m / vehicle.track_rear_m,
+        )
+        self._cache: dict[tuple[int, int], tuple[float, float]] = {}
+
+    def __call__(self, ay_mps2: float, mu: float) -> tuple[float, float]:
+        """(C_f, C_r) [N/rad] at the steady lateral acceleration |ay_mps2| on a road of friction mu."""
+        key = (int(round(abs(ay_mps2) / 0.05)), int(round(max(mu, 0.05) / 0.01)))
+        got = self._cache.get(key)
+        if got is None:
+            got = self._cache[key] = self._solve(key[0] * 0.05, key[1] * 0.01)
+        return got
+
+    def _solve(self, ay: float, mu: float) -> tuple[float, float]:
+        if ay <= 0.0:
+            return self._linear
+        return self._axle(0, ay, mu), self._axle(1, ay, mu)
+
+    def _curve(self, i: int, ay: float, mu: float) -> tuple[list[float], list[float], int]:
+        """Axle i's lateral force (both wheels, at the loads of a_y) over the tan(alpha) grid, and its peak's index."""
+        fz0, t, transfer = self._static[i], self._tyres[i], self._transfer[i]
+        outer, inner = fz0 + transfer * ay, max(fz0 - transfer * ay, 0.0)
+        grid = [SECANT_MAX_TAN_ALPHA * k / SECANT_GRID for k in range(SECANT_GRID + 1)]
+        force = [combined_forces(0.0, g, outer, mu, t)[1] + combined_forces(0.0, g, inner, mu, t)[1] for g in grid]
+        return grid, force, max(range(len(force)), key=force.__getitem__)
+
+    def _axle(self, i: int, ay: float, mu: float) -> float:
+        """Axle i's secant stiffness at a_y; beyond the a_y at which its force reaches SECANT_MAX_USE of its
+        peak (the peak itself falls with the load transfer: found by bisection) the value there."""
+        m_share, lin = self._m_share[i], self._linear[i]
+        grid, force, k_peak = self._curve(i, ay, mu)
+        if m_share * ay > SECANT_MAX_USE * force[k_peak]:
+            lo, hi = 0.0, ay  # m_share a - SECANT_MAX_USE peak(a) rises with a
+            for _ in range(30):
+                mid = 0.5 * (lo + hi)
+                _g, f_mid, k_mid = self._curve(i, mid, mu)
+                lo, hi = (mid, hi) if m_share * mid <= SECANT_MAX_USE * f_mid[k_mid] else (lo, mid)
+            ay = lo
+            grid, force, k_peak = self._curve(i, ay, mu)
+        need = min(m_share * ay, SECANT_MAX_USE * force[k_peak])
+        if need <= 0.0:
+            return lin
+        k = next(k for k in range(1, k_peak + 1) if force[k] >= need)  # the rising part of the curve
+        s_need = grid[k - 1] + (grid[k] - grid[k - 1]) * (need - force[k - 1]) / (force[k] - force[k - 1])
+        return min(need / s_need, lin)

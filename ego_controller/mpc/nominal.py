@@ -25,7 +25,7 @@ from ..angles import wrap_angle
 from ..constraints import ego_extent, road_rows
 from ..errors import ConfigError
 from ..lane_keeping import lane_keeping_steer, limit_steer
-from ..params import LeadVehicleParams, MPCParams, TyreParams, VehicleParams
+from ..params import LeadVehicleParams, MPCParams, PlantParams, TyreParams, VehicleParams
 from ..reference import Projection, Reference
 from ..types import EgoState, Obstacle, StopLine
 from .base import Plan
@@ -62,13 +62,15 @@ class NominalMPC:
         solver_settings: dict[str, Any] | None = None,
         backup_solver: str | None = "auto",
         tyre: TyreParams | None = None,
+        plant: PlantParams | None = None,
     ):
         """backup_solver: the solver asked when `solver` does not return "solved" ("auto": PIQP behind OSQP,
         none behind PIQP; None: none); its calls and rescues are counted (qp_backup_solves, _rescues).
-        tyre: the plant's tyres, whose axle cornering stiffnesses the single-track prediction models use."""
+        tyre: the plant's tyres, whose axle cornering stiffnesses the single-track prediction models use;
+        plant: the plant's actuators, whose steering lag is the prediction's default steering delay."""
         self.vehicle = vehicle or VehicleParams()
         self.tyre = tyre or TyreParams()
-        self.p = resolve_model(mpc or MPCParams(), self.MODEL_OPTIONS)  # slip_model "auto" resolved
+        self.p = resolve_model(mpc or MPCParams(), self.MODEL_OPTIONS, plant)  # "auto" and -1 resolved
         self.lead = lead or LeadVehicleParams()
         self.solver = solver
         self.horizon = self.p.horizon

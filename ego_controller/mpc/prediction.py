@@ -25,27 +25,35 @@ from ..models import (
     steady_state_gains,
     terminal_lqr_weights,
 )
-from ..params import G_MPS2, MPCParams, TyreParams, VehicleParams
+from ..params import G_MPS2, MPCParams, PlantParams, TyreParams, VehicleParams
 from ..types import EgoState
-from ..tyres import axle_cornering_stiffness
+from ..tyres import SecantStiffness, axle_cornering_stiffness
 from .base import Plan
 from .frame import Frame, Step
 
 TerminalWeights = tuple[float, float, float, float]  # (p_ey, p_ey_psi, p_psi, p_v): models.terminal_lqr_weights
 
 
-def resolve_model(mpc: MPCParams, model_options: bool) -> MPCParams:
-    """The settings with slip_model "auto" resolved: "dynamic" for a planner that has the model options (the
-    nominal planner), "kinematic" for one built on the paper's LTI kinematic model (offset-free, robust).
+def resolve_model(mpc: MPCParams, model_options: bool, plant: PlantParams | None = None) -> MPCParams:
+    """The settings with slip_model "auto" and steer_delay_s -1 resolved: "dynamic" for a planner that has
+    the model options (the nominal planner), "kinematic" for one built on the paper's LTI kinematic model
+    (offset-free, robust); the steering delay the plant's steering lag (`plant`'s steer_time_constant_s)
+    with a slip model, 0 with the kinematic one.
 
     Why "dynamic" by default: in an evasive lane change the car does not do what the kinematic model
     predicts. Each plan driven open loop through the torque vectoring into the plant (straight road, a
-    stopped car ahead, docs/loops.md): the plant leaves the kinematic plans by 1.1-1.6 m at 80 km/h and
-    1.3-1.7 m at 100 km/h, the dynamic single-track model's by 0.08 m at 80 km/h and 0.23-0.27 m at 100 km/h
-    (tests/integration/test_prediction_limit.py)."""
-    if mpc.slip_model != "auto":
-        return mpc
-    return mpc.with_(slip_model="dynamic" if model_options else "kinematic")
+    stopped car ahead, docs/loops.md): the plant leaves the kinematic plans by over a metre at 80 and
+    100 km/h, the dynamic single-track model's by a few tenths (tests/integration/test_prediction_limit.py).
+    Why the steering lag: the road wheels follow the command through a first-order lag of time constant
+    tau (PlantParams.steer_time_constant_s), which delays the response to a ramp by tau; modelled as a
+    pure delay of tau (models.lti_discrete_delayed) the plans at 100 km/h are followed within 0.25 m
+    instead of 0.41 m (the same test)."""
+    if mpc.slip_model == "auto":
+        mpc = mpc.with_(slip_model="dynamic" if model_options else "kinematic")
+    if mpc.steer_delay_s < 0.0:
+        lag = (plant or PlantParams()).steer_time_constant_s
+        mpc = mpc.with_(steer_delay_s=min(lag, mpc.ts_s) if mpc.slip_model != "kinematic" else 0.0)
+    return mpc
 
 
 class ModelMatrices(NamedTuple):
@@ -71,6 +79,7 @@ class PredictionModel:
         self.dynamic = mpc.slip_model == "dynamic"
         # (C_f, C_r) [N/rad]: the plant's axle cornering stiffnesses at the static loads, any friction
         self.axle_stiffness = axle_cornering_stiffness(vehicle, tyre or TyreParams())
+        self.secant = SecantStiffness(vehicle, tyre or TyreParams())
         self._terminal_cache: dict[float, TerminalWeights] = {}
 
     def terminal(self, v_nom: float) -> TerminalWeights:
@@ -158,9 +167,13 @@ class PredictionModel:
             v_bar[0], psi_bar = v_nom, st.pred[:N, 3]
         if self.dynamic:
             ax_bar = np.zeros(N)  # the guessed acceleration of each step (the shifted previous plan)
+            ay_bar = np.zeros(N)  # ... and lateral acceleration v psi' (its heading's change per period)
             if fresh is not None:
                 ax_bar[:-1], ax_bar[-1] = fresh.u[1:, 1], fresh.u[-1, 1]
-            stiff = [self.stiffness(st.mu, float(a)) for a in ax_bar]
+                fs = fresh.states
+                ay = fs[1:, 2] * np.angle(np.exp(1j * (fs[1:, 3] - fs[:-1, 3]))) / ts
+                ay_bar[:-1], ay_bar[-1] = ay[1:], ay[-1]
+            stiff = [self.stiffness(st.mu, float(a), float(b)) for a, b in zip(ax_bar, ay_bar, strict=True)]
             Ad, Bd, b1, affine = dynamic_ltv_matrices(
                 v_bar, ts, psi_bar, stiff, self.vehicle, p.yaw_control_tau_s, delay
             )
@@ -178,15 +191,17 @@ class PredictionModel:
             return None
         return steady_state_gains(v_nom, *self.stiffness(mu), self.vehicle)
 
-    def stiffness(self, mu: float, ax_mps2: float = 0.0) -> tuple[float, float]:
-        """(C_f, C_r) [N/rad]: the plant's axle cornering stiffnesses at the static loads (`axle_stiffness`,
-        tyres.axle_cornering_stiffness: the Magic Formula's K_y, which the road's friction does not change;
-        friction caps the tyre's force, which the planner's lateral-acceleration bound, max_lat_accel_frac
-        mu g, stands for), scaled by the share of the friction ellipse that a longitudinal acceleration a_x
+    def stiffness(self, mu: float, ax_mps2: float = 0.0, ay_mps2: float = 0.0) -> tuple[float, float]:
+        """(C_f, C_r) [N/rad]: the plant's axle cornering stiffnesses (tyres.axle_cornering_stiffness at the
+        static loads, `axle_stiffness`: the Magic Formula's K_y, which the road's friction does not change),
+        with MPCParams.secant_stiffness the tyres' secant stiffnesses at the steady lateral acceleration a_y
+        instead (tyres.SecantStiffness: lower as the tyres near their peak, which the friction mu sets, and
+        with the lateral load transfer; `matrices` passes each step's guessed a_y, v psi' of the shifted
+        previous plan), scaled by the share of the friction ellipse that a longitudinal acceleration a_x
         leaves, sqrt(1 - (a_x / mu g)^2) (a braking tyre carries less side force per slip angle). The load
         transfer of a_x is left out: with it the linear model turns unstable under hard braking (oversteer
         beyond the critical speed), where the plant's yaw control holds the car."""
         mu = max(mu, 0.05)
         share = math.sqrt(max(1.0 - (ax_mps2 / (mu * G_MPS2)) ** 2, 0.05))
-        cf, cr = self.axle_stiffness
+        cf, cr = self.secant(ay_mps2, mu) if self.p.secant_stiffness else self.axle_stiffness
         return cf * share, cr * share

@@ -61,9 +61,11 @@ def lane_change(mpc: MPCParams, gap_m: float, v_kmh: float = 100.0, seconds: flo
 
 
 def test_emergency_lane_change_at_100_kmh_the_plant_stays_within_0_3_m_of_the_plan():
-    """The default planner (slip_model "auto": the dynamic single-track model), a car stopped 70 m ahead at
-    100 km/h (2.5 s): the plant stays within 0.3 m of every plan over its whole horizon (1.4 s; measured
-    0.26 m) and completes the lane change on the road (|y| < 7.5 m edge - 0.9 m half width; measured 3.0 m)."""
+    """The default planner (slip_model "auto": the dynamic single-track model with the plant's tyres' secant
+    stiffnesses and its steering lag as a delay), a car stopped 70 m ahead at 100 km/h (2.5 s): the plant
+    stays within 0.3 m of every plan over its whole horizon (1.4 s; measured 0.25 m; 0.41 m without the
+    steering delay) and completes the lane change on the road (|y| < 7.5 m edge - 0.9 m half width;
+    measured 3.0 m)."""
     dev, y_max = lane_change(MPCParams(), 70.0)
     assert dev < 0.3
     assert 2.0 < y_max < 7.5 - 0.5 * VEH.width_m

@@ -235,7 +235,7 @@ def test_the_qp_solution_obeys_each_model_option(opts, solver):
     r = pl.qp.solve()  # the last step's data (captured by the spy) solved again
     assert r.status == "solved"
     u, xi, _ = pl.qp.unpack(r.x)
-    assert _step_residual(pl, captured, u, xi, opts.get("steer_delay_s", 0.0) > 0.0) < 2e-3
+    assert _step_residual(pl, captured, u, xi, pl.p.steer_delay_s > 0.0) < 2e-3  # the delay as resolved
     # the QP's own steering (not the clipped plan) within each step's bound, to the solvers' tolerance
     assert np.all(np.isfinite(u)) and np.all(np.abs(u[:, 0]) <= captured["u_hi"][:, 0] + 1e-3)
 
@@ -264,11 +264,12 @@ def test_the_papers_model_builds_the_papers_qp():
     """slip_model "kinematic" with ltv_turn_rad 0 is the paper's model: a 4-state QP without the
     delayed-steering or turned-heading entries, and one (A_d, B_d) pair for the horizon. With the default
     ltv_turn_rad the kinematic planner's QP holds per-step matrices, and a step on a straight road gets the
-    paper's LTI pair in every step (exact). The steady-state gains at walking pace give the kinematic
+    paper's LTI pair in every step (exact); the default steering delay (-1) resolves to none for it. The
+    steady-state gains at walking pace give the kinematic
     matrices (1e-6: the gains' own limit)."""
     pl = NominalMPC("osqp", mpc=MPCParams(slip_model="kinematic", ltv_turn_rad=0.0))
     assert pl.qp.NX == 4 and not pl.qp.ltv and not pl.qp.steer_delay
-    assert MPCParams().steer_delay_s == 0.0 and not MPCParams().ltv_heading
+    assert pl.p.steer_delay_s == 0.0 and not MPCParams().ltv_heading  # the default delay: none with this model
     from ecas.ego_controller.reference import Reference
 
     auto = NominalMPC("osqp", mpc=MPCParams(slip_model="kinematic"))
@@ -309,3 +310,22 @@ def test_auto_resolves_to_the_dynamic_model_for_the_nominal_planner_only():
     assert OffsetFreeMPC("osqp").p.slip_model == "kinematic"
     assert RobustMPC("osqp").p.slip_model == "kinematic"
     assert NominalMPC("osqp", mpc=MPCParams(slip_model="steady_state")).p.slip_model == "steady_state"
+
+
+def test_the_default_steering_delay_is_the_plants_lag_with_a_slip_model():
+    """steer_delay_s -1 (the default) resolves to the plant's steering time constant (PlantParams, the one
+    it is given) for the nominal planner with a slip model, to 0 with the kinematic model and for the
+    offset-free and robust planners (their LTI kinematic model); other negative values are refused."""
+    from ecas.ego_controller.mpc.offset_free import OffsetFreeMPC
+    from ecas.ego_controller.params import PlantParams
+
+    assert MPCParams().steer_delay_s == -1.0
+    assert NominalMPC("osqp").p.steer_delay_s == PlantParams().steer_time_constant_s == 0.05
+    assert NominalMPC("osqp", plant=PlantParams(steer_time_constant_s=0.03)).p.steer_delay_s == 0.03
+    assert NominalMPC("osqp", plant=PlantParams(steer_time_constant_s=0.3)).p.steer_delay_s == 0.1  # <= ts
+    assert NominalMPC("osqp", mpc=MPCParams(slip_model="steady_state")).p.steer_delay_s == 0.05
+    assert NominalMPC("osqp", mpc=MPCParams(slip_model="kinematic")).p.steer_delay_s == 0.0
+    assert NominalMPC("osqp", mpc=MPCParams(steer_delay_s=0.0)).p.steer_delay_s == 0.0
+    assert OffsetFreeMPC("osqp").p.steer_delay_s == 0.0
+    with pytest.raises(ConfigError, match="steer_delay_s: -0.5 s must be >= 0, or -1"):
+        MPCParams(steer_delay_s=-0.5)

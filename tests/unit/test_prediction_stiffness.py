@@ -97,3 +97,47 @@ def test_prediction_steady_cornering_matches_the_plant(v_kmh, ay_mps2, mu):
         c = 12.15 * mu * VEH.mass_kg * G_MPS2 / VEH.wheelbase_m
         old_gy = steady_state_gains(v, c * VEH.lr_m, c * VEH.lf_m, VEH)[1] * v / VEH.wheelbase_m
         assert old_gy / (r_p / delta) - 1.0 > 0.5
+
+
+def test_secant_stiffness_is_the_linear_one_at_zero_and_falls_towards_the_peak():
+    """tyres.SecantStiffness: at a_y = 0 the axle stiffnesses are axle_cornering_stiffness (exact); they fall
+    monotonically with a_y at mu 1 and 0.4 (1e-6 relative: the bisection of the held part), depend on
+    a_y / mu through the used friction (at the same a_y a lower mu gives a lower stiffness) and stay
+    positive and finite beyond the axle's peak (held there). The planner uses them per step at the guessed
+    lateral acceleration (MPCParams.secant_stiffness, on by default): PredictionModel.stiffness(mu, a_x, a_y)."""
+    from ecas.ego_controller.tyres import SecantStiffness
+
+    sec = SecantStiffness(VEH, TyreParams())
+    lin = axle_cornering_stiffness(VEH, TyreParams())
+    assert sec(0.0, 1.0) == lin and sec(0.0, 0.4) == lin
+    for mu in (1.0, 0.4):
+        cs = [sec(a * mu, mu) for a in np.arange(0.0, 12.0, 0.5)]
+        for (f0, r0), (f1, r1) in zip(cs, cs[1:], strict=False):
+            assert f1 <= f0 * (1 + 1e-6) and r1 <= r0 * (1 + 1e-6) and f1 > 0.0 and r1 > 0.0  # 1e-6: bisection
+    assert sec(3.0, 0.4)[0] < sec(3.0, 1.0)[0]
+    pm = PredictionModel(DYNAMIC, VEH, 14)
+    assert pm.stiffness(1.0, 0.0, 5.0) == sec(5.0, 1.0)
+    assert PredictionModel(DYNAMIC.with_(secant_stiffness=False), VEH, 14).stiffness(1.0, 0.0, 5.0) == lin
+
+
+@pytest.mark.parametrize(
+    ("v_kmh", "ay_mps2", "mu"), [(80.0, 4.0, 1.0), (80.0, 6.0, 1.0), (60.0, 7.0, 1.0), (80.0, 2.4, 0.4)]
+)
+def test_secant_stiffness_predicts_the_plants_yaw_gain_beyond_the_linear_range(v_kmh, ay_mps2, mu):
+    """Steady cornering on the plant (as above) at 0.4-0.7 mu g, the steering angle the secant stiffnesses
+    say gives a_y: the plant's yaw-rate gain r / delta is within 4.5 % of the single-track steady state with
+    the secant stiffnesses at that a_y (measured 0.3-3.6 %, the largest at 60 km/h / 7 m/s^2), while the
+    linear stiffnesses overstate it by 8 % at 0.4 g and by more than 20 % from 6 m/s^2 (measured 8.2, 23,
+    26 %; 8.7 % at mu 0.4). The tolerance is the longitudinal load transfer and the wheels' drive slip the
+    secant model leaves out, and its steady force split l_other / L at a yaw rate that is still settling."""
+    from ecas.ego_controller.tyres import SecantStiffness
+
+    v = v_kmh * KMH
+    sec = SecantStiffness(VEH, TyreParams())
+    r_sec = steady_state_gains(v, *sec(ay_mps2, mu), VEH)[1] * v / VEH.wheelbase_m
+    r_lin = steady_state_gains(v, *axle_cornering_stiffness(VEH, TyreParams()), VEH)[1] * v / VEH.wheelbase_m
+    delta = ay_mps2 / (v * r_sec)
+    r_p, _beta, ay_p = _plant_steady(v, delta, mu)
+    assert ay_p == pytest.approx(ay_mps2, rel=0.05)
+    assert r_sec == pytest.approx(r_p / delta, rel=0.045)
+    assert r_lin / (r_p / delta) - 1.0 > (0.2 if ay_mps2 >= 6.0 else 0.07)
