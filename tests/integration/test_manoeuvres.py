@@ -159,9 +159,9 @@ def iso80():
 @pytest.mark.slow
 @pytest.mark.xfail(
     strict=True,
-    reason="on the understeering plant the course's planner model (dynamic single-track with "
-    "MPCParams.cornering_stiffness_per_load 12.15, the old tyres' B C) no longer matches the plant's axle "
-    "stiffnesses: 4 cones touched at 80 km/h (docs/vehicle-model.md)",
+    reason="on the understeering plant (steady lateral limit 0.80 g, ISO 4138) 6 of 30 cones are touched at "
+    "80 km/h, closest -0.40 m, with the prediction on the plant's tyres (secant stiffness, steering lag); "
+    "the series passes up to 70 km/h (docs/vehicle-model.md)",
 )
 def test_iso3888_2_passes_at_80_kmh_with_torque_vectoring(iso80):
     """The standard's top speed here: entry at 80 km/h (within ENTRY_TOL_KMH), no cone touched, the course finished. The
