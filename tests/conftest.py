@@ -15,12 +15,16 @@ settings.register_profile("ci", max_examples=10_000)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "dev"))
 
 
+OPT_IN_MARKERS = ("bench", "field")  # deselected unless the -m expression names them
+
+
 def pytest_collection_modifyitems(config, items):
     """Tests marked `bench` (they assert wall-clock times or speed ratios, which a loaded machine breaks)
-    run only when the -m expression names them (`pytest -m bench`); `-m "not slow"` keeps them out too."""
-    if "bench" in (config.getoption("markexpr") or ""):
-        return
-    keep = [item for item in items if item.get_closest_marker("bench") is None]
-    if len(keep) < len(items):
-        config.hook.pytest_deselected(items=[item for item in items if item.get_closest_marker("bench") is not None])
-        items[:] = keep
+    or `field` (the road scenarios beyond CI's set: minutes each) run only when the -m expression names
+    them (`pytest -m bench`, `pytest -m field`); `-m "not slow"` keeps them out too."""
+    expr = config.getoption("markexpr") or ""
+    skip = [m for m in OPT_IN_MARKERS if m not in expr]
+    drop = [item for item in items if any(item.get_closest_marker(m) is not None for m in skip)]
+    if drop:
+        config.hook.pytest_deselected(items=drop)
+        items[:] = [item for item in items if item not in drop]

@@ -205,7 +205,7 @@ class NominalMPC:
         n_obs, engaged = self.obstacle_rows.fill(hz, ref, proj.e_y, obstacles, hp, active, s_stop=s_stop)
         if self._stops:
             horizon_m = float(s_pred[-1] - s0)
-            stop_rows(self._stops, ref, frame, s0, horizon_m, self._front, hp, active, n_obs)
+            stop_rows(self._stops, ref, frame, s0, horizon_m, self._front, hp, active, n_obs, (float(lx), float(ly)))
         return Step(
             ego=ego,
             proj=proj,

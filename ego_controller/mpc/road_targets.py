@@ -24,6 +24,7 @@ from .frame import Frame
 
 STOP_MARGIN_M = 1.0  # m, the ego's front stops this far before a stop line (its row)
 STOP_TARGET_EXTRA_M = 0.3  # m, the speed reference reaches 0 this much earlier still (no creeping up to the row)
+HOLD_SLACK_M = 0.05  # m, a row moved to the ego's CG leaves it this much room (feasible at once)
 STOP_REACH_M = 30.0  # m, stop lines farther than this beyond the horizon's reach get no row
 
 
@@ -47,9 +48,12 @@ def stop_rows(
     hp: np.ndarray,
     active: np.ndarray,
     n_obstacle_rows: int,
+    ego_xy_local: tuple[float, float] = (0.0, 0.0),
 ) -> int:
     """Write the rows of the stop lines within reach into hp/active (rows 2 + n_obstacle_rows .. ; the
-    last rows when those are taken); returns how many were written."""
+    last rows when those are taken); returns how many were written. A line the ego's CG has already
+    reached (it crept up, or the line appeared late) is moved to where the CG is: the row holds the ego
+    there instead of asking it to drive backwards (an infeasible row the solvers fight at standstill)."""
     H = hp.shape[1]
     due = sorted((st for st in stops if s0 < st.s_m <= s0 + horizon_m + STOP_REACH_M), key=lambda st: st.s_m)
     due = due[: max(H - 2, 0)]
@@ -60,6 +64,7 @@ def stop_rows(
         th = float(d["psi"]) - frame.th
         tx, ty = np.cos(th), np.sin(th)
         hp[:, row, 0], hp[:, row, 1] = tx, ty
-        hp[:, row, 2] = tx * float(px) + ty * float(py) - (front_m + STOP_MARGIN_M)
+        b = tx * float(px) + ty * float(py) - (front_m + STOP_MARGIN_M)
+        hp[:, row, 2] = max(b, tx * ego_xy_local[0] + ty * ego_xy_local[1] + HOLD_SLACK_M)
         active[:, row] = True
     return len(due)
