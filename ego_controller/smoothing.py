@@ -35,7 +35,7 @@ from .errors import ConfigError
 DEFAULT_TOL_M = 0.05  # m, largest distance of the fitted line from the polyline (the tube's half width)
 DEFAULT_STEP_M = 1.0  # m, sampling step of the fit (the grid of Reference)
 DEFAULT_RATE_WEIGHT_M2 = 4.0  # m^2, weight w of the curvature-rate term in (1)
-_IRLS_MAX_ITER = 80
+_IRLS_MAX_ITER = 30  # then the last per cent goes by the clip below (measured: the same peak curvature as 80)
 _IRLS_SLACK = 1.02  # the tube counts as met within 2 % of tol
 _LAMBDA0 = 1e-12  # initial penalty weight, relative to the largest diagonal of the curvature energy
 _PIN = 1e6  # relative weight that pins the two end points on the polyline

@@ -67,6 +67,8 @@ class JunctionView(Protocol):
 
     def foes(self, from_lane: str, to_lane: str, via: Sequence[str], exclude: Sequence[str]) -> list: ...
 
+    def prepare(self, from_lane: str, to_lane: str, via: Sequence[str]) -> None: ...
+
 
 @dataclass(frozen=True)
 class Junction:
@@ -121,6 +123,9 @@ class RoadDriver:
 
     def __post_init__(self) -> None:
         self._junctions = self._find_junctions()
+        if self.junctions is not None:
+            for j in self._junctions:
+                self.junctions.prepare(j.link.from_lane, j.link.to_lane, j.link.via)
 
     def _find_junctions(self) -> list[Junction]:
         g = self.road.geometry

@@ -126,13 +126,16 @@ def forward_points(points: Sequence[Sequence[float]] | np.ndarray, short_m: floa
     """Indices of the points to keep so that the polyline never doubles back on a short segment (a
     centimetre-long internal lane pointing backwards at a joint is a spike in heading and curvature)."""
     pts = np.asarray(points, dtype=float)
+    if len(pts) < 3 or np.all(np.hypot(*np.diff(pts, axis=0).T) >= short_m):
+        return list(range(len(pts)))  # no short segment: nothing can double back on one
+    p = pts.tolist()
     keep = [0]
-    for i in range(1, len(pts)):
+    for i in range(1, len(p)):
         if len(keep) >= 2:
-            a, b, c = pts[keep[-2]], pts[keep[-1]], pts[i]
-            ab, bc = b - a, c - b
-            short = min(math.hypot(*ab), math.hypot(*bc)) < short_m
-            if short and float(ab @ bc) < 0.0:
+            (ax, ay), (bx, by), (cx, cy) = p[keep[-2]], p[keep[-1]], p[i]
+            abx, aby, bcx, bcy = bx - ax, by - ay, cx - bx, cy - by
+            short = min(math.hypot(abx, aby), math.hypot(bcx, bcy)) < short_m
+            if short and abx * bcx + aby * bcy < 0.0:
                 keep.pop()
         keep.append(i)
     return keep
@@ -323,11 +326,8 @@ def compose_route(
                 idx = np.array([j0 + i for i, name in enumerate(labels) if name == f.id], dtype=float)
                 lane_u[f.id] = (np.linspace(0.0, 1.0, len(idx)) if len(idx) > 1 else np.zeros(1), idx, f.length_m)
     xy = np.vstack(raw.xy)
-    keep = [0]
-    for i in range(1, len(xy)):  # duplicates (SUMO joins lanes end to start)
-        if math.hypot(*(xy[i] - xy[keep[-1]])) >= 1e-3:
-            keep.append(i)
-    kept = np.asarray(keep)
+    # duplicates (SUMO joins lanes end to start): a point within 1 mm of the one before it
+    kept = np.flatnonzero(np.concatenate(([True], np.hypot(*np.diff(xy, axis=0).T) >= 1e-3)))
     kept = kept[np.asarray(forward_points(xy[kept]))]
     if len(kept) < 2:
         raise ConfigError("ego.route: the route's centre line has fewer than 2 distinct points")
@@ -336,7 +336,9 @@ def compose_route(
     prev = np.clip(np.searchsorted(kept, np.arange(len(xy)), side="right") - 1, 0, len(kept) - 1)
     t_raw = t_kept[prev]
     short = {lane for lane, (_, _, length) in lane_u.items() if length < SHORT_LANE_M}
-    tol = np.where([raw.lane[i].startswith(":") or raw.lane[i] in short for i in kept], junction_tol_m, shape_tol_m)
+    wide = {lane for lane in set(raw.lane) if lane.startswith(":") or lane in short}
+    lane_arr = np.asarray(raw.lane, dtype=object)
+    tol = np.where(np.isin(lane_arr[kept], list(wide)), junction_tol_m, shape_tol_m)
     fit = fit_centre_line(xy[kept], tol_m=tol, step_m=SAMPLE_M)
     near = kept[np.clip(np.searchsorted(t_kept, fit.t, side="right") - 1, 0, len(kept) - 1)]
     lw_a, rw_a = np.concatenate(raw.lw), np.concatenate(raw.rw)

@@ -37,6 +37,16 @@ class Foe(NamedTuple):
     signal_stop: bool  # approaching on a signal that shows it red (it will stop at its line)
 
 
+class _ScanLane(NamedTuple):
+    """A lane scanned for a connection's foes, with what is static about it."""
+
+    lane: str
+    inside: bool  # an internal junction lane
+    priority: bool  # it has right of way over the connection
+    length_m: float
+    links: tuple[int, ...]  # its links that cross the connection (incoming lanes only)
+
+
 class JunctionQueries:
     """Signal states and foes of the ego's connections, on one running simulation."""
 
@@ -44,8 +54,7 @@ class JunctionQueries:
         self._api = api
         self._network = network
         self._tls_of: dict[tuple[str, str], tuple[str, int]] | None = None
-        self._foe_lanes: dict[tuple[str, str], tuple[str, ...]] = {}
-        self._internal_foes: dict[str, tuple[str, ...]] = {}
+        self._scan: dict[tuple[str, str, tuple[str, ...]], tuple[_ScanLane, ...]] = {}
         self._incoming_of_internal: dict[str, str] = {}
 
     def _tls_map(self) -> dict[tuple[str, str], tuple[str, int]]:
@@ -83,48 +92,63 @@ class JunctionQueries:
                             self._incoming_of_internal.setdefault(via, lane)
         return self._incoming_of_internal
 
-    def _red_towards(self, lane: str, crossing: set[str], key: tuple[str, str]) -> bool:
-        """True when every link of `lane` that crosses the ego's connection shows red now (lane.getLinks'
-        state letter is the signal's when a traffic light controls the link)."""
-        states = []
-        for lk in self._api.lane.getLinks(lane):
-            via = self._network.internal_chain(lk[4])
-            if crossing.intersection(via) or lane in self._foe_lanes.get(key, ()):
-                states.append(lk[5])
-        return bool(states) and all(st in "ru" for st in states)
+    def _scan_plan(self, from_lane: str, to_lane: str, via: Sequence[str]) -> tuple[_ScanLane, ...]:
+        """The lanes to scan for the foes of a connection, with what is static about each (cached: the
+        network does not change): the lanes with right of way (lane.getFoes), the crossing internal lanes
+        (lane.getInternalFoes of the connection's internal lanes) and the incoming lanes feeding those;
+        per incoming lane, the indices of its links that cross the connection (their signal decides
+        whether a vehicle there stops)."""
+        key = (from_lane, to_lane, tuple(via))
+        plan = self._scan.get(key)
+        if plan is not None:
+            return plan
+        api, net = self._api, self._network
+        prio = tuple(dict.fromkeys(api.lane.getFoes(from_lane, to_lane)))
+        crossing: list[str] = []
+        for v in via:
+            crossing.extend(api.lane.getInternalFoes(v))
+        crossing_set = set(crossing)
+        incoming = self._incoming_map()
+        approach = tuple(dict.fromkeys(incoming[c] for c in crossing if c in incoming))
+        out: list[_ScanLane] = []
+        for lane in dict.fromkeys((*prio, *dict.fromkeys(crossing), *approach)):
+            inside = lane.startswith(":")
+            links: tuple[int, ...] = ()
+            if not inside:
+                links = tuple(
+                    i
+                    for i, lk in enumerate(net.lane(lane).links)
+                    if lane in prio or crossing_set.intersection(net.internal_chain(lk.via))
+                )
+            out.append(_ScanLane(lane, inside, lane in prio, net.lane(lane).length_m, links))
+        plan = self._scan[key] = tuple(out)
+        return plan
+
+    def prepare(self, from_lane: str, to_lane: str, via: Sequence[str]) -> None:
+        """Build what is static about a connection's foes now (at the road model's start, not in the loop)."""
+        with Boundary(f" (reading the junction of {from_lane} -> {to_lane})"):
+            self._scan_plan(from_lane, to_lane, via)
 
     def foes(self, from_lane: str, to_lane: str, via: Sequence[str], exclude: Iterable[str]) -> list[Foe]:
         """The vehicles at the junction of the connection from_lane -> to_lane (through the internal lanes
         `via`): on the lanes with right of way over it, inside the junction on a crossing internal lane,
         and approaching on the incoming lanes of the crossing internal lanes."""
         api, ex = self._api, set(exclude)
-        key = (from_lane, to_lane)
+        out: dict[str, Foe] = {}
         with Boundary(f" (reading the foes of {from_lane} -> {to_lane})"):
-            prio = self._foe_lanes.get(key)
-            if prio is None:
-                prio = self._foe_lanes[key] = tuple(dict.fromkeys(api.lane.getFoes(from_lane, to_lane)))
-            crossing: list[str] = []
-            for v in via:
-                got = self._internal_foes.get(v)
-                if got is None:
-                    got = self._internal_foes[v] = tuple(api.lane.getInternalFoes(v))
-                crossing.extend(got)
-            incoming = self._incoming_map()
-            approach = {incoming[c] for c in crossing if c in incoming}
-            out: dict[str, Foe] = {}
-            V = api.vehicle
-            crossing_set = set(crossing)
-            for lane in (*prio, *dict.fromkeys(crossing), *approach):
-                inside = lane.startswith(":")
-                vids = api.lane.getLastStepVehicleIDs(lane)
+            V, lane_api = api.vehicle, api.lane
+            for sl in self._scan_plan(from_lane, to_lane, via):
+                vids = lane_api.getLastStepVehicleIDs(sl.lane)
                 if not vids:
                     continue
-                length = self._network.lane(lane).length_m
-                red = False if inside else self._red_towards(lane, crossing_set, key)
+                red = False
+                if sl.links:  # lane.getLinks' state letter is the signal's where a traffic light controls it
+                    states = lane_api.getLinks(sl.lane)
+                    red = all(states[i][5] in "ru" for i in sl.links if i < len(states))
                 for vid in vids:
                     if vid in ex or vid in out:
                         continue
-                    left = max(length - V.getLanePosition(vid), 0.0)
-                    dist, inside_left = (0.0, left) if inside else (left, 0.0)
-                    out[vid] = Foe(vid, dist, inside_left, V.getSpeed(vid), lane in prio, V.getLength(vid), red)
+                    left = max(sl.length_m - V.getLanePosition(vid), 0.0)
+                    dist, inside_left = (0.0, left) if sl.inside else (left, 0.0)
+                    out[vid] = Foe(vid, dist, inside_left, V.getSpeed(vid), sl.priority, V.getLength(vid), red)
         return list(out.values())

@@ -12,6 +12,10 @@
 
 `ecas bench run [--repeat K] [--json FILE]`
   The default SUMO scenario K times: real-time factor and where the wall time goes.
+
+`ecas bench road [--repeat K] [--seconds S] [--json FILE]`
+  The lane-level road model: building it for routes of the road networks, and the road driver's cost
+  per planner period at a signalised and a priority junction with traffic (tools/bench/road.py).
 """
 
 from __future__ import annotations
@@ -70,6 +74,10 @@ def main(argv: list[str] | None = None) -> int:
     pc.add_argument("--repeat", type=int, default=1, help="scenario runs per mode (default 1)")
     pc.add_argument("--no-runs", action="store_true", help="skip the two scenario runs")
     pc.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pd = sub.add_parser("road", help="the lane-level road model: build time per route, cost per planner period")
+    pd.add_argument("--repeat", type=int, default=5, help="builds per route (default 5)")
+    pd.add_argument("--seconds", type=float, default=30.0, help="simulated seconds per junction (default 30)")
+    pd.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
     args = ap.parse_args(argv)
 
     if args.what == "planner":
@@ -82,6 +90,13 @@ def main(argv: list[str] | None = None) -> int:
             use_cvxpy = False
         res = bench_planner(args.steps, args.rounds, solvers, use_cvxpy, args.max_obstacles)
         print(format_planner(res))
+    elif args.what == "road":
+        if args.repeat < 1 or not args.seconds > 0:
+            raise ConfigError("--repeat must be >= 1 and --seconds > 0")
+        from ecas.tools.bench.road import bench_road, format_road
+
+        res = bench_road(args.repeat, args.seconds)
+        print(format_road(res))
     elif args.what == "can":
         if args.cycles < 1 or args.rounds < 1 or args.repeat < 1:
             raise ConfigError("--cycles, --rounds and --repeat must be >= 1")
