@@ -20,10 +20,22 @@ from ecas.bridge.sumo import SumoWorld  # noqa: E402
 from ecas.sumo_nets import data_path  # noqa: E402
 
 PANELS = (
-    ("motorway_ramps/motorway_ramps.net.xml", ["ramp_in", "m1", "m2", "m3"], 0, 25.0, (900.0, 1750.0),
-     "on-ramp: the acceleration lane ends, the ego changes left (one change, planned ahead)"),
-    ("urban_grid/urban_grid.net.xml", ["left1A1", "A1B1", "B1C1", "C1C2"], 1, 13.9, (250.0, 500.0),
-     "urban grid: to the left-turn lane, then the turn (equal axes)"),
+    (
+        "motorway_ramps/motorway_ramps.net.xml",
+        ["ramp_in", "m1", "m2", "m3"],
+        0,
+        25.0,
+        (900.0, 1750.0),
+        "on-ramp: the acceleration lane ends, the ego changes left (one change, planned ahead)",
+    ),
+    (
+        "urban_grid/urban_grid.net.xml",
+        ["left1A1", "A1B1", "B1C1", "C1C2"],
+        1,
+        13.9,
+        (250.0, 500.0),
+        "urban grid: to the left-turn lane, then the turn (equal axes)",
+    ),
 )
 
 
@@ -35,14 +47,18 @@ def _panel(ax, net: str, route: list[str], lane: int, v: float, xlim, title: str
         for e in sw.network.edges:
             for i in range(sw.network.n_lanes(e)):
                 info = sw.network.lane(f"{e}_{i}")
-                shapes.append((np.asarray(info.shape), info.width_m, info.allows()))
-    for sh, w, ok in shapes:
+                shapes.append((np.asarray(info.shape), info.allows()))
+    for sh, ok in shapes:
         ax.plot(sh[:, 0], sh[:, 1], color="0.80" if ok else "0.90", lw=0.8, zorder=1)
     nx, ny = -np.sin(g.psi), np.cos(g.psi)
     ax.fill(
         np.concatenate([g.xy[:, 0] + g.left_width_m * nx, (g.xy[:, 0] - g.right_width_m * nx)[::-1]]),
         np.concatenate([g.xy[:, 1] + g.left_width_m * ny, (g.xy[:, 1] - g.right_width_m * ny)[::-1]]),
-        color="tab:blue", alpha=0.12, lw=0, zorder=0, label="corridor (the lanes the constraints may use)",
+        color="tab:blue",
+        alpha=0.12,
+        lw=0,
+        zorder=0,
+        label="corridor (the lanes the constraints may use)",
     )
     ax.plot(g.xy[:, 0], g.xy[:, 1], color="tab:red", lw=1.6, zorder=3, label="the ego's reference")
     for ch in g.changes:
@@ -70,8 +86,11 @@ def road_figure(path: Path) -> Path:
     for ax, panel in zip(axes, PANELS, strict=True):
         _panel(ax, *panel)
     axes[0].legend(loc="lower right", fontsize=8)
-    fig.suptitle("Lane-level road model: SUMO's lanes (grey), the fitted reference (red; o/s: a lane change's "
-                 "start and end), the corridor (blue)", fontsize=10)
+    fig.suptitle(
+        "Lane-level road model: SUMO's lanes (grey), the fitted reference (red; o/s: a lane change's "
+        "start and end), the corridor (blue)",
+        fontsize=10,
+    )
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
