@@ -248,8 +248,6 @@ class RoadDriver:
                 if f.speed_mps > STANDING_MPS and (f.inside_left_m + f.length_m) / f.speed_mps > t_in:
                     return True
                 continue
-            if f.signal_stop:  # its signal is red: it stops at its line
-                continue
             if t_s - self._foe_standing.get(f.id, t_s) > FOE_WAITING_S:
                 continue  # waiting at its line for someone else: it reacts once the ego is in the junction
             eta = f.dist_m / max(f.speed_mps, 0.1)

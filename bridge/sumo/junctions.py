@@ -34,7 +34,6 @@ class Foe(NamedTuple):
     speed_mps: float
     has_priority: bool  # on a lane with right of way over the ego's connection
     length_m: float
-    signal_stop: bool  # approaching on a signal that shows it red (it will stop at its line)
 
 
 class _ScanLane(NamedTuple):
@@ -45,6 +44,8 @@ class _ScanLane(NamedTuple):
     priority: bool  # it has right of way over the connection
     length_m: float
     links: tuple[int, ...]  # its links that cross the connection (incoming lanes only)
+    signals: tuple[tuple[str, int], ...] | None  # (traffic light, index) of each of those links; None: not
+    # all of them are signalised (a vehicle there is then never held by a red)
 
 
 class JunctionQueries:
@@ -56,6 +57,7 @@ class JunctionQueries:
         self._tls_of: dict[tuple[str, str], tuple[str, int]] | None = None
         self._scan: dict[tuple[str, str, tuple[str, ...]], tuple[_ScanLane, ...]] = {}
         self._incoming_of_internal: dict[str, str] = {}
+        self._length_m: dict[str, float] = {}  # vehicle id -> length (SUMO's vehicle types keep it)
 
     def _tls_map(self) -> dict[tuple[str, str], tuple[str, int]]:
         if self._tls_of is None:
@@ -114,13 +116,18 @@ class JunctionQueries:
         for lane in dict.fromkeys((*prio, *dict.fromkeys(crossing), *approach)):
             inside = lane.startswith(":")
             links: tuple[int, ...] = ()
+            signals: tuple[tuple[str, int], ...] | None = None
             if not inside:
+                lane_links = net.lane(lane).links
                 links = tuple(
                     i
-                    for i, lk in enumerate(net.lane(lane).links)
+                    for i, lk in enumerate(lane_links)
                     if lane in prio or crossing_set.intersection(net.internal_chain(lk.via))
                 )
-            out.append(_ScanLane(lane, inside, lane in prio, net.lane(lane).length_m, links))
+                tls = [self.signal(lane, lane_links[i].lane) for i in links]
+                if links and all(t is not None for t in tls):
+                    signals = tuple(t for t in tls if t is not None)
+            out.append(_ScanLane(lane, inside, lane in prio, net.lane(lane).length_m, links, signals))
         plan = self._scan[key] = tuple(out)
         return plan
 
@@ -132,23 +139,31 @@ class JunctionQueries:
     def foes(self, from_lane: str, to_lane: str, via: Sequence[str], exclude: Iterable[str]) -> list[Foe]:
         """The vehicles at the junction of the connection from_lane -> to_lane (through the internal lanes
         `via`): on the lanes with right of way over it, inside the junction on a crossing internal lane,
-        and approaching on the incoming lanes of the crossing internal lanes."""
+        and approaching on the incoming lanes of the crossing internal lanes, except lanes whose crossing
+        links all show red."""
         api, ex = self._api, set(exclude)
         out: dict[str, Foe] = {}
+        states: dict[str, str] = {}  # traffic light -> its state string, read once per call
+        lengths = self._length_m
         with Boundary(f" (reading the foes of {from_lane} -> {to_lane})"):
-            V, lane_api = api.vehicle, api.lane
+            V, lane_api, tl = api.vehicle, api.lane, api.trafficlight
             for sl in self._scan_plan(from_lane, to_lane, via):
                 vids = lane_api.getLastStepVehicleIDs(sl.lane)
                 if not vids:
                     continue
-                red = False
-                if sl.links:  # lane.getLinks' state letter is the signal's where a traffic light controls it
-                    states = lane_api.getLinks(sl.lane)
-                    red = all(states[i][5] in "ru" for i in sl.links if i < len(states))
+                if sl.signals:  # every crossing link of the lane is signalised: all red, its vehicles stop
+                    for tls, _ in sl.signals:  # at their line (SUMO's drivers keep red) and are no foes
+                        if tls not in states:
+                            states[tls] = tl.getRedYellowGreenState(tls)
+                    if all(idx < len(states[tls]) and states[tls][idx] in "ru" for tls, idx in sl.signals):
+                        continue
                 for vid in vids:
                     if vid in ex or vid in out:
                         continue
                     left = max(sl.length_m - V.getLanePosition(vid), 0.0)
                     dist, inside_left = (0.0, left) if sl.inside else (left, 0.0)
-                    out[vid] = Foe(vid, dist, inside_left, V.getSpeed(vid), sl.priority, V.getLength(vid), red)
+                    length = lengths.get(vid)
+                    if length is None:
+                        length = lengths[vid] = V.getLength(vid)
+                    out[vid] = Foe(vid, dist, inside_left, V.getSpeed(vid), sl.priority, length)
         return list(out.values())

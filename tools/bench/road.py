@@ -4,13 +4,15 @@ build    RoadModel (lane plan, composed line, tube fit, corridor) and its Refere
          routes of the shipped road networks, the OSM motorway's 3.1 km and the ramps' 3.4 km among
          them: median of `repeat` builds, one SUMO start per network.
 period   RoadDriver.period on a signalised and a priority junction with their traffic: the ego moved
-         along its reference at a constant speed (no planner), every 0.1 s one period (signal states,
+         along its reference by a kinematic stand-in for the planner that keeps the driver's stop lines,
+         every 0.1 s one period (signal states,
          the foes of the junctions ahead, the forced lane changes' room): median and p99 per period,
          and the libsumo getters behind one junction's foes.
 """
 
 from __future__ import annotations
 
+import math
 import statistics
 import time
 from dataclasses import dataclass
@@ -97,6 +99,10 @@ def _build(case: RouteCase, repeat: int) -> dict:
         }
 
 
+BENCH_ACCEL_MPS2 = 2.0  # m/s^2, the stand-in ego's acceleration
+BENCH_DECEL_MPS2 = 3.0  # m/s^2, its braking towards a stop line
+
+
 def _periods(case: RouteCase, seconds: float) -> dict:
     roads = data_path("roads")
     routes = [str(roads / case.routes)] if case.routes else []
@@ -108,23 +114,30 @@ def _periods(case: RouteCase, seconds: float) -> dict:
         jq = JunctionQueries(sw.api, sw.network)
         drv = RoadDriver(road, jq, "ego", 4.5, 3.4)
         s = 5.0 - 3.4
+        v = case.speed_mps
         samples: list[float] = []
         foe_samples: list[float] = []
         t = 0.0
         j0 = drv._junctions[0] if drv._junctions else None
         while t < seconds and s < ref.length - 10.0:
             d = ref.sample(s)
-            sw.push_ego("ego", float(d["x"]), float(d["y"]), float(d["psi"]), case.speed_mps, 4.5, 3.4)
+            sw.push_ego("ego", float(d["x"]), float(d["y"]), float(d["psi"]), v, 4.5, 3.4)
             sw.step()
             obstacles = sw.obstacles((float(d["x"]), float(d["y"])), 200.0)
             t0 = time.perf_counter()
-            drv.period(t, s, case.speed_mps, 0.0, obstacles, ref)
+            rs = drv.period(t, s, v, 0.0, obstacles, ref)
             samples.append(time.perf_counter() - t0)
+            if rs.reference is not None:
+                ref = rs.reference
             if j0 is not None:
                 t0 = time.perf_counter()
                 jq.foes(j0.link.from_lane, j0.link.to_lane, j0.link.via, ("ego",))
                 foe_samples.append(time.perf_counter() - t0)
-            s += case.speed_mps * 0.1
+            # the ego keeps the driver's stop lines (a kinematic stand-in for the planner: the queries then
+            # see the states a real run sees, waiting at a red light or a yield included)
+            room = min((st.s_m - (s + 3.4) - 1.0 for st in rs.stops), default=math.inf)
+            v = min(case.speed_mps, v + BENCH_ACCEL_MPS2 * 0.1, math.sqrt(2.0 * BENCH_DECEL_MPS2 * max(room, 0.0)))
+            s += v * 0.1
             t += 0.1
         return {
             "network": case.name,
