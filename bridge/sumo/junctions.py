@@ -34,7 +34,18 @@ class Foe(NamedTuple):
     speed_mps: float
     has_priority: bool  # on a lane with right of way over the ego's connection
     length_m: float
-    signal_stop: bool  # approaching on a signal that shows it red (it will stop at its line)
+
+
+class _ScanLane(NamedTuple):
+    """A lane scanned for a connection's foes, with what is static about it."""
+
+    lane: str
+    inside: bool  # an internal junction lane
+    priority: bool  # it has right of way over the connection
+    length_m: float
+    links: tuple[int, ...]  # its links that cross the connection (incoming lanes only)
+    signals: tuple[tuple[str, int], ...] | None  # (traffic light, index) of each of those links; None: not
+    # all of them are signalised (a vehicle there is then never held by a red)
 
 
 class JunctionQueries:
@@ -44,9 +55,9 @@ class JunctionQueries:
         self._api = api
         self._network = network
         self._tls_of: dict[tuple[str, str], tuple[str, int]] | None = None
-        self._foe_lanes: dict[tuple[str, str], tuple[str, ...]] = {}
-        self._internal_foes: dict[str, tuple[str, ...]] = {}
+        self._scan: dict[tuple[str, str, tuple[str, ...]], tuple[_ScanLane, ...]] = {}
         self._incoming_of_internal: dict[str, str] = {}
+        self._length_m: dict[str, float] = {}  # vehicle id -> length (SUMO's vehicle types keep it)
 
     def _tls_map(self) -> dict[tuple[str, str], tuple[str, int]]:
         if self._tls_of is None:
@@ -83,48 +94,76 @@ class JunctionQueries:
                             self._incoming_of_internal.setdefault(via, lane)
         return self._incoming_of_internal
 
-    def _red_towards(self, lane: str, crossing: set[str], key: tuple[str, str]) -> bool:
-        """True when every link of `lane` that crosses the ego's connection shows red now (lane.getLinks'
-        state letter is the signal's when a traffic light controls the link)."""
-        states = []
-        for lk in self._api.lane.getLinks(lane):
-            via = self._network.internal_chain(lk[4])
-            if crossing.intersection(via) or lane in self._foe_lanes.get(key, ()):
-                states.append(lk[5])
-        return bool(states) and all(st in "ru" for st in states)
+    def _scan_plan(self, from_lane: str, to_lane: str, via: Sequence[str]) -> tuple[_ScanLane, ...]:
+        """The lanes to scan for the foes of a connection, with what is static about each (cached: the
+        network does not change): the lanes with right of way (lane.getFoes), the crossing internal lanes
+        (lane.getInternalFoes of the connection's internal lanes) and the incoming lanes feeding those;
+        per incoming lane, the indices of its links that cross the connection (their signal decides
+        whether a vehicle there stops)."""
+        key = (from_lane, to_lane, tuple(via))
+        plan = self._scan.get(key)
+        if plan is not None:
+            return plan
+        api, net = self._api, self._network
+        prio = tuple(dict.fromkeys(api.lane.getFoes(from_lane, to_lane)))
+        crossing: list[str] = []
+        for v in via:
+            crossing.extend(api.lane.getInternalFoes(v))
+        crossing_set = set(crossing)
+        incoming = self._incoming_map()
+        approach = tuple(dict.fromkeys(incoming[c] for c in crossing if c in incoming))
+        out: list[_ScanLane] = []
+        for lane in dict.fromkeys((*prio, *dict.fromkeys(crossing), *approach)):
+            inside = lane.startswith(":")
+            links: tuple[int, ...] = ()
+            signals: tuple[tuple[str, int], ...] | None = None
+            if not inside:
+                lane_links = net.lane(lane).links
+                links = tuple(
+                    i
+                    for i, lk in enumerate(lane_links)
+                    if lane in prio or crossing_set.intersection(net.internal_chain(lk.via))
+                )
+                tls = [self.signal(lane, lane_links[i].lane) for i in links]
+                if links and all(t is not None for t in tls):
+                    signals = tuple(t for t in tls if t is not None)
+            out.append(_ScanLane(lane, inside, lane in prio, net.lane(lane).length_m, links, signals))
+        plan = self._scan[key] = tuple(out)
+        return plan
+
+    def prepare(self, from_lane: str, to_lane: str, via: Sequence[str]) -> None:
+        """Build what is static about a connection's foes now (at the road model's start, not in the loop)."""
+        with Boundary(f" (reading the junction of {from_lane} -> {to_lane})"):
+            self._scan_plan(from_lane, to_lane, via)
 
     def foes(self, from_lane: str, to_lane: str, via: Sequence[str], exclude: Iterable[str]) -> list[Foe]:
         """The vehicles at the junction of the connection from_lane -> to_lane (through the internal lanes
         `via`): on the lanes with right of way over it, inside the junction on a crossing internal lane,
-        and approaching on the incoming lanes of the crossing internal lanes."""
+        and approaching on the incoming lanes of the crossing internal lanes, except lanes whose crossing
+        links all show red."""
         api, ex = self._api, set(exclude)
-        key = (from_lane, to_lane)
+        out: dict[str, Foe] = {}
+        states: dict[str, str] = {}  # traffic light -> its state string, read once per call
+        lengths = self._length_m
         with Boundary(f" (reading the foes of {from_lane} -> {to_lane})"):
-            prio = self._foe_lanes.get(key)
-            if prio is None:
-                prio = self._foe_lanes[key] = tuple(dict.fromkeys(api.lane.getFoes(from_lane, to_lane)))
-            crossing: list[str] = []
-            for v in via:
-                got = self._internal_foes.get(v)
-                if got is None:
-                    got = self._internal_foes[v] = tuple(api.lane.getInternalFoes(v))
-                crossing.extend(got)
-            incoming = self._incoming_map()
-            approach = {incoming[c] for c in crossing if c in incoming}
-            out: dict[str, Foe] = {}
-            V = api.vehicle
-            crossing_set = set(crossing)
-            for lane in (*prio, *dict.fromkeys(crossing), *approach):
-                inside = lane.startswith(":")
-                vids = api.lane.getLastStepVehicleIDs(lane)
+            V, lane_api, tl = api.vehicle, api.lane, api.trafficlight
+            for sl in self._scan_plan(from_lane, to_lane, via):
+                vids = lane_api.getLastStepVehicleIDs(sl.lane)
                 if not vids:
                     continue
-                length = self._network.lane(lane).length_m
-                red = False if inside else self._red_towards(lane, crossing_set, key)
+                if sl.signals:  # every crossing link of the lane is signalised: all red, its vehicles stop
+                    for tls, _ in sl.signals:  # at their line (SUMO's drivers keep red) and are no foes
+                        if tls not in states:
+                            states[tls] = tl.getRedYellowGreenState(tls)
+                    if all(idx < len(states[tls]) and states[tls][idx] in "ru" for tls, idx in sl.signals):
+                        continue
                 for vid in vids:
                     if vid in ex or vid in out:
                         continue
-                    left = max(length - V.getLanePosition(vid), 0.0)
-                    dist, inside_left = (0.0, left) if inside else (left, 0.0)
-                    out[vid] = Foe(vid, dist, inside_left, V.getSpeed(vid), lane in prio, V.getLength(vid), red)
+                    left = max(sl.length_m - V.getLanePosition(vid), 0.0)
+                    dist, inside_left = (0.0, left) if sl.inside else (left, 0.0)
+                    length = lengths.get(vid)
+                    if length is None:
+                        length = lengths[vid] = V.getLength(vid)
+                    out[vid] = Foe(vid, dist, inside_left, V.getSpeed(vid), sl.priority, length)
         return list(out.values())
