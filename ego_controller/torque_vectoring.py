@@ -298,16 +298,20 @@ class TorqueVectoring:
 
     def yaw_rate_reference(self, delta_cmd_rad: float, vx_mps: float, mu_eff: float) -> float:
         """r_ref [rad/s]: steady-state bicycle r_ss = v delta / (L + K_us v^2), bounded by
-        yaw_rate_margin * mu g / v (Rajamani 2012 sec. 3.5 and ch. 8)."""
+        yaw_rate_margin * mu g / v (Rajamani 2012 sec. 3.5 and ch. 8).
+
+        r_ss uses the body speed itself (>= 0): a car that does not move has no yaw rate to follow, whatever
+        the steering; only the friction bound's 1 / v is regularised (by the plant's min_speed_mps)."""
         _m, _iz, length = self._c[:3]
+        v_body = max(vx_mps, 0.0)
         v = max(vx_mps, self.plant.min_speed_mps)
         mu_eff = max(mu_eff, MU_MIN)
         # an oversteering reference has no steady state above its critical speed: keep the
         # denominator positive (the friction bound below caps the result anyway)
         # (the plant's cornering stiffness does not scale with friction: friction caps the peak only, so
         # K_us is the dry one on any road; the friction bound below is what low mu changes)
-        den = max(length + self.k_us_mu1 * v * v, 0.1 * length)
-        r_ss = v * delta_cmd_rad / den
+        den = max(length + self.k_us_mu1 * v_body * v_body, 0.1 * length)
+        r_ss = v_body * delta_cmd_rad / den
         r_max = self.tv.yaw_rate_margin * mu_eff * G_MPS2 / v
         return min(max(r_ss, -r_max), r_max)
 
@@ -389,8 +393,7 @@ class TorqueVectoring:
 
         # 2. command interpreter: F_des = [F_x*, F_y*, G_z*] (paper eq. F_des)
         r_ref = self.yaw_rate_reference(delta_ref, meas.vx, mu_eff)
-        v = max(meas.vx, plant.min_speed_mps)
-        fy_des = m * v * r_ref  # steady state a_y = v r
+        fy_des = m * max(meas.vx, 0.0) * r_ref  # steady state a_y = v r
         gz_des = iz * (r_ref - meas.r) / YAW_RATE_TAU_S
         fx_hi = fx_lo = 0.0  # what the four wheels can transmit, forward and backward [N]
         for i in range(4):

@@ -17,7 +17,9 @@ from hypothesis import strategies as st
 
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import G_MPS2, PlantParams, TVParams, TyreParams, VehicleParams
+from ecas.ego_controller.plant import Plant
 from ecas.ego_controller.torque_vectoring import (
+    TV_PERIOD_S,
     YAW_RATE_TAU_S,
     TorqueVectoring,
     TVCommand,
@@ -381,3 +383,33 @@ def test_any_allowed_weights_give_finite_commands_inside_the_friction_circle(sc,
     assert all(math.isfinite(t) for t in cmd.torques_nm) and math.isfinite(cmd.mz_nm)
     for t, cap in zip(cmd.torques_nm, fx_budget(m, mu, tvp), strict=True):
         assert abs(t) / R <= cap * (1 + 1e-9) + 1e-9
+
+
+# ---------------------------------------------------------------------------------- standstill
+
+
+def test_no_yaw_rate_is_asked_of_a_car_that_does_not_move():
+    """At v = 0 the steady-state reference v delta / (L + K_us v^2) is 0 for any steering (exactly), and it
+    grows from 0 with the speed: the regularised speed of the friction bound must not leak into r_ss."""
+    tv = TorqueVectoring(tv=TVP())
+    for delta in (0.05, 0.3, -0.4):
+        assert tv.yaw_rate_reference(delta, 0.0, 1.0) == 0.0
+    assert 0.0 < tv.yaw_rate_reference(0.1, 0.1, 1.0) < tv.yaw_rate_reference(0.1, 1.0, 1.0)
+
+
+def test_a_steered_car_held_at_standstill_by_the_torque_vectoring_does_not_turn():
+    """The plant at standstill with the road wheels at 0.1 rad and v* = 0 (the speed loop holds it with the
+    brakes), torque vectoring on with its force estimator, 10 s: the heading moves by less than 1 mrad and the
+    yaw moment stays under 50 N m. (Before the reference used the body speed, the regularised 0.5 m/s asked
+    for ~0.018 rad/s at standstill and the wheels' torque difference pivoted the car: ~7 kN m, 0.2 rad.)
+    The bounds are the scale of the plant's creep at its regularised low-speed slip, far below the failure."""
+    plant, tv = Plant(vx=0.0), TorqueVectoring()
+    psi0 = plant.measure().psi
+    mz_max = 0.0
+    for _ in range(int(10.0 / TV_PERIOD_S)):
+        m = plant.measure()
+        cmd = tv.step(0.1, 0.0, 0.0, m, MU1)
+        mz_max = max(mz_max, abs(cmd.mz_nm))
+        plant.advance(TV_PERIOD_S, 0.1, cmd.torques_nm, MU1)
+    assert abs(plant.measure().psi - psi0) < 1e-3
+    assert mz_max < 50.0
