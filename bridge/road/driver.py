@@ -67,6 +67,8 @@ class JunctionView(Protocol):
 
     def foes(self, from_lane: str, to_lane: str, via: Sequence[str], exclude: Sequence[str]) -> list: ...
 
+    def prepare(self, from_lane: str, to_lane: str, via: Sequence[str]) -> None: ...
+
 
 @dataclass(frozen=True)
 class Junction:
@@ -121,6 +123,9 @@ class RoadDriver:
 
     def __post_init__(self) -> None:
         self._junctions = self._find_junctions()
+        if self.junctions is not None:
+            for j in self._junctions:
+                self.junctions.prepare(j.link.from_lane, j.link.to_lane, j.link.via)
 
     def _find_junctions(self) -> list[Junction]:
         g = self.road.geometry
@@ -242,8 +247,6 @@ class RoadDriver:
                 # ego is in (a stopped one that stands in the ego's path is the planner's obstacle)
                 if f.speed_mps > STANDING_MPS and (f.inside_left_m + f.length_m) / f.speed_mps > t_in:
                     return True
-                continue
-            if f.signal_stop:  # its signal is red: it stops at its line
                 continue
             if t_s - self._foe_standing.get(f.id, t_s) > FOE_WAITING_S:
                 continue  # waiting at its line for someone else: it reacts once the ego is in the junction
