@@ -362,8 +362,9 @@ class MPCParams(Validated):
     # slip_model steady_state / dynamic: the axle cornering stiffnesses are the plant's tyres' at the static
     # loads (tyres.axle_cornering_stiffness of the planner's TyreParams), one home with the plant
     # slip_model dynamic: secant_stiffness: each step's axle stiffnesses the tyres' secant ones at the step's
-    # guessed lateral acceleration (tyres.SecantStiffness, with the lateral load transfer), else at a_y = 0
-    secant_stiffness: bool = True
+    # guessed lateral acceleration (tyres.SecantStiffness, with the lateral load transfer), else at a_y = 0;
+    # off by default (the paper's scenarios stay in the tyres' linear range), on in the ISO 3888-2 runner
+    secant_stiffness: bool = False
 
     def _check(self) -> None:
         if not isinstance(self.ltv_heading, bool):

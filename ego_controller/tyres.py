@@ -267,6 +267,8 @@ def linear_understeer_gradient(vehicle: VehicleParams, tyre: TyreParams) -> floa
 SECANT_MAX_USE = 0.95  # share of an axle's lateral peak up to which `SecantStiffness` follows it (held beyond)
 SECANT_MAX_TAN_ALPHA = 0.3  # tan(slip angle) [-] up to which `SecantStiffness` scans the axle curve
 SECANT_GRID = 150  # points of that scan
+SECANT_AY_STEP_MPS2 = 0.05  # `SecantStiffness` solves at multiples of this a_y and interpolates between them
+SECANT_MU_STEP = 0.01  # ... and at mu rounded to multiples of this
 
 
 class SecantStiffness:
@@ -280,7 +282,7 @@ class SecantStiffness:
     curve) summed and scanned over tan(alpha) to the angle that carries the axle force. Beyond
     SECANT_MAX_USE of the axle's peak the stiffness is held at that share. At a_y = 0 it is
     `axle_cornering_stiffness`. Left out: the longitudinal load transfer and forces (the prediction's
-    friction-ellipse share stands for them), relaxation. Cached per a_y (0.05 m/s^2) and mu (0.01)."""
+    friction-ellipse share stands for them), relaxation."""
 
     def __init__(self, vehicle: VehicleParams, tyre: TyreParams):
         self.vehicle = vehicle
@@ -297,11 +299,23 @@ class SecantStiffness:
         self._cache: dict[tuple[int, int], tuple[float, float]] = {}
 
     def __call__(self, ay_mps2: float, mu: float) -> tuple[float, float]:
-        """(C_f, C_r) [N/rad] at the steady lateral acceleration |ay_mps2| on a road of friction mu."""
-        key = (int(round(abs(ay_mps2) / 0.05)), int(round(max(mu, 0.05) / 0.01)))
-        got = self._cache.get(key)
+        """(C_f, C_r) [N/rad] at the steady lateral acceleration |ay_mps2| on a road of friction mu: linear
+        between the solutions at the neighbouring multiples of SECANT_AY_STEP_MPS2 (continuous in a_y, so
+        that nearby states give nearby plans), mu rounded to SECANT_MU_STEP."""
+        x = abs(ay_mps2) / SECANT_AY_STEP_MPS2
+        i = int(x)
+        w = x - i
+        m = int(round(max(mu, 0.05) / SECANT_MU_STEP))
+        f0, r0 = self._at(i, m)
+        if w <= 0.0:
+            return f0, r0
+        f1, r1 = self._at(i + 1, m)
+        return f0 + w * (f1 - f0), r0 + w * (r1 - r0)
+
+    def _at(self, i: int, m: int) -> tuple[float, float]:
+        got = self._cache.get((i, m))
         if got is None:
-            got = self._cache[key] = self._solve(key[0] * 0.05, key[1] * 0.01)
+            got = self._cache[(i, m)] = self._solve(i * SECANT_AY_STEP_MPS2, m * SECANT_MU_STEP)
         return got
 
     def _solve(self, ay: float, mu: float) -> tuple[float, float]:

@@ -61,7 +61,7 @@ def lane_change(mpc: MPCParams, gap_m: float, v_kmh: float = 100.0, seconds: flo
 
 
 def test_emergency_lane_change_at_100_kmh_the_plant_stays_within_0_3_m_of_the_plan():
-    """The default planner (slip_model "auto": the dynamic single-track model with the plant's tyres' secant
+    """The default planner (slip_model "auto": the dynamic single-track model with the plant's tyres'
     stiffnesses and its steering lag as a delay), a car stopped 70 m ahead at 100 km/h (2.5 s): the plant
     stays within 0.3 m of every plan over its whole horizon (1.4 s; measured 0.25 m; 0.41 m without the
     steering delay) and completes the lane change on the road (|y| < 7.5 m edge - 0.9 m half width;

@@ -104,7 +104,8 @@ def test_secant_stiffness_is_the_linear_one_at_zero_and_falls_towards_the_peak()
     monotonically with a_y at mu 1 and 0.4 (1e-6 relative: the bisection of the held part), depend on
     a_y / mu through the used friction (at the same a_y a lower mu gives a lower stiffness) and stay
     positive and finite beyond the axle's peak (held there). The planner uses them per step at the guessed
-    lateral acceleration (MPCParams.secant_stiffness, on by default): PredictionModel.stiffness(mu, a_x, a_y)."""
+    lateral acceleration with MPCParams.secant_stiffness (off by default): PredictionModel.stiffness(mu, a_x,
+    a_y)."""
     from ecas.ego_controller.tyres import SecantStiffness
 
     sec = SecantStiffness(VEH, TyreParams())
@@ -115,9 +116,9 @@ def test_secant_stiffness_is_the_linear_one_at_zero_and_falls_towards_the_peak()
         for (f0, r0), (f1, r1) in zip(cs, cs[1:], strict=False):
             assert f1 <= f0 * (1 + 1e-6) and r1 <= r0 * (1 + 1e-6) and f1 > 0.0 and r1 > 0.0  # 1e-6: bisection
     assert sec(3.0, 0.4)[0] < sec(3.0, 1.0)[0]
-    pm = PredictionModel(DYNAMIC, VEH, 14)
+    pm = PredictionModel(DYNAMIC.with_(secant_stiffness=True), VEH, 14)
     assert pm.stiffness(1.0, 0.0, 5.0) == sec(5.0, 1.0)
-    assert PredictionModel(DYNAMIC.with_(secant_stiffness=False), VEH, 14).stiffness(1.0, 0.0, 5.0) == lin
+    assert PredictionModel(DYNAMIC, VEH, 14).stiffness(1.0, 0.0, 5.0) == lin
 
 
 @pytest.mark.parametrize(

@@ -36,7 +36,8 @@ from ecas.tools.manoeuvres.iso3888_course import (
 # line turns by ~0.3 rad within the horizon, the speed halves), the road wheels 80 ms late (the
 # actuator's 50 ms lag and its slew over a planner step). The steering bound at 1.5 mu g of kinematic
 # lateral acceleration (the tyres and the yaw-rate cap limit the car, and braking needs larger slip
-# angles); a firm speed weight (q_v 20) so that the plan brakes along the profile.
+# angles); a firm speed weight (q_v 20) so that the plan brakes along the profile; the tyres' secant cornering
+# stiffness at each step's lateral acceleration (the course works them at up to 0.7 g, beyond their linear range).
 ISO_MPC = dict(
     q_ey=300.0,
     q_epsi=100.0,
@@ -50,6 +51,7 @@ ISO_MPC = dict(
     ltv_heading=True,
     slip_model="dynamic",
     steer_delay_s=0.08,
+    secant_stiffness=True,
 )
 ENTRY_TOL_KMH = 2.0  # entry speed at section 1 within this of nominal (the P speed loop settles ~1.3 % low: drag)
 
