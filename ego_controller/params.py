@@ -342,12 +342,14 @@ class MPCParams(Validated):
     )
     slip_model: str = "auto"
     steer_delay_s: float = p(
-        0.0,
-        0.0,
+        -1.0,
+        -1.0,
         1.0,
         "s",
         "nominal planner: the road wheels follow the steering command this "
-        "late (<= ts; models.lti_discrete_delayed), 0: at once (the paper)",
+        "late (<= ts; models.lti_discrete_delayed), 0: at once (the paper); -1 (default): the plant's "
+        "steering lag PlantParams.steer_time_constant_s with a slip model, 0 with the kinematic one and for "
+        "the other planners (prediction.resolve_model)",
     )
     yaw_control_tau_s: float = p(
         0.0,
@@ -357,28 +359,26 @@ class MPCParams(Validated):
         "slip_model dynamic: time constant of the torque vectoring's "
         "yaw-rate loop in the model (its YAW_RATE_TAU_S with torque vectoring on), 0: passive",
     )
-    cornering_stiffness_per_load: float = p(
-        12.15,
-        1.0,
-        50.0,
-        "1/rad",
-        "slip_model steady_state / dynamic: axle "
-        "cornering stiffness = this * mu * static axle load (TyreParams by * "
-        "cy, the Magic Formula's B C, as D = mu F_z)",
-    )
+    # slip_model steady_state / dynamic: the axle cornering stiffnesses are the plant's tyres' at the static
+    # loads (tyres.axle_cornering_stiffness of the planner's TyreParams), one home with the plant
+    # slip_model dynamic: secant_stiffness: each step's axle stiffnesses the tyres' secant ones at the step's
+    # guessed lateral acceleration (tyres.SecantStiffness, with the lateral load transfer), else at a_y = 0;
+    # off by default (the paper's scenarios stay in the tyres' linear range), on in the ISO 3888-2 runner
+    secant_stiffness: bool = False
 
     def _check(self) -> None:
         if not isinstance(self.ltv_heading, bool):
             raise ConfigError(f"MPCParams.ltv_heading: expected true or false, got {self.ltv_heading!r}")
+        if not isinstance(self.secant_stiffness, bool):
+            raise ConfigError(f"MPCParams.secant_stiffness: expected true or false, got {self.secant_stiffness!r}")
         if self.yaw_control_tau_s > 0.0 and self.slip_model not in ("dynamic", "auto"):
             raise ConfigError(
                 f'MPCParams.yaw_control_tau_s: {self.yaw_control_tau_s} s needs slip_model "dynamic" '
                 f"(the yaw loop is a state of the dynamic model), not {self.slip_model!r}"
             )
-        if self.cornering_stiffness_per_load != 12.15 and self.slip_model == "kinematic":
+        if self.steer_delay_s < 0.0 and self.steer_delay_s != -1.0:
             raise ConfigError(
-                f"MPCParams.cornering_stiffness_per_load: {self.cornering_stiffness_per_load} is not "
-                f'read by slip_model "kinematic"; set slip_model "steady_state" or "dynamic"'
+                f"MPCParams.steer_delay_s: {self.steer_delay_s} s must be >= 0, or -1 for the plant's lag"
             )
         if self.steer_delay_s > self.ts_s:
             raise ConfigError(f"MPCParams.steer_delay_s: {self.steer_delay_s} s must not exceed ts_s {self.ts_s} s")
@@ -483,15 +483,15 @@ class EstimationParams(Validated):
         -1.0,
         1.0,
         "-",
-        "front axle's share of the lateral load transfer in the F_z estimate; -1: the static axle-load "
-        "share l_r / L (a rigid body without a roll-stiffness distribution)",
+        "front axle's share of the lateral load transfer in the F_z estimate; -1: the vehicle's own, "
+        "VehicleParams.roll_stiffness_front_share (what the plant applies)",
     )
 
     def _check(self) -> None:
         if self.lateral_transfer_front != -1.0 and self.lateral_transfer_front < 0.0:
             raise ConfigError(
                 f"EstimationParams.lateral_transfer_front: {self.lateral_transfer_front} must be in [0, 1], "
-                "or -1 for the static axle-load share"
+                "or -1 for the vehicle's roll-stiffness distribution"
             )
 
 
