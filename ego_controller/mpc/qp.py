@@ -2,11 +2,15 @@
 
 Decision vector z = [u_0 .. u_{N-1} | xi_1 .. xi_N | s_1 .. s_N]:
 inputs u_k = [delta, a_x] (2N), predicted states xi_k = [x, y, v_x, psi] (nx N, nx = 4; with the
-dynamic model nx = 6, [.., v_y, r]: the rows and costs below read the first four), and two slacks
-s_k = [s_road, s_obstacle] >= 0 per step (2N), one shared by that step's two road rows and one
-by its obstacle rows (an exact L1 penalty: the QP is always feasible, and the slacks are zero
-whenever the constrained region is reachable; separate slacks so that an unavoidable obstacle
-violation does not license leaving the road by as much).
+dynamic model nx = 6, [.., v_y, r]: the rows and costs below read the first four), and S = H - 1
+slacks per step s_k = [s_road, s_obs,1 .. s_obs,M] >= 0 (S N; M = H - 2 obstacle row slots): one
+shared by that step's two road rows (and the state rows), one for each obstacle row slot. An exact
+L1 penalty: the QP is always feasible, and the slacks are zero whenever the constrained region is
+reachable. One slack per obstacle and step, so that each obstacle's violation is paid for on its own:
+with one slack shared by a step's obstacle rows, an unavoidable violation of one obstacle's row
+licensed the same violation of every other obstacle's row at that step for free (a plan into a car
+alongside while braking for a stopped one), and the road's slack stays separate so that an
+unavoidable obstacle violation does not license leaving the road by as much either.
 
 Rows of A (l <= A z <= u), in this order:
   dynamics   nx N  xi_{k+1} - A_d xi_k - B_d u_k = 0 (k = 0: = A_d xi_0)    paper label Dis:model
@@ -14,7 +18,7 @@ Rows of A (l <= A z <= u), in this order:
   halfplanes H N  a . (x_k, y_k) - s_k <= b (2 road + M obstacle rows per step; inactive: 0 <= BIG)
   rate       N   |delta_k - delta_{k-1}| <= rate ts (delta_{-1}: the input being applied)
   inputs     2N  u_min <= u_k <= u_max                                       paper label sys:constr
-  slack      2N  s_k >= 0
+  slack      S N s_k >= 0
   speed      N   0 <= v_k <= v_max
   state      E N cx x_k + cy y_k + cpsi psi_k - s_road,k <= b (optional, E = state_rows; the offset-free
                  and robust planners' e_y / e_psi / psi bounds, soft on the road slack; inactive: 0 <= BIG)
@@ -25,7 +29,7 @@ Cost (paper label cost:Nom), with the lateral and longitudinal errors taken agai
 reference tangent at each step (e_y = -sin(psi_r)(x - x_r) + cos(psi_r)(y - y_r)):
   sum_k w_k [q_ey e_y^2 + q_x e_s^2 + q_v (v - v_ref)^2 + q_epsi (psi - psi_r)^2]
   + sum_k [r_delta delta^2 + r_ax a^2 + r_ddelta (delta_k - delta_{k-1})^2 + r_dax (a_k - a_{k-1})^2]
-  + sum_k [rho (s_road + s_obstacle) + |s_k|^2]
+  + sum_k [rho (s_road + sum_j s_obs,j) + |s_k|^2]
 with w_k = 1 for k < N; the terminal cost at N is the infinite-horizon LQR cost-to-go of the
 lateral (e_y, psi | delta) and speed (v | a_x) subsystems (the DARE solutions, `terminal_weights`),
 which makes the short horizon (N = 14, 1.4 s) behave like an infinite one near the reference
@@ -136,12 +140,13 @@ class TrackingQP:
         self.N, self.H = N, H
         self.E = E = int(state_rows)
         nu, nx = self.NU, self.NX
-        self.n = n = nu * N + nx * N + 2 * N
+        self.NS = ns = max(H - 1, 1)  # slacks per step: the road's, then one per obstacle row slot
+        self.n = n = nu * N + nx * N + ns * N
         self.n_ux = (nu + nx) * N  # z[:n_ux]: the inputs and states (the slacks come after)
         self.iu = np.arange(nu * N).reshape(N, nu)
         self.ix = nu * N + np.arange(nx * N).reshape(N, nx)  # ix[k-1] -> xi_k
-        self.isl = nu * N + nx * N + np.arange(2 * N).reshape(N, 2)
-        sizes = {"dyn": (N, nx), "hp": (N, H), "rate": (N,), "u": (N, nu), "s": (N, 2), "v": (N,)}
+        self.isl = nu * N + nx * N + np.arange(ns * N).reshape(N, ns)
+        sizes = {"dyn": (N, nx), "hp": (N, H), "rate": (N,), "u": (N, nu), "s": (N, ns), "v": (N,)}
         if E:
             sizes["st"] = (N, E)
         r, blocks = 0, {}
@@ -185,7 +190,7 @@ class TrackingQP:
         # half-planes: ax x_k + ay y_k - s_k
         self.e_hp_x = A.add(self.r_hp, self.ix[:, [0]])
         self.e_hp_y = A.add(self.r_hp, self.ix[:, [1]])
-        slack_col = np.where(np.arange(H) < 2, 0, 1)  # rows 0, 1: road; the rest: obstacles
+        slack_col = np.maximum(np.arange(H) - 1, 0)  # rows 0, 1: the road's slack; row h >= 2: its own (h - 1)
         self.e_hp_s = A.add(self.r_hp, self.isl[:, slack_col])
         # steering rate
         self.e_rate_0 = A.add(self.r_rate, self.iu[:, 0])
@@ -247,7 +252,7 @@ class TrackingQP:
         self._uv = {k: self.u[_as_slice(b)].reshape(b.shape) for k, b in blocks.items()}
         self._q_u = self.q[: nu * N].reshape(N, nu)  # views of q: q[iu], q[ix], q[isl]
         self._q_x = self.q[nu * N : (nu + nx) * N].reshape(N, nx)
-        self._q_s = self.q[(nu + nx) * N :].reshape(N, 2)
+        self._q_s = self.q[(nu + nx) * N :].reshape(N, ns)
         self._input_key: tuple[float, float, float, float] | None = (
             None  # the input weights last written into P (those entries change with nothing else)
         )
@@ -404,6 +409,7 @@ class TrackingQP:
             # cross term 2 pep e_y (psi - psi_r): linear parts from the reference offsets
             nxN, nyN = -s[-1], c[-1]
             eyr = nxN * xr[-1] + nyN * yr[-1]  # e_y = n.p - eyr
+            self._eyr_N = float(eyr)
             qx[-1, 0] += -2 * pep * nxN * pr[-1]
             qx[-1, 1] += -2 * pep * nyN * pr[-1]
             qx[-1, 3] += -2 * pep * eyr
@@ -413,6 +419,21 @@ class TrackingQP:
             self._q_u[:] = 0.0
         self._q_u[0] += -2 * rd * np.asarray(u_prev)
         self._q_s[:] = q_w["slack_weight"] * SLACK_UNIT_M
+        # what the constant part of the objective needs (`objective`; computed only when asked)
+        self._const_args = (wxx, wxy, wyy, wv, wp, ref, pep, u_target, np.array(u_prev, dtype=float))
+
+    @property
+    def _const(self) -> float:
+        """The objective's terms without z: the reference's own weighted squares, the terminal cross term's
+        and the input targets' (r u_target^2, r_d u_prev^2)."""
+        wxx, wxy, wyy, wv, wp, ref, pep, u_target, u_prev = self._const_args
+        xr, yr, vr, pr = ref[:, 0], ref[:, 1], ref[:, 2], ref[:, 3]
+        c = float(np.sum(wxx * xr * xr + 2.0 * wxy * xr * yr + wyy * yr * yr + wv * vr * vr + wp * pr * pr))
+        if pep:
+            c += 2.0 * pep * self._eyr_N * pr[-1]
+        if u_target is not None:
+            c += float(np.sum(self._r * np.asarray(u_target) ** 2))
+        return c + float(np.sum(self._rd * u_prev * u_prev))
 
     def _load(self, solver: QPSolver, ready: bool) -> None:
         """This step's data into `solver`: set up on first use (the pattern), afterwards values only."""
@@ -447,19 +468,36 @@ class TrackingQP:
 
     # ------------------------------------------------------------------
     def unpack(self, z: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(u (N, 2), xi (N, nx) for steps 1..N, slacks (N, 2): road, obstacles); copies, not views of z."""
+        """(u (N, 2), xi (N, nx) for steps 1..N, slacks (N, S) [m]: column 0 the road's, column j >= 1 the
+        obstacle row slot j + 1's); copies, not views of z."""
         N, nu, nx = self.N, self.NU, self.NX
         z = np.asarray(z)
         return (
             z[: nu * N].reshape(N, nu).copy(),
             z[nu * N : (nu + nx) * N].reshape(N, nx).copy(),
-            z[(nu + nx) * N :].reshape(N, 2) * SLACK_UNIT_M,
+            z[(nu + nx) * N :].reshape(N, self.NS) * SLACK_UNIT_M,
         )
 
     def pack(self, u: npt.ArrayLike, xi: npt.ArrayLike, s: npt.ArrayLike) -> np.ndarray:
+        """z from inputs (N, 2), states (N, nx) and slacks [m] (anything that broadcasts to (N, S))."""
         N, nu, nx = self.N, self.NU, self.NX
         z = np.empty(self.n)
         z[: nu * N].reshape(N, nu)[:] = u  # the blocks of iu, ix, isl
         z[nu * N : (nu + nx) * N].reshape(N, nx)[:] = xi
-        z[(nu + nx) * N :].reshape(N, 2)[:] = np.asarray(s) / SLACK_UNIT_M
+        z[(nu + nx) * N :].reshape(N, self.NS)[:] = np.asarray(s) / SLACK_UNIT_M
         return z
+
+    def objective(self, z: np.ndarray) -> tuple[float, float]:
+        """(tracking cost, slack cost) of the solution z under this step's data: the QP's objective
+        1/2 z'Pz + q'z plus its constant part (`update` keeps it: the reference and previous-input terms
+        that do not depend on z), split into the slack terms (rho s + s^2) and the rest (the paper's
+        cost:Nom). The tracking cost is >= 0 (a sum of weighted squares)."""
+        P = self._P_csc
+        P.data = self.P.data()
+        Pz = P @ z + P.T @ z - P.diagonal() * z  # P holds the upper triangle
+        s = z[self.n_ux :]
+        k = self.n_ux
+        quad = 0.5 * float(z @ Pz)
+        lin = float(self.q @ z)
+        slack = 0.5 * float(s @ Pz[k:]) + float(self.q[k:] @ s)
+        return quad + lin + self._const - slack, slack

@@ -189,7 +189,7 @@ def test_lateral_error_rows_are_the_path_lateral_error():
     )
     plan = pl.plan(ego, CURVE, [])
     rows = captured["state_rows"]
-    _, xi, _ = pl.qp.unpack(pl.qp.pack(plan.u, np.zeros((pl.horizon, 4)), np.zeros((pl.horizon, 2))))
+    _, xi, _ = pl.qp.unpack(pl.qp.pack(plan.u, np.zeros((pl.horizon, 4)), 0.0))
     frame_th = float(CURVE.sample(plan.s0)["psi"])
     ox, oy = float(CURVE.sample(plan.s0)["x"]), float(CURVE.sample(plan.s0)["y"])
     c, s = math.cos(frame_th), math.sin(frame_th)

@@ -26,8 +26,8 @@ class CvxpyMPC:
     a cp.Parameter (DPP-compliant: parameters only multiply variables, never each other), the
     problem is compiled once, OSQP solves it warm-started with the project's settings.
 
-    Variables: U (N, 2) [delta, a_x], X (N+1, 4) [x, y, v, psi] with X[0] == xi0, S (N, 2)
-    slacks [road, obstacle]. The A_d / B_d entries that the TrackingQP writes are scalar
+    Variables: U (N, 2) [delta, a_x], X (N+1, 4) [x, y, v, psi] with X[0] == xi0, S (N, H - 1)
+    slacks [road, one per obstacle row slot]. The A_d / B_d entries that the TrackingQP writes are scalar
     parameters; the tracking errors along the reference axes enter as parameterised affine
     forms (weights folded into the coefficients: sqrt(w) n . p - sqrt(w) n . p_ref), the
     terminal (e_y, e_psi) block through a 2x2 factor F with F'F = [[P_ey, P_ey_psi], [., P_psi]]."""
@@ -59,7 +59,7 @@ class CvxpyMPC:
             check_termination=10,
             warm_starting=True,
         )
-        U, X, S = cp.Variable((N, 2)), cp.Variable((N + 1, 4)), cp.Variable((N, 2))
+        U, X, S = cp.Variable((N, 2)), cp.Variable((N + 1, 4)), cp.Variable((N, max(H - 1, 1)))
         self.U, self.X, self.S = U, X, S
         P = cp.Parameter
         self.ad = {ij: P(name=f"ad{ij[0]}{ij[1]}") for ij in self.AD_PAT}
@@ -88,7 +88,7 @@ class CvxpyMPC:
             X[1:, 3] == a[3, 3] * psi + b[3, 0] * d,
         ]
         for h in range(H):
-            col = 0 if h < 2 else 1
+            col = max(h - 1, 0)  # rows 0, 1: the road's slack; row h >= 2: its own
             cons.append(
                 cp.multiply(self.hax[:, h], X[1:, 0]) + cp.multiply(self.hay[:, h], X[1:, 1]) - S[:, col]
                 <= self.hb[:, h]
