@@ -256,6 +256,14 @@ def closing_from_behind(
     return gap < max(v_other_mps - v_ego_mps, 0.0) * t_pass + headway_s * max(v_other_mps, 0.0)
 
 
+def pass_offset(half_along_m: float, half_across_m: float, radius_m: float, lateral_w_m: float) -> float:
+    """The lateral offset [m] of the ego's CG from an obstacle's centre that its FCC/RCC lines demand beside
+    it, on a straight road (P3 on the obstacle's axis): `collision_rows`' W raised to clear the inflated
+    box's corner, max(W, h_across r3 / (r3 - h_along)) with r3 = max(R, h_along + 0.5)."""
+    r3 = max(radius_m, half_along_m + 0.5)
+    return max(lateral_w_m, half_across_m * r3 / (r3 - half_along_m))
+
+
 def collision_rows(
     cx: np.ndarray,
     cy: np.ndarray,
@@ -400,12 +408,14 @@ def choose_side(
     blocked: Sequence[tuple[float, float]] = (),
     previous: SideDecision | None = None,
     obstacle_behind: bool = False,
+    preferred_side: Side = 1,
 ) -> SideDecision:
     """The passing-side rule of this module's docstring, in road coordinates (e_y, left positive).
 
     left_edge_ey_m / right_edge_ey_m: the road edges' e_y at the obstacle (right one negative).
     blocked: (e_y_min, e_y_max) intervals occupied by other obstacles near the same s.
     obstacle_behind: its centre is behind the ego's CG along the road.
+    preferred_side: the side tried first when both have room (+1 left: right-hand traffic).
     Returns the side and whether to pass (fcc), stay clear (side), stay behind (behind), or nothing
     (follower: a vehicle behind the ego in its lane that the ego is not passing)."""
     need = ego_width_m + 2.0 * margin_m
@@ -434,7 +444,8 @@ def choose_side(
             start = max(start, b)
         return max(best, hi - start)
 
-    sides: tuple[Side, Side] = (1, -1)
+    other: Side = 1 if preferred_side < 0 else -1
+    sides: tuple[Side, Side] = (preferred_side, other)
     fits = {sd: room(sd) >= need for sd in sides}
     if previous is not None and sticky and (fits[previous.side] or previous.side * d >= half_across_m):
         return previous  # sticky: an overtaking manoeuvre under way keeps its side

@@ -181,6 +181,7 @@ class PlantParams(Validated):
 
 
 SLIP_MODELS = ("kinematic", "steady_state", "dynamic")  # MPCParams.slip_model
+PASS_SIDES = ("left", "right")  # MPCParams.pass_side: right-hand traffic passes on the left
 
 
 @dataclass(frozen=True)
@@ -236,6 +237,28 @@ class MPCParams(Validated):
         "target lane keeps when it reaches the ego (constraints.closing_from_behind)",
     )
     pass_window_max_s: float = p(4.0, 0.1, 30.0, "s", "passing-side rule 6: longest pass considered")
+    # the decisions among candidate manoeuvres (mpc/candidates.py, room.py)
+    pass_side: str = "left"  # the passing side of the traffic rule: "left" (right-hand traffic) or "right"
+    max_candidates: int = p(
+        3, 1, 6, "-", "candidate manoeuvres (pass left / right / stay behind, combinations) solved per planner step"
+    )
+    decision_hysteresis: float = p(
+        0.2,
+        0.0,
+        0.9,
+        "-",
+        "the previous step's choice competes with its cost times (1 - this): switching needs a clearly better plan",
+    )
+    off_side_cost: float = p(
+        0.1,
+        0.0,
+        10.0,
+        "-",
+        "a pass on the side the traffic rule does not prefer competes with its cost times (1 + this)",
+    )
+    room_min_gap_m: float = p(
+        2.0, 0.0, 50.0, "m", "room check: bumper gap kept at standstill to a road user in the target band (room.py)"
+    )
     # nominal planner only, all off by default (the paper's LTI kinematic model):
     # ltv_heading: linearise the prediction about the guessed heading of each step (models.heading_ltv_matrices)
     # instead of the frame's, for paths that turn by tenths of a radian within the horizon;
@@ -271,6 +294,13 @@ class MPCParams(Validated):
     )
 
     def _check(self) -> None:
+        if self.pass_side not in PASS_SIDES:
+            raise ConfigError(
+                f"MPCParams.pass_side: {self.pass_side!r} is not one of {', '.join(PASS_SIDES)}"
+                f"{nearest(str(self.pass_side), PASS_SIDES)}"
+            )
+        if not isinstance(self.max_candidates, int) or isinstance(self.max_candidates, bool):
+            raise ConfigError(f"MPCParams.max_candidates: expected an integer, got {self.max_candidates!r}")
         if not isinstance(self.ltv_heading, bool):
             raise ConfigError(f"MPCParams.ltv_heading: expected true or false, got {self.ltv_heading!r}")
         if self.yaw_control_tau_s > 0.0 and self.slip_model != "dynamic":

@@ -7,8 +7,10 @@ MPCParams' model options say otherwise.
 
 A step is `_front_end` (shared by the three planners: frame, reference, input bounds, road rows, the
 obstacle rows of module obstacle_rows) -> `_qp_args` -> `_customise` (hook: the offset-free and robust
-planners change the model, add affine terms, targets, state rows, tightening) -> QP from `_warm_start`
--> `_finish` (hook: the robust planner's ancillary feedback) -> Plan. Without a usable solution the
+planners change the model, add affine terms, targets, state rows, tightening) -> the QP from `_warm_start`,
+or with an obstacle in the ego's way one QP per candidate manoeuvre and the choice among them (module
+candidates; `_row_tightening` is the hook that tightens a candidate's own rows as `_customise` did the
+others) -> `_finish` (hook: the robust planner's ancillary feedback) -> Plan. Without a usable solution the
 step falls back (module fallback). The hooks of the nominal planner leave everything as it was.
 """
 
@@ -27,6 +29,7 @@ from ..params import LeadVehicleParams, MPCParams, VehicleParams
 from ..reference import Projection, Reference
 from ..types import EgoState, Obstacle
 from .base import Plan
+from .candidates import Decider
 from .fallback import brake_plan, shifted_plan
 from .frame import Frame, Horizon, Step
 from .input_bounds import bound_rows, input_bounds, steer_bound
@@ -81,17 +84,9 @@ class NominalMPC:
         if backup_solver is not None and solver == "osqp":
             settings.setdefault("max_iter", OSQP_MAX_ITER_WITH_BACKUP)
         self._dynamic = self.p.slip_model == "dynamic"
-        self.qp = TrackingQP(
-            self.horizon,
-            self.rows_per_step,
-            solver,
-            state_rows=self.STATE_ROWS,
-            backup=backup_solver,
-            ltv=self.p.ltv_heading or self._dynamic,
-            steer_delay=self.p.steer_delay_s > 0.0,
-            nx=6 if self._dynamic else 4,
-            **settings,
-        )
+        self._qp_setup = (backup_solver, settings)
+        self.qp = self._new_qp()
+        self.decider = Decider(self._new_qp, self.qp)
         self.v_ref_fixed = v_ref_mps
         self.prediction = PredictionModel(self.p, self.vehicle, self.horizon)
         self.obstacle_rows = ObstacleRows(self.p, self.lead, self.vehicle, self.horizon)
@@ -113,7 +108,23 @@ class NominalMPC:
             slack_weight=self.p.slack_weight,
         )
 
+    def _new_qp(self) -> TrackingQP:
+        """A TrackingQP of this planner's pattern (the single QP, and one per candidate manoeuvre)."""
+        backup_solver, settings = self._qp_setup
+        return TrackingQP(
+            self.horizon,
+            self.rows_per_step,
+            self.solver,
+            state_rows=self.STATE_ROWS,
+            backup=backup_solver,
+            ltv=self.p.ltv_heading or self._dynamic,
+            steer_delay=self.p.steer_delay_s > 0.0,
+            nx=6 if self._dynamic else 4,
+            **settings,
+        )
+
     def reset(self) -> None:
+        self.decider.reset()
         self._prev: Plan | None = None
         self._prev_age = 0
         self._u_applied = np.zeros(2)
@@ -131,6 +142,7 @@ class NominalMPC:
             "fallback_brake": 0,
             "qp_backup_solves": 0,
             "qp_backup_rescues": 0,
+            "qp_solves": 0,  # QPs solved (one per candidate manoeuvre)
         }
 
     # ------------------------------------------------------------------ public
@@ -258,6 +270,11 @@ class NominalMPC:
         """Hook: change the QP arguments of this step (model, affine terms, targets, extra rows,
         tightening). The nominal planner changes nothing."""
 
+    def _row_tightening(self, ax: np.ndarray, ay: np.ndarray) -> np.ndarray | float:
+        """Hook: how much `_customise` tightened half-planes ax x + ay y <= b of this step (b is lowered by
+        it), for the rows a candidate manoeuvre builds afterwards. The nominal planner: none."""
+        return 0.0
+
     def _finish(self, st: Step, qa: dict[str, Any], u: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Hook: the applied inputs and the predicted states (local frame, steps 1..N) from the QP's
         solution. Nominal: the solution itself, clipped to the input bounds."""
@@ -289,15 +306,12 @@ class NominalMPC:
         st = self._front_end(ego, ref, obstacles)
         qa = self._qp_args(st)
         self._customise(st, qa)
-        self.qp.update(**qa)
-        b0, r0 = self.qp.backup_solves, self.qp.backup_rescues
-        res = self.qp.solve(self._warm_start(st))
-        self.counters["qp_backup_solves"] += self.qp.backup_solves - b0
-        self.counters["qp_backup_rescues"] += self.qp.backup_rescues - r0
+        ch = self.decider.solve(self, st, qa)  # one QP, or the candidate manoeuvres and the choice
+        qa, res = ch.qa, ch.res
         if res.status != "solved" or res.x is None:
             self.counters["qp_failures"] += 1
             return self._fallback(ego, ref, res.status, proj=st.proj)
-        u, xi, slack = self.qp.unpack(res.x)
+        u, xi, slack = ch.qp.unpack(res.x)
         if not np.isfinite(res.x[: self.qp.n_ux]).all():  # u and xi
             self.counters["qp_failures"] += 1
             return self._fallback(ego, ref, "nonfinite_solution", proj=st.proj)
@@ -329,6 +343,7 @@ class NominalMPC:
                 "a_min": st.a_min,
                 "v_ref": self.v_ref,
                 "engaged": st.engaged,
+                **({"decision": ch.info} if ch.info is not None else {}),
                 **self._plan_info(st),
             },
         )

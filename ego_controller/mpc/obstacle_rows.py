@@ -1,10 +1,14 @@
-"""The obstacle rows of a planner step: which obstacles get rows, the passing-side decisions, and their
-half-planes over the horizon.
+"""The obstacle rows of a planner step: which obstacles get rows, their modes, and their half-planes over
+the horizon.
 
 The rules are module constraints' (its docstring: the passing-side rules 1..7); this module applies
 them to a step: it projects the obstacles on the reference, keeps the nearest MPCParams.max_obstacles
-within reach, decides each one's mode (sticky per obstacle id, with rule 7's follow distances), and
-fills the QP's obstacle rows with constraints' array builders, all obstacles and steps at once.
+within reach, classifies each one (rule 1 "side", rule 5 "follower", rule 7's follow distances, or an
+obstacle in the ego's way that needs a decision: pass it on the left, on the right, or stay behind it),
+and fills the QP's obstacle rows with constraints' array builders, all obstacles and steps at once. The
+decisions themselves are module candidates': the rows filled here carry its last choice per obstacle
+(or the rule's, for an obstacle it has not seen), and `StepObstacles` (kept as `last`) is what it needs
+to build and compare the alternatives.
 """
 
 from __future__ import annotations
@@ -33,6 +37,7 @@ from ..constraints import (
 )
 from ..params import LeadVehicleParams, MPCParams, VehicleParams
 from ..reference import Projection, Reference
+from ..room import RoadUser
 from ..types import Obstacle
 from .frame import Horizon
 
@@ -42,7 +47,7 @@ REACH_MARGIN_M = 10.0  # m, obstacles this far beyond R ahead of the horizon or 
 LATERAL_REACH_M = 3.0  # m, ... nor those this far beyond a road edge
 
 
-class Candidate(NamedTuple):
+class Nearby(NamedTuple):
     """An obstacle within reach of the horizon."""
 
     dist_m: float  # |s_obs - s_ego| along the road
@@ -74,6 +79,45 @@ class Selected(NamedTuple):
     decision: SideDecision
 
 
+class StepObstacles(NamedTuple):
+    """A step's obstacles as the decisions (module candidates) need them: the horizon and reference the rows
+    were built on, the ego's e_y, every obstacle within reach as a road user (module room), the selected
+    ones with the rows' decisions, the indices into `sel` of those that need a decision, and the
+    obstacles' predicted poses over the horizon (local frame, (J, N) arrays in `sel`'s order)."""
+
+    hz: Horizon
+    ref: Reference
+    ey0: float
+    users: list[RoadUser]
+    sel: list[Selected]
+    decide: list[int]
+    poses: tuple[np.ndarray, np.ndarray, np.ndarray] | None  # cx, cy, psi
+
+
+def pass_radius(
+    radius_m: float,
+    half_along_m: float,
+    half_across_m: float,
+    max_heading_rad: float,
+    wheelbase_m: float,
+    max_steer_rad: float,
+) -> float:
+    """The safety radius R of an obstacle's FCC/RCC/behind lines, raised at low speed so that a pass stays
+    possible: R >= h_along + d with d the larger of
+      * h_across / tan(max_heading): the FCC line from P3 (R behind the centre) past the inflated box's
+        corner is then no steeper than the planner's largest relative heading (below it, at R = L_c =
+        6.2 m at standstill, the line that clears the corner passes ~8 m beside the obstacle, collision_rows'
+        W, a pass no road has room for);
+      * sqrt(2 h_across L / delta_max): the distance in which the ego, turning on the planner's steering
+        bound (curvature delta_max / L, small angles), moves h_across sideways.
+    R also places the "behind" line: an ego stopped there can still steer around the obstacle."""
+    d = 0.0
+    if max_heading_rad > 0.0:
+        d = half_across_m / math.tan(max_heading_rad)
+    d = max(d, math.sqrt(2.0 * half_across_m * wheelbase_m / max_steer_rad))
+    return max(radius_m, half_along_m + d)
+
+
 class ObstacleRows:
     """The obstacle rows of a planner with these parameters; keeps the sticky decisions between steps."""
 
@@ -89,8 +133,10 @@ class ObstacleRows:
         self.reset()
 
     def reset(self) -> None:
-        self.sides: dict[str, SideDecision] = {}  # the last decision per obstacle id (rule 4)
+        self.sides: dict[str, SideDecision] = {}  # the last decision per obstacle id
         self.follow_m: dict[str, float] = {}  # rule 7: the behind distance of each followed lead [m]
+        self.last: StepObstacles | None = None  # this step's obstacles (set by fill)
+        self._poses: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
     def fill(
         self,
@@ -105,6 +151,8 @@ class ObstacleRows:
         engaged): engaged while an obstacle is being passed or stayed behind of (FCC/RCC or behind mode,
         not yet R past it): the manoeuvre window of the IACA indicators. ey0: the ego's e_y."""
         p, frame, s0 = self.p, hz.frame, hz.s0
+        self.last = None
+        self._poses = None
         vx = float(hz.xi0[2])
         horizon_m = float(hz.s_pred[-1] - s0)
         prs = [
@@ -122,15 +170,24 @@ class ObstacleRows:
         s_all = np.array([pr.s for pr in prs])
         lws = np.interp(s_all, ref.s, ref.left_width).tolist()
         rws = np.interp(s_all, ref.s, ref.right_width).tolist()
-        cand: list[Candidate] = []
+        cand: list[Nearby] = []
+        reach = max(self.front, self.rear)
         for ob, pr, lw, rw in zip(obstacles, prs, lws, rws, strict=True):
             ds = pr.s - s0
-            R = safety_radius(vx, ob.v, p.t_gap_s, ob.length, self.lead.lr_m)
+            ha0, hc0 = inflated_extents(0.5 * ob.length, 0.5 * ob.width, reach, self.half_w, p.lateral_margin_m)
+            R = pass_radius(
+                safety_radius(vx, ob.v, p.t_gap_s, ob.length, self.lead.lr_m),
+                ha0,
+                hc0,
+                p.max_planning_heading_rad,
+                self.vehicle.wheelbase_m,
+                p.max_steer_rad,
+            )
             if not (-R - ob.length - REACH_MARGIN_M <= ds <= horizon_m + R + REACH_MARGIN_M):
                 continue
             if not (-rw - LATERAL_REACH_M <= pr.e_y <= lw + LATERAL_REACH_M):
                 continue
-            cand.append(Candidate(abs(ds), ob, pr, R, lw, rw))
+            cand.append(Nearby(abs(ds), ob, pr, R, lw, rw))
         cand.sort(key=lambda c: c.dist_m)
         cand = cand[: p.max_obstacles]
         if not cand:
@@ -151,6 +208,7 @@ class ObstacleRows:
         _, across0 = ego_extent(self.front, self.rear, self.half_w, th_now)
         engaged = False
         sel: list[Selected] = []
+        decide: list[int] = []
         for j, (_, ob, pr, R, lw, rw) in enumerate(cand):
             hc_now = 0.5 * ob.width + across0 + p.lateral_margin_m
             v_t = spans[j].v_along_mps
@@ -201,7 +259,14 @@ class ObstacleRows:
                     blocked,
                     prev,
                     obstacle_behind=pr.s < s0,
+                    preferred_side=1 if p.pass_side == "left" else -1,
                 )
+                if dec.mode in ("fcc", "behind") and (pr.s >= s0 or (prev is not None and prev.mode == "behind")):
+                    # in the ego's way (or being passed): the decision is module candidates'; the rows carry
+                    # its last choice for this obstacle while that choice is still a pass or "behind"
+                    decide.append(len(sel))
+                    if prev is not None and prev.mode in ("fcc", "behind"):
+                        dec = prev
             self.sides[key] = dec
             if dec.mode == "follower":
                 continue
@@ -210,6 +275,11 @@ class ObstacleRows:
             sel.append(Selected(2 + j, ob, pr, R, dec))
         if sel:
             self.halfplanes(hz, ref, sel, hp, active)
+        users = [
+            RoadUser(sp.id, sp.s_m, c.proj.e_y, sp.v_along_mps, c.obstacle.length, c.obstacle.width)
+            for sp, c in zip(spans, cand, strict=True)
+        ]
+        self.last = StepObstacles(hz, ref, ey0, users, sel, decide, self._poses)
         return len(cand), engaged
 
     def halfplanes(self, hz: Horizon, ref: Reference, sel: list[Selected], hp: np.ndarray, active: np.ndarray) -> None:
@@ -266,6 +336,7 @@ class ObstacleRows:
         lx, ly = frame.to_local(tab[:, 0] - ey_pts * np.sin(tab[:, 2]), tab[:, 1] + ey_pts * np.cos(tab[:, 2]))
         cx, cy = lx[: J * N].reshape(J, N), ly[: J * N].reshape(J, N)
         psi_l = tab[: J * N, 2].reshape(J, N) + epsi - frame.th
+        self._poses = (cx, cy, psi_l)
         rel = np.minimum(np.abs(wrap_angle(hz.pred[1:, 3] - psi_l)), p.max_planning_heading_rad)
         along, across = ego_extent(self.front, self.rear, self.half_w, rel)
         ha, hc = inflated_extents(sc[6], sc[7], along, across, p.lateral_margin_m)

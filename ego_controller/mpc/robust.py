@@ -168,6 +168,10 @@ class RobustMPC(NominalMPC):
         qa["state_rows"] = rows
         self._step = TubeStep(band, ts, xbar0)
 
+    def _row_tightening(self, ax: np.ndarray, ay: np.ndarray) -> np.ndarray | float:
+        """h_Z(a) of half-planes a = (ax, ay) with this step's tube (as `_customise` tightened the others)."""
+        return self._step.sets.tighten_xy(np.ravel(ax), np.ravel(ay)).reshape(np.shape(ax))
+
     def _finish(self, st: Step, qa: dict[str, Any], u: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         band, ts, xbar0 = self._step
         u_bar = np.clip(u, qa["u_lo"], qa["u_hi"])

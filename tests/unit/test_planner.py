@@ -538,15 +538,19 @@ def test_closing_from_behind_rule_6():
 
 def test_the_backup_solver_rescues_a_step_osqp_cannot_finish():
     """OSQP limited to 1 iteration behind which PIQP stands (the default): the step is "solved" by the
-    backup, counted (1 call, 1 rescue, no QP failure), and its first input equals PIQP's own planner's
-    to 1e-9 (the same QP, the same solver)."""
+    backup, counted (one call and one rescue for each QP of the step: the stopped car ahead gives two
+    candidate manoeuvres, behind and pass left; no QP failure), and its first input equals PIQP's own
+    planner's to 1e-9 (the same QPs, the same solver, the same choice)."""
     pl = make_planner("nominal", solver="osqp", solver_settings={"max_iter": 1})
     ref_pl = make_planner("nominal", solver="piqp")
     ego = ego_on(CURVED, 100.0, 0.3, 22.2)
     obs = [on_road(CURVED, 150.0, 0.0, 0.0, oid="a")]
     plan, want = pl.plan(ego, CURVED, obs), ref_pl.plan(ego, CURVED, obs)
     assert plan.status == "solved" and plan.fallback is None
-    assert pl.counters["qp_backup_solves"] == 1 and pl.counters["qp_backup_rescues"] == 1
+    n = pl.counters["qp_solves"]
+    assert n == plan.info["decision"]["qps"] == 2
+    assert pl.counters["qp_backup_solves"] == n and pl.counters["qp_backup_rescues"] == n
+    assert plan.info["decision"]["chosen"] == want.info["decision"]["chosen"]
     assert pl.counters["qp_failures"] == 0
     np.testing.assert_allclose(plan.u[0], want.u[0], rtol=0, atol=1e-9)
     with pytest.raises(ConfigError, match="backup_solver"):

@@ -1,0 +1,426 @@
+"""Candidate manoeuvres, compared every planner step, and least harm when every one of them collides.
+
+For the obstacles in the ego's way that need a decision (module obstacle_rows: an obstacle overlapping the
+ego laterally, ahead of it), the planner step solves one QP per candidate manoeuvre (each from its own
+TrackingQP, so each keeps its own solver workspace and warm start):
+  * "behind": stay behind the nearest one (its "behind" line, braking in lane);
+  * "left" / "right": pass it on that side (FCC then RCC, constraints docstring), together with the
+    obstacles overlapping it laterally (a queue in one lane is passed on one side);
+  * "left+right" / "right+left": pass it on one side and the next obstacle ahead, which stands in that
+    side's band within the pass window, on the other (back into the first one's lane): a slalom.
+A pass is only solved when there is room for it (module room: the band beside the obstacle that its
+FCC/RCC lines leave, out to the road edge, over the pass window, among every road user near it) and when
+the ego can still reach the side it needs before it reaches the obstacle (turning on the steering bound);
+otherwise it is rejected with the reason. At most MPCParams.max_candidates QPs are solved (behind first:
+it is the least-harm base; then the previous step's choice, the traffic rule's side, the other side).
+
+Choice: among the candidates whose predicted footprints overlap no road user's (module footprints, the
+obstacles moving along their lanes as the rows predict them), the lowest QP objective: the paper's cost
+(label cost:Nom) plus the L1 penalty of each obstacle's slack (the intrusion into its safety region, the
+collision-risk term); the side the traffic rule does not prefer pays MPCParams.off_side_cost, and the
+previous step's choice gets MPCParams.decision_hysteresis off (hysteresis, not a lock: a candidate whose
+room closes is dropped, one whose room opens competes again). While an obstacle in the ego's way is within
+the ego's braking distance (relative speed, the braking bound) no candidate may accelerate (u_hi[a_x] = 0).
+
+Least harm: when every candidate collides, the one that touches no road user other than the obstacles in
+the ego's way, and of those the one with the smallest relative speed at the first contact, is solved again
+with a_x pinned at the braking bound (the friction limit of the planner's model) for as long as the ego is
+still moving; Plan.info["decision"] says so ("least_harm": true, "unavoidable": the obstacles).
+
+The explanation (Plan.info["decision"]): the obstacle decided on, the chosen candidate and why, every
+candidate's cost and predicted contacts, and every rejected one's reason (`Reason`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from ..constraints import SideDecision, inflated_extents, pass_offset
+from ..params import G_MPS2
+from ..room import EgoOnRoad, LateralBand, RoomMargins, RoomWindow, room_in_band
+from .footprints import overlaps
+from .frame import Step
+from .obstacle_rows import Selected, StepObstacles
+from .qp import TrackingQP
+from .solvers import QPResult
+
+if TYPE_CHECKING:
+    from .nominal import NominalMPC
+
+# the candidates by kind, in the order of their codes (trace.csv column "decision")
+KINDS = ("lane", "behind", "left", "right", "left+right", "right+left")
+# why a candidate was not chosen, in the order of their codes (trace.csv columns why_behind, why_left, ...)
+REASONS = (
+    "",  # not considered this step
+    "chosen",
+    "costlier",
+    "collides",
+    "no_room_alongside",
+    "no_room_closing",
+    "no_room_ahead",
+    "no_room_too_narrow",
+    "cannot_reach",
+    "committed",
+    "infeasible",
+    "over_limit",
+)
+MIN_CLOSING_MPS = 1.0  # m/s, the pass window's relative speed floor (a pass of a car at the ego's speed)
+REACH_TOL_M = 0.1  # m, the reach test rejects a pass only when even the tightest turn misses by more than this
+
+
+@dataclass(frozen=True)
+class Manoeuvre:
+    """A candidate: its kind and the decision of each obstacle it changes (indices into StepObstacles.sel)."""
+
+    kind: str
+    modes: tuple[tuple[int, SideDecision], ...]
+    side: int  # the first obstacle's passing side: +1 left, -1 right, 0 behind
+
+
+@dataclass
+class Evaluated:
+    """A solved candidate: its QP data and solution, costs and predicted contacts."""
+
+    m: Manoeuvre
+    qa: dict[str, Any]
+    qp: TrackingQP
+    res: QPResult
+    cost: float = math.inf  # the QP's objective: tracking + slack penalty
+    slack_cost: float = 0.0
+    hits: dict[str, int] = field(default_factory=dict)  # obstacle id -> first step of a footprint overlap
+    impact_mps: float = 0.0  # relative speed at the first contact with an obstacle in the ego's way
+    pinned: bool = False  # a_x pinned at the braking bound (least harm)
+
+    @property
+    def ok(self) -> bool:
+        return self.res.status == "solved" and self.res.x is not None
+
+
+@dataclass
+class Chosen:
+    """What the planner step goes on with: the QP arguments, the TrackingQP that holds the solution, the
+    solver's result and the explanation (Plan.info["decision"], None for a step without a decision)."""
+
+    qa: dict[str, Any]
+    qp: TrackingQP
+    res: QPResult
+    info: dict[str, Any] | None = None
+
+
+def _room_reason(reason: str) -> str:
+    return {"alongside": "no_room_alongside", "closing": "no_room_closing", "ahead": "no_room_ahead"}.get(
+        reason, "no_room_too_narrow"
+    )
+
+
+class Decider:
+    """The candidate manoeuvres of one planner (module docstring): a TrackingQP per kind, the previous
+    choice per obstacle, and the comparison."""
+
+    def __init__(self, make_qp: Callable[[], TrackingQP], main: TrackingQP):
+        self._make_qp = make_qp
+        self._pool: dict[str, TrackingQP] = {"lane": main}
+        self.reset()
+
+    def reset(self) -> None:
+        self._prev: dict[str, tuple[str, bool]] = {}  # obstacle id -> (kind chosen, was it clean)
+
+    def qp(self, kind: str) -> TrackingQP:
+        if kind not in self._pool:
+            self._pool[kind] = self._make_qp()
+        return self._pool[kind]
+
+    # ------------------------------------------------------------------ the step
+    def solve(self, pl: NominalMPC, st: Step, qa: dict[str, Any]) -> Chosen:
+        """Solve this step's candidates and choose (module docstring); without an obstacle to decide on,
+        the planner's single QP."""
+        obs = pl.obstacle_rows.last
+        if obs is None or not obs.decide or obs.poses is None:
+            return Chosen(qa, *self._run(pl, self._pool["lane"], qa, st))
+        p, veh = pl.p, pl.vehicle
+        first = obs.sel[obs.decide[0]]
+        ob, pr = first.obstacle, first.proj
+        key = ob.id or "#0"
+        s0, vx, ey0 = st.s0, float(st.xi0[2]), obs.ey0
+        reach = max(veh.cg_to_front_bumper_m, veh.length_m - veh.cg_to_front_bumper_m)
+        half_w = 0.5 * veh.width_m
+        ha0, hc0 = inflated_extents(0.5 * ob.length, 0.5 * ob.width, reach, half_w, p.lateral_margin_m)
+        ds = pr.s - s0
+        v_ob = ob.v * math.cos(pr.e_psi)
+        gap = ds - 0.5 * ob.length - veh.cg_to_front_bumper_m  # bumper gap along the road [m]
+        closing = max(vx - v_ob, 0.0)
+        d_brake = closing * closing / (2.0 * -st.a_min) if st.a_min < 0.0 else math.inf
+        no_accel = ds > 0.0 and gap <= d_brake + p.room_min_gap_m
+        stop_impossible = ds > 0.0 and gap < d_brake
+        lane_of = self._lane_group(obs, obs.decide[0])
+        unavoidable = {obs.sel[i].obstacle.id for i in lane_of}
+        prev_kind, prev_clean = self._prev.get(key, ("", False))
+
+        rejected: dict[str, str] = {}
+        todo: list[Manoeuvre] = []
+        behind = Manoeuvre("behind", tuple((i, SideDecision(1 if ey0 >= pr.e_y else -1, "behind")) for i in lane_of), 0)
+        past_line = s0 > pr.s - max(first.radius_m, ha0)
+        if prev_kind in ("left", "right", "left+right", "right+left") and prev_clean and past_line:
+            rejected["behind"] = "committed"
+        else:
+            todo.append(behind)
+        pref = 1 if p.pass_side == "left" else -1
+        order = sorted((pref, -pref), key=lambda sd: 0 if prev_kind.startswith("left" if sd > 0 else "right") else 1)
+        for sd in order:
+            kind = "left" if sd > 0 else "right"
+            why, blocker = self._screen(pl, st, obs, first, lane_of, sd, ha0, hc0, ds, v_ob, set())
+            if why is None:
+                todo.append(Manoeuvre(kind, tuple((i, SideDecision(sd, "fcc")) for i in lane_of), sd))  # type: ignore[arg-type]
+                continue
+            rejected[kind] = why
+            # a slalom: the blocker ahead in that side's band is passed on the other side
+            if why == "no_room_ahead" and blocker is not None:
+                j = next((k for k, s in enumerate(obs.sel) if s.obstacle.id == blocker), None)
+                if j is not None and j not in lane_of:
+                    why2, _ = self._screen(pl, st, obs, first, lane_of, sd, ha0, hc0, ds, v_ob, {blocker})
+                    slalom = f"{kind}+{'right' if sd > 0 else 'left'}"
+                    if why2 is None:
+                        modes = tuple((i, SideDecision(sd, "fcc")) for i in lane_of) + ((j, SideDecision(-sd, "fcc")),)  # type: ignore[arg-type]
+                        todo.append(Manoeuvre(slalom, modes, sd))
+                    else:
+                        rejected[slalom] = why2
+        if len(todo) > p.max_candidates:
+            keep = todo[: p.max_candidates]
+            for m in todo[p.max_candidates :]:
+                rejected[m.kind] = "over_limit"
+            todo = keep
+
+        done: list[Evaluated] = []
+        for m in todo:
+            done.append(self._evaluate(pl, st, obs, qa, m, no_accel, pin=stop_impossible and m.kind == "behind"))
+        clean = [e for e in done if e.ok and not e.hits]
+        if not clean and "behind" in rejected and rejected["behind"] == "committed":
+            del rejected["behind"]  # the pass failed: the least-harm base after all
+            done.append(self._evaluate(pl, st, obs, qa, behind, no_accel, pin=stop_impossible))
+        least_harm = False
+        if clean:
+            chosen = min(clean, key=lambda e: self._score(e, pref, prev_kind, p))
+            why_chosen = "only clean candidate" if len(clean) == 1 else "lowest cost"
+        else:
+            solved = [e for e in done if e.ok]
+            if not solved:
+                e0 = done[0]
+                self._remember(key, obs, e0.m, False, pl)
+                info = self._info(key, e0, done, rejected, "no candidate solved", False, unavoidable)
+                return Chosen(e0.qa, e0.qp, e0.res, info)
+            chosen = min(
+                solved,
+                key=lambda e: (sum(1 for i in e.hits if i not in unavoidable), e.impact_mps, e.cost),
+            )
+            least_harm = True
+            why_chosen = "least harm: every candidate collides"
+            if not chosen.pinned:
+                again = self._evaluate(pl, st, obs, qa, chosen.m, no_accel, pin=True)
+                if again.ok:
+                    done[done.index(chosen)] = chosen = again
+        for e in done:
+            if e is not chosen:
+                rejected.setdefault(e.m.kind, "collides" if e.hits or not e.ok else "costlier")
+                if not e.ok:
+                    rejected[e.m.kind] = "infeasible"
+        self._remember(key, obs, chosen.m, not chosen.hits, pl)
+        info = self._info(key, chosen, done, rejected, why_chosen, least_harm, unavoidable)
+        return Chosen(chosen.qa, chosen.qp, chosen.res, info)
+
+    # ------------------------------------------------------------------ pieces
+    @staticmethod
+    def _lane_group(obs: StepObstacles, i0: int) -> list[int]:
+        """The obstacles to decide on together with sel[i0]: those needing a decision whose lateral spans
+        overlap its one (a queue in its lane)."""
+        a = obs.sel[i0]
+        lo, hi = a.proj.e_y - 0.5 * a.obstacle.width, a.proj.e_y + 0.5 * a.obstacle.width
+        out = [i0]
+        for i in obs.decide[1:]:
+            b = obs.sel[i]
+            if b.proj.e_y + 0.5 * b.obstacle.width > lo and b.proj.e_y - 0.5 * b.obstacle.width < hi:
+                out.append(i)
+        return out
+
+    @staticmethod
+    def _screen(
+        pl: NominalMPC,
+        st: Step,
+        obs: StepObstacles,
+        first: Selected,
+        group: list[int],
+        sd: int,
+        ha0: float,
+        hc0: float,
+        ds: float,
+        v_ob: float,
+        also_skip: set[str],
+    ) -> tuple[str | None, str | None]:
+        """(None, None) when a pass on side sd is worth a QP, else (reason, blocker id): can the ego still
+        get to that side before it reaches the obstacle, and is there room in the band beside it."""
+        p, veh = pl.p, pl.vehicle
+        pr = first.proj
+        vx, ey0 = float(st.xi0[2]), obs.ey0
+        half_w = 0.5 * veh.width_m
+        # reach: sideways by (h_across - the offset the ego already has) before its CG is h_along from the
+        # obstacle's centre, turning at the tightest curvature the steering bound allows (small angles)
+        need = hc0 - sd * (ey0 - pr.e_y)
+        x = ds - ha0
+        if need > REACH_TOL_M:
+            if x <= 0.0:
+                return "cannot_reach", None
+            closing = vx - v_ob
+            travel = x * vx / closing if closing > 1e-6 else math.inf
+            if 0.5 * travel * travel * p.max_steer_rad / veh.wheelbase_m < need - REACH_TOL_M:
+                return "cannot_reach", None
+        # room: the band beside the obstacle that its FCC/RCC lines leave, out to the road edge
+        lw = float(np.interp(pr.s, obs.ref.s, obs.ref.left_width))
+        rw = float(np.interp(pr.s, obs.ref.s, obs.ref.right_width))
+        w = pass_offset(ha0, hc0, first.radius_m, p.lateral_safety_w_m)
+        m = p.lateral_margin_m
+        if sd > 0:
+            band = LateralBand(pr.e_y + w - half_w - m, lw - p.road_margin_m + m)
+            move = band.lo_m + m - (ey0 + half_w)
+        else:
+            band = LateralBand(-rw + p.road_margin_m - m, pr.e_y - w + half_w + m)
+            move = (ey0 - half_w) - (band.hi_m - m)
+        a_lat = p.max_lat_accel_frac * st.mu * G_MPS2
+        t_enter = math.sqrt(2.0 * max(move, 0.0) / a_lat)
+        t_pass = (ds + first.radius_m + ha0) / max(vx - v_ob, MIN_CLOSING_MPS)
+        t_end = max(t_enter, min(p.pass_window_max_s, max(t_pass, 0.0)))
+        skip = {obs.sel[i].obstacle.id for i in group} | also_skip
+        users = [u for u in obs.users if u.id not in skip]
+        ego = EgoOnRoad(st.s0, ey0, vx, veh.length_m, veh.width_m, veh.cg_to_front_bumper_m)
+        verdict = room_in_band(
+            band, users, ego, RoomWindow(t_enter, t_end), RoomMargins(m, p.behind_headway_s, p.room_min_gap_m)
+        )
+        if verdict.free:
+            return None, None
+        return _room_reason(verdict.reason), verdict.blocker
+
+    def _evaluate(
+        self,
+        pl: NominalMPC,
+        st: Step,
+        obs: StepObstacles,
+        qa: dict[str, Any],
+        m: Manoeuvre,
+        no_accel: bool,
+        pin: bool,
+    ) -> Evaluated:
+        """Rows, bounds and QP of candidate m; its solution's costs and predicted contacts."""
+        hp, act = qa["hp"].copy(), qa["hp_active"].copy()
+        changed = [obs.sel[i]._replace(decision=d) for i, d in m.modes]
+        if changed:
+            tmp, tmp_act = np.zeros_like(st.hp), np.zeros_like(st.active)
+            pl.obstacle_rows.halfplanes(obs.hz, obs.ref, changed, tmp, tmp_act)
+            rows = [c.row for c in changed]
+            r = tmp[:, rows]
+            r[..., 2] -= pl._row_tightening(r[..., 0], r[..., 1])
+            hp[:, rows], act[:, rows] = r, tmp_act[:, rows]
+        qc = dict(qa, hp=hp, hp_active=act)
+        if no_accel or pin:
+            lo, hi = qa["u_lo"].copy(), qa["u_hi"].copy()
+            hi[:, 1] = np.minimum(hi[:, 1], 0.0)
+            if pin:
+                # a_x at the braking bound while the ego still moves (v_k >= 0 is a hard row): steps k with
+                # v_0 + a_min ts (k + 1) >= 0
+                a_min = float(lo[0, 1])
+                k = int(math.floor(float(st.xi0[2]) / (-a_min * pl.p.ts_s))) if a_min < 0.0 else 0
+                k = min(max(k, 0), pl.horizon)
+                hi[:k, 1] = lo[:k, 1]
+            qc["u_lo"], qc["u_hi"] = lo, hi
+        qp = self.qp(m.kind if not pin else m.kind + "!")
+        _, res = self._run(pl, qp, qc, st)
+        e = Evaluated(m, qc, qp, res, pinned=pin)
+        if not e.ok or res.x is None:
+            return e
+        track, e.slack_cost = qp.objective(res.x)
+        e.cost = track + e.slack_cost
+        _, xi, _ = qp.unpack(res.x)
+        poses = obs.poses
+        if poses is None:
+            return e
+        veh = pl.vehicle
+        J = len(obs.sel)
+        hit = overlaps(
+            xi[:, 0],
+            xi[:, 1],
+            xi[:, 3],
+            veh.length_m,
+            veh.width_m,
+            veh.cg_to_front_bumper_m - 0.5 * veh.length_m,
+            poses[0],
+            poses[1],
+            poses[2],
+            np.array([s.obstacle.length for s in obs.sel]),
+            np.array([s.obstacle.width for s in obs.sel]),
+        )
+        for j in range(J):
+            ks = np.flatnonzero(hit[j])
+            if ks.size:
+                s = obs.sel[j]
+                e.hits[s.obstacle.id] = int(ks[0]) + 1
+                if any(obs.sel[i].obstacle.id == s.obstacle.id for i, _ in m.modes) or j in obs.decide:
+                    v_along = s.obstacle.v * math.cos(s.proj.e_psi)
+                    e.impact_mps = max(e.impact_mps, float(xi[ks[0], 2]) - v_along)
+        return e
+
+    @staticmethod
+    def _run(pl: NominalMPC, qp: TrackingQP, qa: dict[str, Any], st: Step) -> tuple[TrackingQP, QPResult]:
+        """One QP: update, solve from the planner's warm start; the backup solver's calls counted."""
+        qp.update(**qa)
+        b0, r0 = qp.backup_solves, qp.backup_rescues
+        res = qp.solve(pl._warm_start(st))
+        pl.counters["qp_backup_solves"] += qp.backup_solves - b0
+        pl.counters["qp_backup_rescues"] += qp.backup_rescues - r0
+        pl.counters["qp_solves"] = pl.counters.get("qp_solves", 0) + 1
+        return qp, res
+
+    def _score(self, e: Evaluated, pref: int, prev_kind: str, p: Any) -> float:
+        s = e.cost
+        if e.m.side == -pref:
+            s *= 1.0 + p.off_side_cost
+        if e.m.kind == prev_kind:
+            s *= 1.0 - p.decision_hysteresis
+        return s
+
+    def _remember(self, key: str, obs: StepObstacles, m: Manoeuvre, clean: bool, pl: NominalMPC) -> None:
+        """The choice per obstacle: the rows of the next step start from it (obstacle_rows.sides)."""
+        self._prev[key] = (m.kind, clean)
+        for i, d in m.modes:
+            ob = obs.sel[i].obstacle
+            pl.obstacle_rows.sides[ob.id or f"#{obs.sel[i].row - 2}"] = d
+
+    @staticmethod
+    def _info(
+        key: str,
+        chosen: Evaluated,
+        done: list[Evaluated],
+        rejected: dict[str, str],
+        why: str,
+        least_harm: bool,
+        unavoidable: set[str],
+    ) -> dict[str, Any]:
+        return {
+            "obstacle": key,
+            "chosen": chosen.m.kind,
+            "why": why,
+            "least_harm": least_harm,
+            "unavoidable": sorted(unavoidable) if least_harm else [],
+            "candidates": {
+                e.m.kind: {
+                    "status": e.res.status,
+                    "cost": round(e.cost, 3) if math.isfinite(e.cost) else None,
+                    "collides": sorted(e.hits),
+                    "pinned_braking": e.pinned,
+                }
+                for e in done
+            },
+            "rejected": dict(rejected),
+            "qps": len(done),
+        }
