@@ -34,6 +34,8 @@ from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.torque_vectoring import TorqueVectoring
 from ecas.ego_controller.types import EgoState, Obstacle
 
+from .decisions import TRACE_COLUMNS as DECISION_COLUMNS
+from .decisions import DecisionRecord
 from .failures import MRM_AFTER_FAILURES, FailureMonitor, PeriodMode
 from .guard import CommandGuard
 from .probes import Probes
@@ -71,6 +73,7 @@ TRACE_COLUMNS = (
     "ax_cmd",
     "v_cmd",
     "s",
+    *DECISION_COLUMNS,  # the planner's decision this period (bridge/decisions.py: codes of candidates.KINDS, REASONS)
 )
 
 
@@ -221,6 +224,7 @@ class EgoEngine:
         self.timings = Timings()
         self.planner_ms: list[float] = []
         self.statuses: dict[str, int] = {}
+        self.decisions = DecisionRecord()
         self.impact: Impact | None = None
         self.end_reason: str | None = None  # set when the ego's own run ends (route end, plant non-finite)
         # the world as perceived, and as used by this period's plan (at its time)
@@ -308,6 +312,7 @@ class EgoEngine:
         self._plan_obstacles = self._visible(t_plan)
         self._t_plan = t_plan
         if self._mode is PeriodMode.MRM:  # latched: the planner is no longer asked
+            self.decisions.period(t_plan, None)
             self._mrm_plan(t_plan)
             return
         tp = time.perf_counter()
@@ -317,6 +322,7 @@ class EgoEngine:
         self.timings.planner_s += dt_plan
         self.planner_ms.append(dt_plan * 1e3)
         self.statuses[plan.status] = self.statuses.get(plan.status, 0) + 1
+        self.decisions.period(t_plan, plan.info.get("decision"))
         verdict = self.failures.judge(plan, t_plan, self._plan_obstacles, m, self._pr)
         self._mode = mode = verdict.mode
         self._lh_states = verdict.lane_hold_states
@@ -491,6 +497,7 @@ class EgoEngine:
                     cmd.ax_mps2,
                     v_cmd,
                     pr.s,
+                    *self.decisions.codes,
                 )
             )
         self.timings.tv_s += t1 - t0
@@ -596,6 +603,7 @@ class EgoEngine:
             impact_obstacle=imp.obstacle if imp else None,
             impact_obstacle_ahead=imp.ahead if imp else None,
             impact_ey_m=imp.ey_m if imp else None,
+            decisions=self.decisions.summary(),
             timing_s=timings,
             world_events=world_events,
             can=can,

@@ -89,6 +89,12 @@ class RunSummary:
     impact_obstacle: str | None = _f("-", "the obstacle of the first footprint overlap")
     impact_obstacle_ahead: bool | None = _f("-", "that obstacle's centre was ahead of the ego (false: hit from behind)")
     impact_ey_m: float | None = _f("m", "the ego's lateral offset from its lane centre then")
+    decisions: dict[str, Any] = _f(
+        "-",
+        "the planner's decisions among candidate manoeuvres (bridge/decisions.py): chosen_periods per candidate, "
+        "rejected_periods per candidate and reason, least_harm_periods, log (the changes of choice: t_s, obstacle, "
+        "chosen, why, least_harm, rejected)",
+    )
     timing_s: dict[str, float] = _f(
         "s", "wall-clock time by part: world_s, planner_s, tv_s, plant_s, kpi_s (+ can_s, realtime_wait_s with CAN)"
     )

@@ -190,10 +190,19 @@ def side_rows(
     return Rows(ms * nx, ms * ny, ms * (nx * qx + ny * qy))
 
 
-def side_active(gap_s_m: np.ndarray, radius_m: np.ndarray, half_along_m: np.ndarray) -> np.ndarray:
-    """The steps at which a "side" row holds: the ego within R + h_along of the obstacle along the road
-    (gap_s: the ego's arc length minus the obstacle's)."""
-    return np.abs(gap_s_m) <= radius_m + half_along_m
+def side_active(
+    gap_s_m: np.ndarray,
+    half_along_m: np.ndarray,
+    clear_ahead_m: np.ndarray | float,
+    clear_behind_m: np.ndarray | float,
+) -> np.ndarray:
+    """The steps at which a "side" row holds (gap_s: the ego's arc length minus the obstacle's): while the
+    two are closer along the road than h_along plus the clearance the follower needs, clear_ahead_m with
+    the ego behind the obstacle (gap_s < 0: the ego's own headway), clear_behind_m with the ego ahead of it
+    (the obstacle's headway). Outside that window the ego may move into the obstacle's part of the road:
+    ahead of it with the headway its driver needs, or behind it with the ego's own (module room's test,
+    with the same clearances: room and rows agree)."""
+    return (gap_s_m >= -(half_along_m + clear_ahead_m)) & (gap_s_m <= half_along_m + clear_behind_m)
 
 
 def behind_arcs(s_obs_m: np.ndarray, radius_m: np.ndarray, half_along_m: np.ndarray) -> np.ndarray:

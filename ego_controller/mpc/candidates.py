@@ -40,12 +40,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..constraints import SideDecision, inflated_extents, pass_offset
+from ..constraints import Side, SideDecision, inflated_extents, pass_offset
 from ..params import G_MPS2
 from ..room import EgoOnRoad, LateralBand, RoomMargins, RoomWindow, room_in_band
 from .footprints import overlaps
-from .frame import Step
-from .obstacle_rows import Selected, StepObstacles
+from .frame import Frame, Step
+from .obstacle_rows import MOVING_MPS, Selected, StepObstacles
 from .qp import TrackingQP
 from .solvers import QPResult
 
@@ -80,6 +80,7 @@ class Manoeuvre:
     kind: str
     modes: tuple[tuple[int, SideDecision], ...]
     side: int  # the first obstacle's passing side: +1 left, -1 right, 0 behind
+    target_ey_m: float | None = None  # a pass starting off slowly: the reference moved to this e_y [m]
 
 
 @dataclass
@@ -129,6 +130,8 @@ class Decider:
 
     def reset(self) -> None:
         self._prev: dict[str, tuple[str, bool]] = {}  # obstacle id -> (kind chosen, was it clean)
+        self._step = 0
+        self._last_z: dict[int, tuple[int, Frame, np.ndarray]] = {}  # id(TrackingQP) -> (step, frame, solution)
 
     def qp(self, kind: str) -> TrackingQP:
         if kind not in self._pool:
@@ -139,6 +142,7 @@ class Decider:
     def solve(self, pl: NominalMPC, st: Step, qa: dict[str, Any]) -> Chosen:
         """Solve this step's candidates and choose (module docstring); without an obstacle to decide on,
         the planner's single QP."""
+        self._step += 1
         obs = pl.obstacle_rows.last
         if obs is None or not obs.decide or obs.poses is None:
             return Chosen(qa, *self._run(pl, self._pool["lane"], qa, st))
@@ -157,6 +161,10 @@ class Decider:
         d_brake = closing * closing / (2.0 * -st.a_min) if st.a_min < 0.0 else math.inf
         no_accel = ds > 0.0 and gap <= d_brake + p.room_min_gap_m
         stop_impossible = ds > 0.0 and gap < d_brake
+        # behind: within its stopping distance of the behind line it only brakes (at standstill there it
+        # holds; creeping up to the line makes a degenerate QP, every step at OSQP's iteration cap)
+        line = pr.s - max(first.radius_m, ha0) - first.stop_extra_m
+        hold = line - s0 <= vx * vx / (2.0 * -st.a_min) + p.room_min_gap_m if st.a_min < 0.0 else False
         lane_of = self._lane_group(obs, obs.decide[0])
         unavoidable = {obs.sel[i].obstacle.id for i in lane_of}
         prev_kind, prev_clean = self._prev.get(key, ("", False))
@@ -171,21 +179,36 @@ class Decider:
             todo.append(behind)
         pref = 1 if p.pass_side == "left" else -1
         order = sorted((pref, -pref), key=lambda sd: 0 if prev_kind.startswith("left" if sd > 0 else "right") else 1)
-        for sd in order:
+        w = pass_offset(ha0, hc0, first.radius_m, p.lateral_safety_w_m)
+        t_h = pl.horizon * p.ts_s
+        window_s = t_h  # the longest pass window screened: the candidates are compared over it
+        travel = vx * t_h + 0.5 * st.a_max * t_h * t_h  # how far the horizon reaches at most [m]
+        sides: tuple[Side, Side] = (1, -1) if order[0] > 0 else (-1, 1)
+        for sd in sides:
+            other: Side = -1 if sd > 0 else 1
             kind = "left" if sd > 0 else "right"
-            why, blocker = self._screen(pl, st, obs, first, lane_of, sd, ha0, hc0, ds, v_ob, set())
+            why, blocker, t_end = self._screen(pl, st, obs, first, lane_of, sd, ha0, hc0, ds, v_ob, set())
+            window_s = max(window_s, t_end)
             if why is None:
-                todo.append(Manoeuvre(kind, tuple((i, SideDecision(sd, "fcc")) for i in lane_of), sd))  # type: ignore[arg-type]
+                # starting off slowly (module docstring): the horizon ends before the ego could turn aside
+                # (turning on the steering bound), so the pass aims at its side from the start
+                side_need = max(hc0 - sd * (ey0 - pr.e_y), 0.0)
+                x_turn = math.sqrt(2.0 * side_need * veh.wheelbase_m / p.max_steer_rad)
+                target = pr.e_y + sd * w if travel < x_turn else None
+                modes = tuple((i, SideDecision(sd, "fcc")) for i in lane_of)
+                todo.append(Manoeuvre(kind, modes, sd, target))
                 continue
             rejected[kind] = why
             # a slalom: the blocker ahead in that side's band is passed on the other side
             if why == "no_room_ahead" and blocker is not None:
                 j = next((k for k, s in enumerate(obs.sel) if s.obstacle.id == blocker), None)
                 if j is not None and j not in lane_of:
-                    why2, _ = self._screen(pl, st, obs, first, lane_of, sd, ha0, hc0, ds, v_ob, {blocker})
+                    why2, _, _ = self._screen(pl, st, obs, first, lane_of, sd, ha0, hc0, ds, v_ob, {blocker})
                     slalom = f"{kind}+{'right' if sd > 0 else 'left'}"
                     if why2 is None:
-                        modes = tuple((i, SideDecision(sd, "fcc")) for i in lane_of) + ((j, SideDecision(-sd, "fcc")),)  # type: ignore[arg-type]
+                        modes = tuple((i, SideDecision(sd, "fcc")) for i in lane_of) + (
+                            (j, SideDecision(other, "fcc")),
+                        )
                         todo.append(Manoeuvre(slalom, modes, sd))
                     else:
                         rejected[slalom] = why2
@@ -196,12 +219,18 @@ class Decider:
             todo = keep
 
         done: list[Evaluated] = []
+        tail = (max(window_s - t_h, 0.0) / p.ts_s, max(v_ob, 0.0))
         for m in todo:
-            done.append(self._evaluate(pl, st, obs, qa, m, no_accel, pin=stop_impossible and m.kind == "behind"))
+            behind_kind = m.kind == "behind"
+            done.append(
+                self._evaluate(
+                    pl, st, obs, qa, m, no_accel or (hold and behind_kind), stop_impossible and behind_kind, tail
+                )
+            )
         clean = [e for e in done if e.ok and not e.hits]
         if not clean and "behind" in rejected and rejected["behind"] == "committed":
             del rejected["behind"]  # the pass failed: the least-harm base after all
-            done.append(self._evaluate(pl, st, obs, qa, behind, no_accel, pin=stop_impossible))
+            done.append(self._evaluate(pl, st, obs, qa, behind, no_accel or hold, stop_impossible, tail))
         least_harm = False
         if clean:
             chosen = min(clean, key=lambda e: self._score(e, pref, prev_kind, p))
@@ -220,7 +249,7 @@ class Decider:
             least_harm = True
             why_chosen = "least harm: every candidate collides"
             if not chosen.pinned:
-                again = self._evaluate(pl, st, obs, qa, chosen.m, no_accel, pin=True)
+                again = self._evaluate(pl, st, obs, qa, chosen.m, no_accel, True, tail)
                 if again.ok:
                     done[done.index(chosen)] = chosen = again
         for e in done:
@@ -259,24 +288,32 @@ class Decider:
         ds: float,
         v_ob: float,
         also_skip: set[str],
-    ) -> tuple[str | None, str | None]:
-        """(None, None) when a pass on side sd is worth a QP, else (reason, blocker id): can the ego still
-        get to that side before it reaches the obstacle, and is there room in the band beside it."""
+    ) -> tuple[str | None, str | None, float]:
+        """(None, None, t_end) when a pass on side sd is worth a QP, else (reason, blocker id, t_end): can the
+        ego still get to that side before it reaches the obstacle, and is there room in the band beside it
+        over the pass window (which ends t_end [s] from now)."""
         p, veh = pl.p, pl.vehicle
         pr = first.proj
         vx, ey0 = float(st.xi0[2]), obs.ey0
         half_w = 0.5 * veh.width_m
         # reach: sideways by (h_across - the offset the ego already has) before its CG is h_along from the
         # obstacle's centre, turning at the tightest curvature the steering bound allows (small angles)
+        t_pass = (ds + first.radius_m + ha0) / max(vx - v_ob, MIN_CLOSING_MPS)
+        t_end = min(p.pass_window_max_s, max(t_pass, 0.0))
         need = hc0 - sd * (ey0 - pr.e_y)
         x = ds - ha0
         if need > REACH_TOL_M:
             if x <= 0.0:
-                return "cannot_reach", None
+                return "cannot_reach", None, t_end
+            # the ego's own travel until its CG is there: x against a stopped obstacle, more against one that
+            # moves on (none at all when it moves away as fast)
             closing = vx - v_ob
-            travel = x * vx / closing if closing > 1e-6 else math.inf
+            if v_ob < MOVING_MPS:
+                travel = x
+            else:
+                travel = x * vx / closing if closing > 1e-6 else math.inf
             if 0.5 * travel * travel * p.max_steer_rad / veh.wheelbase_m < need - REACH_TOL_M:
-                return "cannot_reach", None
+                return "cannot_reach", None, t_end
         # room: the band beside the obstacle that its FCC/RCC lines leave, out to the road edge
         lw = float(np.interp(pr.s, obs.ref.s, obs.ref.left_width))
         rw = float(np.interp(pr.s, obs.ref.s, obs.ref.right_width))
@@ -290,17 +327,21 @@ class Decider:
             move = (ey0 - half_w) - (band.hi_m - m)
         a_lat = p.max_lat_accel_frac * st.mu * G_MPS2
         t_enter = math.sqrt(2.0 * max(move, 0.0) / a_lat)
-        t_pass = (ds + first.radius_m + ha0) / max(vx - v_ob, MIN_CLOSING_MPS)
-        t_end = max(t_enter, min(p.pass_window_max_s, max(t_pass, 0.0)))
         skip = {obs.sel[i].obstacle.id for i in group} | also_skip
         users = [u for u in obs.users if u.id not in skip]
-        ego = EgoOnRoad(st.s0, ey0, vx, veh.length_m, veh.width_m, veh.cg_to_front_bumper_m)
+        # the ego's reach both ways along the road, as the rows' inflated boxes have it (h_along)
+        reach = max(veh.cg_to_front_bumper_m, veh.length_m - veh.cg_to_front_bumper_m)
+        ego = EgoOnRoad(st.s0, ey0, vx, 2.0 * reach, veh.width_m, reach)
         verdict = room_in_band(
-            band, users, ego, RoomWindow(t_enter, t_end), RoomMargins(m, p.behind_headway_s, p.room_min_gap_m)
+            band,
+            users,
+            ego,
+            RoomWindow(t_enter, max(t_enter, t_end)),
+            RoomMargins(m, p.behind_headway_s, p.room_min_gap_m),
         )
         if verdict.free:
-            return None, None
-        return _room_reason(verdict.reason), verdict.blocker
+            return None, None, t_end
+        return _room_reason(verdict.reason), verdict.blocker, t_end
 
     def _evaluate(
         self,
@@ -311,8 +352,10 @@ class Decider:
         m: Manoeuvre,
         no_accel: bool,
         pin: bool,
+        tail: tuple[float, float],
     ) -> Evaluated:
-        """Rows, bounds and QP of candidate m; its solution's costs and predicted contacts."""
+        """Rows, bounds and QP of candidate m; its solution's costs (`_tail_cost` added) and predicted
+        contacts. tail: (steps after the horizon to the end of the pass window, the obstacle's speed)."""
         hp, act = qa["hp"].copy(), qa["hp_active"].copy()
         changed = [obs.sel[i]._replace(decision=d) for i, d in m.modes]
         if changed:
@@ -323,6 +366,12 @@ class Decider:
             r[..., 2] -= pl._row_tightening(r[..., 0], r[..., 1])
             hp[:, rows], act[:, rows] = r, tmp_act[:, rows]
         qc = dict(qa, hp=hp, hp_active=act)
+        if m.target_ey_m is not None:
+            ref = qa["ref"].copy()
+            rpsi = st.rpsi[1:]
+            ref[:, 0] -= m.target_ey_m * np.sin(rpsi)
+            ref[:, 1] += m.target_ey_m * np.cos(rpsi)
+            qc["ref"] = ref
         if no_accel or pin:
             lo, hi = qa["u_lo"].copy(), qa["u_hi"].copy()
             hi[:, 1] = np.minimum(hi[:, 1], 0.0)
@@ -340,8 +389,8 @@ class Decider:
         if not e.ok or res.x is None:
             return e
         track, e.slack_cost = qp.objective(res.x)
-        e.cost = track + e.slack_cost
         _, xi, _ = qp.unpack(res.x)
+        e.cost = track + e.slack_cost + self._tail_cost(pl, st, qc, m, xi, *tail)
         poses = obs.poses
         if poses is None:
             return e
@@ -371,14 +420,55 @@ class Decider:
         return e
 
     @staticmethod
-    def _run(pl: NominalMPC, qp: TrackingQP, qa: dict[str, Any], st: Step) -> tuple[TrackingQP, QPResult]:
-        """One QP: update, solve from the planner's warm start; the backup solver's calls counted."""
+    def _tail_cost(
+        pl: NominalMPC, st: Step, qa: dict[str, Any], m: Manoeuvre, xi: np.ndarray, steps: float, v_ob: float
+    ) -> float:
+        """The stage cost (label cost:Nom, speed and lateral terms) over the steps from the horizon's end to
+        the end of the pass window, of how each candidate goes on: the candidates are compared over the
+        same time, not only over the horizon, which at low speed ends before "behind" has to stop. Behind:
+        at the obstacle's speed (stopped behind a stopped car), in lane; a pass: at its terminal lateral
+        offset from the reference, speeding up from its terminal speed to v_ref at the traction bound."""
+        if steps <= 0.0:
+            return 0.0
+        p = pl.p
+        v_ref = float(qa["ref"][-1, 2])
+        if m.side == 0:
+            return steps * p.q_v * (v_ob - v_ref) ** 2
+        c, s = math.cos(st.rpsi[-1]), math.sin(st.rpsi[-1])
+        e_y = -s * (xi[-1, 0] - st.rx[-1]) + c * (xi[-1, 1] - st.ry[-1])
+        # from its terminal speed towards v_ref at the traction bound
+        t = p.ts_s * np.arange(1, int(math.ceil(steps)) + 1)
+        v = np.minimum(float(xi[-1, 2]) + st.a_max * t, max(v_ref, float(xi[-1, 2])))
+        return float(np.sum(p.q_v * (v - v_ref) ** 2)) + steps * p.q_ey * float(e_y) ** 2
+
+    def _warm(self, pl: NominalMPC, qp: TrackingQP, st: Step) -> np.ndarray | None:
+        """The QP's own solution of the previous step shifted by one step and moved into this step's frame
+        (each candidate starts from its own last plan), else the planner's warm start."""
+        last = self._last_z.get(id(qp))
+        if last is None or last[0] != self._step - 1:
+            return pl._warm_start(st)
+        _, frame, z = last
+        u, xi, _ = qp.unpack(z)
+        gx, gy = frame.to_global(xi[:, 0], xi[:, 1])
+        lx, ly = st.frame.to_local(gx, gy)
+        xi[:, 0], xi[:, 1], xi[:, 3] = lx, ly, xi[:, 3] + frame.th - st.frame.th
+        xi_w = np.empty_like(xi)
+        xi_w[:-1] = xi[1:]
+        xi_w[-1] = 2.0 * xi[-1] - xi[-2] if xi.shape[0] > 1 else xi[-1]
+        u_w = np.empty_like(u)
+        u_w[:-1], u_w[-1] = u[1:], u[-1]
+        return qp.pack(u_w, xi_w, 0.0)
+
+    def _run(self, pl: NominalMPC, qp: TrackingQP, qa: dict[str, Any], st: Step) -> tuple[TrackingQP, QPResult]:
+        """One QP: update, solve from its warm start (`_warm`); the backup solver's calls counted."""
         qp.update(**qa)
         b0, r0 = qp.backup_solves, qp.backup_rescues
-        res = qp.solve(pl._warm_start(st))
+        res = qp.solve(self._warm(pl, qp, st) if qp is not self._pool["lane"] else pl._warm_start(st))
         pl.counters["qp_backup_solves"] += qp.backup_solves - b0
         pl.counters["qp_backup_rescues"] += qp.backup_rescues - r0
         pl.counters["qp_solves"] = pl.counters.get("qp_solves", 0) + 1
+        if res.status == "solved" and res.x is not None:
+            self._last_z[id(qp)] = (self._step, st.frame, res.x)
         return qp, res
 
     def _score(self, e: Evaluated, pref: int, prev_kind: str, p: Any) -> float:
@@ -418,6 +508,7 @@ class Decider:
                     "cost": round(e.cost, 3) if math.isfinite(e.cost) else None,
                     "collides": sorted(e.hits),
                     "pinned_braking": e.pinned,
+                    "iterations": e.res.iterations,
                 }
                 for e in done
             },

@@ -31,6 +31,7 @@ from ..constraints import (
     fcc_steps,
     inflated_extents,
     p3_arcs,
+    pass_offset,
     safety_radius,
     side_active,
     side_rows,
@@ -45,6 +46,8 @@ FOLLOW_BACKOFF_M = 0.5  # m, rule 7: the behind line starts this far ahead of th
 PROJECT_WINDOW_M = 40.0  # m, search window of an obstacle's projection on the reference around its guess
 REACH_MARGIN_M = 10.0  # m, obstacles this far beyond R ahead of the horizon or behind the ego get no row
 LATERAL_REACH_M = 3.0  # m, ... nor those this far beyond a road edge
+MOVING_MPS = 0.5  # m/s, rule 7 follows a lead that moves at least this fast (a stopped car is decided on, also by
+#                  an ego at standstill)
 
 
 class Nearby(NamedTuple):
@@ -77,6 +80,7 @@ class Selected(NamedTuple):
     proj: Projection
     radius_m: float
     decision: SideDecision
+    stop_extra_m: float = 0.0  # "behind": the line this much farther back than max(R, h_along) (`start_off_distance`)
 
 
 class StepObstacles(NamedTuple):
@@ -94,28 +98,23 @@ class StepObstacles(NamedTuple):
     poses: tuple[np.ndarray, np.ndarray, np.ndarray] | None  # cx, cy, psi
 
 
-def pass_radius(
-    radius_m: float,
-    half_along_m: float,
-    half_across_m: float,
-    max_heading_rad: float,
-    wheelbase_m: float,
-    max_steer_rad: float,
-) -> float:
+def pass_radius(radius_m: float, half_along_m: float, half_across_m: float, max_heading_rad: float) -> float:
     """The safety radius R of an obstacle's FCC/RCC/behind lines, raised at low speed so that a pass stays
-    possible: R >= h_along + d with d the larger of
-      * h_across / tan(max_heading): the FCC line from P3 (R behind the centre) past the inflated box's
-        corner is then no steeper than the planner's largest relative heading (below it, at R = L_c =
-        6.2 m at standstill, the line that clears the corner passes ~8 m beside the obstacle, collision_rows'
-        W, a pass no road has room for);
-      * sqrt(2 h_across L / delta_max): the distance in which the ego, turning on the planner's steering
-        bound (curvature delta_max / L, small angles), moves h_across sideways.
-    R also places the "behind" line: an ego stopped there can still steer around the obstacle."""
-    d = 0.0
-    if max_heading_rad > 0.0:
-        d = half_across_m / math.tan(max_heading_rad)
-    d = max(d, math.sqrt(2.0 * half_across_m * wheelbase_m / max_steer_rad))
-    return max(radius_m, half_along_m + d)
+    possible: R >= h_along + h_across / tan(max_heading). The FCC line from P3 (R behind the centre) past
+    the inflated box's corner is then no steeper than the planner's largest relative heading; below it (at
+    R = L_c = 6.2 m at standstill) the line that clears the corner passes ~8 m beside the obstacle
+    (collision_rows' W), a pass no road has room for."""
+    if max_heading_rad <= 0.0:
+        return radius_m
+    return max(radius_m, half_along_m + half_across_m / math.tan(max_heading_rad))
+
+
+def start_off_distance(slope: float, wheelbase_m: float, max_steer_rad: float) -> float:
+    """How far behind P3 an ego stopped behind an obstacle must stand to start off around it along its FCC
+    line of the given slope (lateral per longitudinal metre) [m]: turning from standstill at the steering
+    bound (curvature k = delta_max / L, small angles: y = k x^2 / 2) the path touches the line
+    y = slope (x - d) when d = slope / (2 k); twice that leaves room for the steering's ramp and lag."""
+    return slope * wheelbase_m / max_steer_rad
 
 
 class ObstacleRows:
@@ -176,12 +175,7 @@ class ObstacleRows:
             ds = pr.s - s0
             ha0, hc0 = inflated_extents(0.5 * ob.length, 0.5 * ob.width, reach, self.half_w, p.lateral_margin_m)
             R = pass_radius(
-                safety_radius(vx, ob.v, p.t_gap_s, ob.length, self.lead.lr_m),
-                ha0,
-                hc0,
-                p.max_planning_heading_rad,
-                self.vehicle.wheelbase_m,
-                p.max_steer_rad,
+                safety_radius(vx, ob.v, p.t_gap_s, ob.length, self.lead.lr_m), ha0, hc0, p.max_planning_heading_rad
             )
             if not (-R - ob.length - REACH_MARGIN_M <= ds <= horizon_m + R + REACH_MARGIN_M):
                 continue
@@ -215,7 +209,8 @@ class ObstacleRows:
             key = ob.id or f"#{j}"
             prev = self.sides.get(key)
             ds = pr.s - s0
-            if ds > 0.0 and abs(ey0 - pr.e_y) < hc_now and v_t >= vx and not (prev is not None and prev.mode == "fcc"):
+            lead = ds > 0.0 and abs(ey0 - pr.e_y) < hc_now and v_t >= vx and v_t > MOVING_MPS
+            if lead and not (prev is not None and prev.mode == "fcc"):
                 # rule 7 (constraints docstring): a lead in the ego's lane that is not slower than the ego
                 # (e.g. a faster car cutting in inside R) is followed, not passed: the "behind" line at the
                 # distance it had when the rule began (never closer, up to R as it pulls away), so that
@@ -272,7 +267,13 @@ class ObstacleRows:
                 continue
             if dec.mode != "side" and pr.s - s0 > -R:
                 engaged = True
-            sel.append(Selected(2 + j, ob, pr, R, dec))
+            extra = 0.0
+            if decide and decide[-1] == len(sel):  # an obstacle it may stop behind: room to start off again
+                ha0, hc0 = inflated_extents(0.5 * ob.length, 0.5 * ob.width, reach, self.half_w, p.lateral_margin_m)
+                R0 = pass_radius(0.0, ha0, hc0, p.max_planning_heading_rad)  # at standstill
+                w0 = pass_offset(ha0, hc0, R0, p.lateral_safety_w_m)
+                extra = start_off_distance(w0 / R0, self.vehicle.wheelbase_m, p.max_steer_rad)
+            sel.append(Selected(2 + j, ob, pr, R, dec, extra))
         if sel:
             self.halfplanes(hz, ref, sel, hp, active)
         users = [
@@ -289,7 +290,7 @@ class ObstacleRows:
         built in road coordinates so that it bends with the curve."""
         p, N, frame = self.p, self.horizon, hz.frame
         J = len(sel)
-        # per obstacle: e_y, e_psi, R, side, s, speed along the road, half length, half width, each repeated
+        # per obstacle: e_y, e_psi, R, side, s, speed along the road, half length, half width, stop extra, each repeated
         # over the horizon as a (J, N) array (same-shape operands: numpy's fast path, no broadcasting)
         sc = np.array(
             [
@@ -302,6 +303,7 @@ class ObstacleRows:
                     c.obstacle.v * math.cos(c.proj.e_psi),
                     0.5 * c.obstacle.length,
                     0.5 * c.obstacle.width,
+                    c.stop_extra_m,
                 )
                 for c in sel
             ]
@@ -340,19 +342,22 @@ class ObstacleRows:
         rel = np.minimum(np.abs(wrap_angle(hz.pred[1:, 3] - psi_l)), p.max_planning_heading_rad)
         along, across = ego_extent(self.front, self.rear, self.half_w, rel)
         ha, hc = inflated_extents(sc[6], sc[7], along, across, p.lateral_margin_m)
+        # "side" rows: the follower's headway along the road (module room's clearances)
+        clear_ahead = p.behind_headway_s * np.maximum(hz.pred[1:, 2], 0.0) + p.room_min_gap_m  # (N,) the ego's
+        clear_behind = p.behind_headway_s * np.maximum(sc[5], 0.0) + p.room_min_gap_m  # (J, N) the obstacle's
         if i_side is not None and i_fcc is None and i_behind is None:  # every obstacle laterally clear
-            on = side_active(gap_s, R, ha)
+            on = side_active(gap_s, ha, clear_ahead, clear_behind)
             ax, ay, b = side_rows(hz.rx[1:], hz.ry[1:], hz.rpsi[1:], ey, side, hc)
         else:
             ax, ay, b = np.empty((J, N)), np.empty((J, N)), np.empty((J, N))
             on = np.ones((J, N), dtype=bool)
             if i_side is not None:  # keep the ego's own side
                 k = i_side
-                on[k] = side_active(gap_s[k], R[k], ha[k])
+                on[k] = side_active(gap_s[k], ha[k], clear_ahead, clear_behind[k])
                 ax[k], ay[k], b[k] = side_rows(hz.rx[1:], hz.ry[1:], hz.rpsi[1:], ey[k], side[k], hc[k])
             if i_behind is not None:  # stay behind the line across the road at R behind the obstacle
                 k = i_behind
-                bd, _ = ref.sample_rows(behind_arcs(s_ob[k], R[k], ha[k]).ravel())
+                bd, _ = ref.sample_rows((behind_arcs(s_ob[k], R[k], ha[k]) - sc[8][k]).ravel())
                 bd = bd.reshape(-1, N, bd.shape[1])
                 bx, by = frame.to_local(bd[..., 0], bd[..., 1])
                 ax[k], ay[k], b[k] = behind_rows(bx, by, bd[..., 2] - frame.th)

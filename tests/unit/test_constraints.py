@@ -296,8 +296,10 @@ def test_side_rows_are_the_lateral_offset_rule_in_road_coordinates(xr, yr, psi, 
         py = y0 + e_y * math.cos(p0) + along * math.sin(p0)
         value = r.ax[k] * px + r.ay[k] * py - r.b[k]
         assert value == pytest.approx(side * (obs_ey - e_y) + hc, abs=1e-9 * 300)
-    gap = np.array([-5.0, 5.0, 7.0])
-    assert side_active(gap, np.full(3, 4.0), np.full(3, 2.0)).tolist() == [True, True, False]
+    # active while closer along the road than h_along (4 m) plus the follower's clearance: 2 m with the ego
+    # behind (gap < 0), 1 m with the ego ahead
+    gap = np.array([-5.9, -6.1, 4.9, 5.1])
+    assert side_active(gap, np.full(4, 4.0), 2.0, 1.0).tolist() == [True, False, True, False]
 
 
 @settings(max_examples=200, deadline=None)

@@ -20,7 +20,8 @@ from typing import Any
 import numpy as np
 
 from ecas.bridge.probes import Probes
-from ecas.ego_controller.mpc.base import Plan, make_planner
+from ecas.ego_controller.mpc.base import Plan
+from ecas.ego_controller.mpc.registry import make_planner
 from ecas.ego_controller.mpc.solvers import QPResult, QPSolver
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.types import EgoState, Obstacle
