@@ -167,6 +167,7 @@ class SumoAdapter:
         brake_at_s: float | None = None,
         brake_decel_mps2: float | None = None,
         index: int | None = None,
+        lane_change: tuple[float | None, int | None] = (None, None),
     ) -> None:
         """Insert an obstacle (SumoWorld.add_obstacle) at SUMO time t_s; edge, lane and position are
         checked now, so that a bad scenario fails before the run."""
@@ -179,7 +180,7 @@ class SumoAdapter:
                 float(t_s),
                 "insert",
                 vid,
-                (edge, lane, pos_m, speed_mps, length_m, width_m, brake_at_s, brake_decel_mps2, index),
+                (edge, lane, pos_m, speed_mps, length_m, width_m, brake_at_s, brake_decel_mps2, index, lane_change),
             )
         )
 
@@ -194,8 +195,10 @@ class SumoAdapter:
                 continue
             item.done = True
             if item.action == "insert":
-                edge, lane, pos, speed, length, width, b_at, b_dec, index = item.args
-                self.sw.add_obstacle(item.vid, edge, lane, pos, speed, length, width, b_at, b_dec, index=index)
+                edge, lane, pos, speed, length, width, b_at, b_dec, index, lc = item.args
+                self.sw.add_obstacle(
+                    item.vid, edge, lane, pos, speed, length, width, b_at, b_dec, index=index, lane_change=lc
+                )
             elif not self.sw.remove_vehicle(item.vid):
                 continue  # already gone (arrived): nothing was done
             self.actions.append({"sumo_t_s": round(t_next, 6), "event": f"injected_{item.action}", "id": item.vid})

@@ -167,6 +167,17 @@ def road_halfplanes(
     )
 
 
+def heading_rows(psi_ref: np.ndarray, max_heading_rad: float, scale_m_per_rad: float) -> np.ndarray:
+    """(N, 2, 4) rows [cx, cy, cpsi, b] of |psi_k - psi_ref,k| <= max_heading (the largest relative heading
+    the footprint inflation allows for: `ego_extent` at MPCParams.max_planning_heading_rad), each scaled by
+    scale_m_per_rad so that its slack is in metres (the state rows share the road's slack, qp.py)."""
+    n = psi_ref.shape[0]
+    rows = np.zeros((n, 2, 4))
+    rows[:, 0, 2], rows[:, 0, 3] = scale_m_per_rad, scale_m_per_rad * (psi_ref + max_heading_rad)
+    rows[:, 1, 2], rows[:, 1, 3] = -scale_m_per_rad, -scale_m_per_rad * (psi_ref - max_heading_rad)
+    return rows
+
+
 # ---------------------------------------------------------------------------------- obstacles
 
 

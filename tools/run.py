@@ -118,6 +118,7 @@ def run_scenario(
                         ob.brake_at_s,
                         ob.brake_decel_mps2,
                         index=i,
+                        lane_change=(ob.change_lane_at_s, ob.change_to_lane),
                     )
             sw.add_ego(
                 sc.ego_id,
@@ -154,6 +155,7 @@ def run_scenario(
                         ob.brake_at_s,
                         ob.brake_decel_mps2,
                         index=i,
+                        lane_change=(ob.change_lane_at_s, ob.change_to_lane),
                     )
                 if ob.remove_at_s is not None:
                     world.schedule_remove(ob.remove_at_s, f"obstacle{i}")
@@ -232,6 +234,7 @@ def _run_plugins(
                     ob.brake_at_s,
                     ob.brake_decel_mps2,
                     index=i,
+                    lane_change=(ob.change_lane_at_s, ob.change_to_lane),
                 )
             for e in sc.egos:
                 if not e.take_over:

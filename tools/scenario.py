@@ -43,6 +43,8 @@ class ObstacleSpec:
     brake_decel_mps2: float | None = None
     appear_at_s: float | None = None  # fault injection: inserted at this time (s), not at the start
     remove_at_s: float | None = None  # fault injection: removed from SUMO at this time (s)
+    change_lane_at_s: float | None = None  # a scripted lane change (a cut-in): at this time (s) ...
+    change_to_lane: int | None = None  # ... to this lane index of its edge (SUMO's --lanechange.duration: how long)
 
 
 @dataclass(frozen=True)
@@ -191,6 +193,8 @@ SCHEMA: dict[str, dict[str, Check]] = {
         "brake_decel_mps2": _num(BRAKE_DECEL_MPS2),
         "appear_at_s": _num(_TIME_S),
         "remove_at_s": _num(_TIME_S),
+        "change_lane_at_s": _num(_TIME_S),
+        "change_to_lane": _int(_INDEX),
     },
     "road": {"friction": _num(FRICTION)},
     "controller": {
@@ -294,6 +298,10 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
             raise ConfigError(f"{src}: obstacle[{i}].edge: missing (the edge the obstacle starts on)")
         if t.get("remove_at_s") is not None and t["remove_at_s"] <= t.get("appear_at_s", -1.0):
             raise ConfigError(f"{src}: obstacle[{i}].remove_at_s: {t['remove_at_s']} s must be after appear_at_s")
+        if ("change_lane_at_s" in t) != ("change_to_lane" in t):
+            raise ConfigError(
+                f"{src}: obstacle[{i}].change_lane_at_s: change_lane_at_s and change_to_lane go together (got one)"
+            )
         obstacles.append(ObstacleSpec(**t))
     road = _check_table(src, "road", data.get("road", {}), SCHEMA["road"])
     ctrl = _check_table(src, "controller", data.get("controller", {}), SCHEMA["controller"])

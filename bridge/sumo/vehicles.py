@@ -102,12 +102,14 @@ class Fleet:
         self.network = network
         self.egos: dict[str, tuple[str, ...]] = {}  # ego id -> route edges
         self._brakes: dict[str, _Brake] = {}
+        self._lane_changes: dict[str, tuple[float, int]] = {}  # vehicle id -> (SUMO time, target lane index)
         self._dims: dict[str, Dims] = {}  # vehicle id -> footprint
 
     def forget(self, vid: str) -> None:
         """A vehicle left the road (arrived or removed)."""
         self._dims.pop(vid, None)
         self._brakes.pop(vid, None)
+        self._lane_changes.pop(vid, None)
 
     # ------------------------------------------------------------------ inserting
     def _new_vehicle_id(self, key: str, vid: object) -> str:
@@ -214,6 +216,7 @@ class Fleet:
         brake_at_s: float | None,
         brake_decel_mps2: float | None,
         index: int | None,
+        lane_change: tuple[float | None, int | None] = (None, None),
     ) -> None:
         """See SumoWorld.add_obstacle."""
         key = f"obstacle[{index}]" if index is not None else f"obstacle[{obs_id!r}]"
@@ -227,6 +230,16 @@ class Fleet:
         )
         if (brake_at_s is None) != (brake_decel_mps2 is None):
             raise ConfigError(f"{key}: brake_at_s and brake_decel_mps2 go together (got one of them)")
+        lc_at, lc_lane = lane_change
+        if (lc_at is None) != (lc_lane is None):
+            raise ConfigError(f"{key}: change_lane_at_s and change_to_lane go together (got one of them)")
+        if lc_at is not None and lc_lane is not None:
+            t_lc = check_finite(f"{key}.change_lane_at_s", lc_at, 0.0, None, " s")
+            n_lanes = self.network.n_lanes(edge)
+            if isinstance(lc_lane, bool) or not isinstance(lc_lane, int) or not 0 <= lc_lane < n_lanes:
+                raise ConfigError(
+                    f"{key}.change_to_lane: {lc_lane!r} is not a lane index of edge {edge!r} (0..{n_lanes - 1})"
+                )
         brake = None
         if brake_at_s is not None:
             t_b = check_finite(f"{key}.brake_at_s", brake_at_s, 0.0, None, " s")
@@ -247,6 +260,21 @@ class Fleet:
         self._dims[obs_id] = dims
         if brake is not None:
             self._brakes[obs_id] = brake
+        if lc_at is not None and lc_lane is not None:
+            self._lane_changes[obs_id] = (t_lc, lc_lane)
+
+    def apply_lane_changes(self) -> None:
+        """Start the scripted lane changes that are due in the coming step (SUMO time >= their time)."""
+        if not self._lane_changes:
+            return
+        t = self._api.simulation.getTime()
+        on_road = set(self._api.vehicle.getIDList())
+        for vid, (t_lc, lane) in list(self._lane_changes.items()):
+            if t + 1e-9 < t_lc or vid not in on_road:
+                continue
+            with Boundary(f" (lane change of {vid!r} to lane {lane} at t={t:g} s)"):
+                self._api.vehicle.changeLane(vid, lane, 1e6)  # stays there (duration: until the run ends)
+            del self._lane_changes[vid]
 
     def apply_brakes(self, step_length_s: float) -> None:
         """Set each braking obstacle's speed for the coming step of step_length_s."""

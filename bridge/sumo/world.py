@@ -326,16 +326,19 @@ class SumoWorld:
         brake_decel_mps2: float | None = None,
         *,
         index: int | None = None,
+        lane_change: tuple[float | None, int | None] = (None, None),
     ) -> None:
         """Insert an obstacle vehicle (at the next step), front bumper at pos_m on lane `lane` of `edge`.
 
         It keeps speed_mps (SUMO still brakes it for a leader) and its lane (lane change mode 0); speed 0 =
         it stands there. From brake_at_s (simulation time, s) it decelerates at brake_decel_mps2 to a stop.
+        lane_change (t_s, lane): at SUMO time t_s it changes to lane index `lane` of the edge it is on (a
+        scripted cut-in; the manoeuvre lasts SUMO's --lanechange.duration, instantaneous without it).
         Its route follows the lane's successors straight on. `index` names it "obstacle[index]" in errors.
         """
         self._require_open()
         self.fleet.add_obstacle(
-            obs_id, edge, lane, pos_m, speed_mps, length_m, width_m, brake_at_s, brake_decel_mps2, index
+            obs_id, edge, lane, pos_m, speed_mps, length_m, width_m, brake_at_s, brake_decel_mps2, index, lane_change
         )
 
     def push_ego(
@@ -420,6 +423,7 @@ class SumoWorld:
         self._require_open()
         with Boundary(f" (SUMO step at t={self._api.simulation.getTime():g} s, net {self.net_file})"):
             self.fleet.apply_brakes(self.step_length_s)
+            self.fleet.apply_lane_changes()
             self._api.simulationStep()
         self.observe_step()
 

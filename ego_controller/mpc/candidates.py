@@ -71,6 +71,7 @@ REASONS = (
 )
 MIN_CLOSING_MPS = 1.0  # m/s, the pass window's relative speed floor (a pass of a car at the ego's speed)
 REACH_TOL_M = 0.1  # m, the reach test rejects a pass only when even the tightest turn misses by more than this
+ROAD_TOL_M = 0.05  # m, a plan whose road slack exceeds this leaves the road's margin (ranked after those that do not)
 
 
 @dataclass(frozen=True)
@@ -96,6 +97,7 @@ class Evaluated:
     hits: dict[str, int] = field(default_factory=dict)  # obstacle id -> first step of a footprint overlap
     impact_mps: float = 0.0  # relative speed at the first contact with an obstacle in the ego's way
     pinned: bool = False  # a_x pinned at the braking bound (least harm)
+    road_m: float = 0.0  # largest road slack of the plan (its footprint beyond the road's margin) [m]
 
     @property
     def ok(self) -> bool:
@@ -232,8 +234,8 @@ class Decider:
             del rejected["behind"]  # the pass failed: the least-harm base after all
             done.append(self._evaluate(pl, st, obs, qa, behind, no_accel or hold, stop_impossible, tail))
         least_harm = False
-        if clean:
-            chosen = min(clean, key=lambda e: self._score(e, pref, prev_kind, p))
+        if clean:  # the ones that stay on the road first, then by cost
+            chosen = min(clean, key=lambda e: (e.road_m > ROAD_TOL_M, self._score(e, pref, prev_kind, p)))
             why_chosen = "only clean candidate" if len(clean) == 1 else "lowest cost"
         else:
             solved = [e for e in done if e.ok]
@@ -389,7 +391,8 @@ class Decider:
         if not e.ok or res.x is None:
             return e
         track, e.slack_cost = qp.objective(res.x)
-        _, xi, _ = qp.unpack(res.x)
+        _, xi, slack = qp.unpack(res.x)
+        e.road_m = float(max(slack[:, 0].max(), 0.0))
         e.cost = track + e.slack_cost + self._tail_cost(pl, st, qc, m, xi, *tail)
         poses = obs.poses
         if poses is None:
@@ -509,6 +512,7 @@ class Decider:
                     "collides": sorted(e.hits),
                     "pinned_braking": e.pinned,
                     "iterations": e.res.iterations,
+                    "road_slack_m": round(e.road_m, 3),
                 }
                 for e in done
             },

@@ -23,7 +23,7 @@ from typing import Any, cast
 import numpy as np
 
 from ..angles import wrap_angle
-from ..constraints import ego_extent, road_rows
+from ..constraints import ego_extent, heading_rows, road_rows
 from ..errors import ConfigError
 from ..params import LeadVehicleParams, MPCParams, VehicleParams
 from ..reference import Projection, Reference
@@ -41,13 +41,16 @@ from .solvers import SOLVERS
 # OSQP's iteration cap when a backup solver stands behind it: past it, on the hard steps (an obstacle slack
 # active), the interior-point backup is cheaper than more ADMM iterations (docs/design-notes.md)
 OSQP_MAX_ITER_WITH_BACKUP = 1000
+HEADING_ROW_SCALE_M_PER_RAD = 10.0  # m/rad: the heading rows' slack is the road slack, 10 m per rad
 
 
 class NominalMPC:
     """The nominal planner; `OffsetFreeMPC` and `RobustMPC` build on its front end."""
 
     name = "nominal"
-    STATE_ROWS = 0  # rows per step of TrackingQP's state block (offset-free and robust: e_y / e_psi bounds)
+    # rows per step of TrackingQP's state block: the nominal planner's |e_psi| <= max_planning_heading_rad
+    # (constraints.heading_rows); the offset-free and robust planners' e_y / e_psi bounds in their place
+    STATE_ROWS = 2
     # MPCParams.ltv_heading, slip_model and steer_delay_s are available (the others build on the kinematic LTI model)
     MODEL_OPTIONS = True
 
@@ -260,6 +263,12 @@ class NominalMPC:
             q_w=self._qw,
             terminal=self.prediction.terminal(v_nom),
         )
+        if self.STATE_ROWS == 2:  # the footprint inflation's heading bound (ego_extent), soft on the road slack
+            qa["state_rows"] = heading_rows(st.rpsi[1:], p.max_planning_heading_rad, HEADING_ROW_SCALE_M_PER_RAD)
+            # held while the guessed heading turns away from the road by half the bound (inactive rows on a
+            # plain lane keep the QP as it was: OSQP's accuracy on inactive rows of this scale)
+            turns = np.max(np.abs(st.pred[:, 3] - st.rpsi)) > 0.5 * p.max_planning_heading_rad
+            qa["state_active"] = np.full((N, 2), bool(turns))
         if b1 is not None:  # the delayed steering's column (steer_delay_s > 0)
             qa["b1"] = b1
         if affine is not None:  # the turned heading's offsets

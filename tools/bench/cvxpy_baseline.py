@@ -40,6 +40,7 @@ class CvxpyMPC:
         horizon: int,
         rows_per_step: int,
         q_w: dict,
+        state_rows: int = 0,
         eps: float = OSQP_EPS_ABS,
         eps_rel: float = OSQP_EPS_REL,
         max_iter: int = 4000,
@@ -49,6 +50,7 @@ class CvxpyMPC:
         self.cp = cp
         N, H = horizon, rows_per_step
         self.N, self.H = N, H
+        self.E = E = int(state_rows)
         self.q_w = dict(q_w)
         self.opts = dict(
             eps_abs=eps,
@@ -66,6 +68,9 @@ class CvxpyMPC:
         self.bd = {ij: P(name=f"bd{ij[0]}{ij[1]}") for ij in self.BD_PAT}
         self.xi0 = P(4, name="xi0")
         self.hax, self.hay, self.hb = P((N, H), name="hax"), P((N, H), name="hay"), P((N, H), name="hb")
+        if E:  # the state rows (TrackingQP's state block), soft on the road slack
+            self.sx, self.sy = P((N, E), name="sx"), P((N, E), name="sy")
+            self.sp, self.sb = P((N, E), name="sp"), P((N, E), name="sb")
         self.u_lo, self.u_hi = P((N, 2), name="u_lo"), P((N, 2), name="u_hi")
         self.rate = P(nonneg=True, name="rate")
         self.u_prev = P(2, name="u_prev")
@@ -92,6 +97,14 @@ class CvxpyMPC:
             cons.append(
                 cp.multiply(self.hax[:, h], X[1:, 0]) + cp.multiply(self.hay[:, h], X[1:, 1]) - S[:, col]
                 <= self.hb[:, h]
+            )
+        for e in range(E):
+            cons.append(
+                cp.multiply(self.sx[:, e], X[1:, 0])
+                + cp.multiply(self.sy[:, e], X[1:, 1])
+                + cp.multiply(self.sp[:, e], X[1:, 3])
+                - S[:, 0]
+                <= self.sb[:, e]
             )
         cons += [
             cp.abs(d[0] - self.u_prev[0]) <= self.rate,
@@ -139,6 +152,8 @@ class CvxpyMPC:
         v_max: float,
         q_w: dict,
         terminal: tuple[float, float, float, float] | None = None,
+        state_rows: np.ndarray | None = None,
+        state_active: np.ndarray | None = None,
     ) -> None:
         """The same arguments as TrackingQP.update, written into the parameters."""
         from ecas.ego_controller.mpc.qp import BIG
@@ -157,6 +172,14 @@ class CvxpyMPC:
         self.rate.value = float(rate_max)
         self.u_prev.value = np.asarray(u_prev, float)
         self.v_max.value = float(v_max)
+        if self.E:
+            if state_rows is None:
+                raise ValueError(f"cvxpy baseline: built with {self.E} state rows per step, none given")
+            act = np.ones(state_rows.shape[:2], dtype=bool) if state_active is None else state_active
+            self.sx.value = np.where(act, state_rows[..., 0], 0.0)
+            self.sy.value = np.where(act, state_rows[..., 1], 0.0)
+            self.sp.value = np.where(act, state_rows[..., 2], 0.0)
+            self.sb.value = np.where(act, state_rows[..., 3], BIG)
 
         c, s = np.cos(psi_ref), np.sin(psi_ref)
         xr, yr, vr, pr = ref[:, 0], ref[:, 1], ref[:, 2], ref[:, 3]

@@ -260,7 +260,7 @@ def _bench_planner(
         from ecas.ego_controller.mpc.qp import TrackingQP
 
         pl0 = planners["osqp"]
-        tq = TrackingQP(pl0.horizon, pl0.rows_per_step, "piqp", eps=1e-9, max_iter=500)
+        tq = TrackingQP(pl0.horizon, pl0.rows_per_step, "piqp", state_rows=pl0.STATE_ROWS, eps=1e-9, max_iter=500)
         for k, (kw, _) in cap.items():
             tq.update(**kw)
             r = tq.solve()
@@ -279,13 +279,14 @@ def _bench_planner(
         if cap:
             first = next(iter(cap.values()))[0]
             hz, H = planners["osqp"].horizon, planners["osqp"].rows_per_step
-            check = CvxpyMPC(hz, H, first["q_w"])
+            E = planners["osqp"].STATE_ROWS
+            check = CvxpyMPC(hz, H, first["q_w"], state_rows=E)
             for k, (kw, _) in cap.items():  # formulation check: cvxpy's problem solved to eps 1e-9
                 check.set_params(**kw)
                 st, u, _ = check.solve_exact()
                 if st == "optimal" and k in exact:
                     agree.add("formulation", u[0], exact[k])
-            cvx = CvxpyMPC(hz, H, first["q_w"])
+            cvx = CvxpyMPC(hz, H, first["q_w"], state_rows=E)
             tc = time.perf_counter()
             for kw, _ in cap.values():  # compile + warm-up pass at the benchmark settings
                 cvx.set_params(**kw)
