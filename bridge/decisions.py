@@ -61,6 +61,7 @@ class DecisionRecord:
                     "why": info.get("why", ""),
                     "least_harm": lh,
                     "rejected": dict(rejected),
+                    "blockers": dict(info.get("blockers", {})),
                 }
             )
         self._last = key

@@ -67,7 +67,10 @@ class RoadUser:
 @dataclass(frozen=True)
 class EgoOnRoad:
     """The ego projected on the reference: CG arc length s_m and offset e_y_m [m]; v_mps the speed it keeps
-    over the manoeuvre [m/s]; footprint length, width and the CG's distance to the front bumper [m]."""
+    over the manoeuvre [m/s], or, against the users ahead of it now, v_ahead_mps (e.g. the fastest it may
+    get: a plan speeding up closes in sooner; or the slowest: it may follow a car ahead) and against those
+    behind it, v_behind_mps (both tested for a user alongside now); footprint length, width and the CG's
+    distance to the front bumper [m]."""
 
     s_m: float
     e_y_m: float
@@ -75,6 +78,8 @@ class EgoOnRoad:
     length_m: float
     width_m: float
     cg_to_front_m: float
+    v_ahead_mps: float | None = None  # the speed it closes in on users ahead with (None: v_mps)
+    v_behind_mps: float | None = None  # the speed users behind close in on it at (None: v_mps)
 
     @property
     def rear_m(self) -> float:
@@ -118,14 +123,29 @@ class RoomVerdict:
 
 
 def _conflict(ego: EgoOnRoad, user: RoadUser, win: RoomWindow, mg: RoomMargins) -> tuple[float, float] | None:
-    """(t, bumper gap at t) of the first time in the window at which `user` is too close to the ego along
-    the road, or None. d(t) = s_user - s_ego = d0 + dv t; too close: -(rear + l/2 + need_behind) < d <
-    front + l/2 + need_ahead, with need_behind the user's headway (it follows) and need_ahead the ego's."""
+    """The earliest `_conflict_at` with the ego's speed against that user: v_ahead for a user ahead of it
+    now, v_behind for one behind, both for one alongside now."""
+    va = ego.v_mps if ego.v_ahead_mps is None else ego.v_ahead_mps
+    vb = ego.v_mps if ego.v_behind_mps is None else ego.v_behind_mps
+    d0 = user.s_m - ego.s_m
+    alongside = -(ego.rear_m + 0.5 * user.length_m) < d0 < ego.cg_to_front_m + 0.5 * user.length_m
+    speeds = {va, vb} if alongside else ({va} if d0 > 0.0 else {vb})
+    found = [h for h in (_conflict_at(ego, v, user, win, mg) for v in speeds) if h is not None]
+    return min(found) if found else None
+
+
+def _conflict_at(
+    ego: EgoOnRoad, v_ego: float, user: RoadUser, win: RoomWindow, mg: RoomMargins
+) -> tuple[float, float] | None:
+    """(t, bumper gap at t) of the first time in the window at which `user` is too close to the ego (at
+    speed v_ego) along the road, or None. d(t) = s_user - s_ego = d0 + dv t; too close: -(rear + l/2 +
+    need_behind) < d < front + l/2 + need_ahead, with need_behind the user's headway (it follows) and
+    need_ahead the ego's."""
     half = 0.5 * user.length_m
     lo = -(ego.rear_m + half + mg.headway_s * max(user.v_mps, 0.0) + mg.min_gap_m)
-    hi = ego.cg_to_front_m + half + mg.headway_s * max(ego.v_mps, 0.0) + mg.min_gap_m
+    hi = ego.cg_to_front_m + half + mg.headway_s * max(v_ego, 0.0) + mg.min_gap_m
     d0 = user.s_m - ego.s_m
-    dv = user.v_mps - ego.v_mps
+    dv = user.v_mps - v_ego
     t0, t1 = win.t_enter_s, win.t_end_s
     da, db = d0 + dv * t0, d0 + dv * t1
     if max(da, db) <= lo or min(da, db) >= hi:

@@ -6,8 +6,8 @@ TrackingQP, so each keeps its own solver workspace and warm start):
   * "behind": stay behind the nearest one (its "behind" line, braking in lane);
   * "left" / "right": pass it on that side (FCC then RCC, constraints docstring), together with the
     obstacles overlapping it laterally (a queue in one lane is passed on one side);
-  * "left+right" / "right+left": pass it on one side and the next obstacle ahead, which stands in that
-    side's band within the pass window, on the other (back into the first one's lane): a slalom.
+  * "left+right" / "right+left": pass it on one side and the next obstacle ahead, a stopped one standing
+    in that side's band within the pass window, on the other (back into the first one's lane): a slalom.
 A pass is only solved when there is room for it (module room: the band beside the obstacle that its
 FCC/RCC lines leave, out to the road edge, over the pass window, among every road user near it) and when
 the ego can still reach the side it needs before it reaches the obstacle (turning on the steering bound);
@@ -115,6 +115,13 @@ class Chosen:
     info: dict[str, Any] | None = None
 
 
+def qa_ref_speeds(pl: NominalMPC, st: Step) -> np.ndarray:
+    """The speed reference over the horizon [m/s] (v_ref, or the per-step targets a driver model sets)."""
+    if pl.v_ref_steps is not None:
+        return np.asarray(pl.v_ref_steps, dtype=float)
+    return np.array([float(pl.v_ref if pl.v_ref is not None else st.ego.vx)])
+
+
 def _room_reason(reason: str) -> str:
     return {"alongside": "no_room_alongside", "closing": "no_room_closing", "ahead": "no_room_ahead"}.get(
         reason, "no_room_too_narrow"
@@ -172,6 +179,7 @@ class Decider:
         prev_kind, prev_clean = self._prev.get(key, ("", False))
 
         rejected: dict[str, str] = {}
+        blockers: dict[str, str] = {}  # kind -> the road user that left no room
         todo: list[Manoeuvre] = []
         behind = Manoeuvre("behind", tuple((i, SideDecision(1 if ey0 >= pr.e_y else -1, "behind")) for i in lane_of), 0)
         past_line = s0 > pr.s - max(first.radius_m, ha0)
@@ -189,22 +197,27 @@ class Decider:
         for sd in sides:
             other: Side = -1 if sd > 0 else 1
             kind = "left" if sd > 0 else "right"
-            why, blocker, t_end = self._screen(pl, st, obs, first, lane_of, sd, ha0, hc0, ds, v_ob, set())
+            why, blocker, t_end = self._screen(
+                pl, st, obs, first, lane_of, sd, ha0, hc0, ds, v_ob, set(), incumbent=prev_kind == kind
+            )
             window_s = max(window_s, t_end)
             if why is None:
                 # starting off slowly (module docstring): the horizon ends before the ego could turn aside
                 # (turning on the steering bound), so the pass aims at its side from the start
                 side_need = max(hc0 - sd * (ey0 - pr.e_y), 0.0)
-                x_turn = math.sqrt(2.0 * side_need * veh.wheelbase_m / p.max_steer_rad)
+                x_turn = math.sqrt(2.0 * side_need * veh.wheelbase_m / pl.obstacle_rows.steer_bound_rad)
                 target = pr.e_y + sd * w if travel < x_turn else None
                 modes = tuple((i, SideDecision(sd, "fcc")) for i in lane_of)
                 todo.append(Manoeuvre(kind, modes, sd, target))
                 continue
             rejected[kind] = why
-            # a slalom: the blocker ahead in that side's band is passed on the other side
+            if blocker is not None:
+                blockers[kind] = blocker
+            # a slalom: the stopped car ahead in that side's band is passed on the other side (back into the
+            # first one's lane); not a moving one (between a queue in that lane and the first obstacle)
             if why == "no_room_ahead" and blocker is not None:
                 j = next((k for k, s in enumerate(obs.sel) if s.obstacle.id == blocker), None)
-                if j is not None and j not in lane_of:
+                if j is not None and j not in lane_of and obs.sel[j].obstacle.v < MOVING_MPS:
                     why2, _, _ = self._screen(pl, st, obs, first, lane_of, sd, ha0, hc0, ds, v_ob, {blocker})
                     slalom = f"{kind}+{'right' if sd > 0 else 'left'}"
                     if why2 is None:
@@ -242,7 +255,7 @@ class Decider:
             if not solved:
                 e0 = done[0]
                 self._remember(key, obs, e0.m, False, pl)
-                info = self._info(key, e0, done, rejected, "no candidate solved", False, unavoidable)
+                info = self._info(key, e0, done, rejected, "no candidate solved", False, unavoidable, blockers)
                 return Chosen(e0.qa, e0.qp, e0.res, info)
             chosen = min(
                 solved,
@@ -259,8 +272,8 @@ class Decider:
                 rejected.setdefault(e.m.kind, "collides" if e.hits or not e.ok else "costlier")
                 if not e.ok:
                     rejected[e.m.kind] = "infeasible"
-        self._remember(key, obs, chosen.m, not chosen.hits, pl)
-        info = self._info(key, chosen, done, rejected, why_chosen, least_harm, unavoidable)
+        self._remember(key, obs, chosen.m, not chosen.hits and chosen.road_m <= ROAD_TOL_M, pl)
+        info = self._info(key, chosen, done, rejected, why_chosen, least_harm, unavoidable, blockers)
         return Chosen(chosen.qa, chosen.qp, chosen.res, info)
 
     # ------------------------------------------------------------------ pieces
@@ -290,6 +303,7 @@ class Decider:
         ds: float,
         v_ob: float,
         also_skip: set[str],
+        incumbent: bool = False,
     ) -> tuple[str | None, str | None, float]:
         """(None, None, t_end) when a pass on side sd is worth a QP, else (reason, blocker id, t_end): can the
         ego still get to that side before it reaches the obstacle, and is there room in the band beside it
@@ -299,7 +313,8 @@ class Decider:
         vx, ey0 = float(st.xi0[2]), obs.ey0
         half_w = 0.5 * veh.width_m
         # reach: sideways by (h_across - the offset the ego already has) before its CG is h_along from the
-        # obstacle's centre, turning at the tightest curvature the steering bound allows (small angles)
+        # obstacle's centre, from its heading, turning at the tightest curvature the steering bound allows
+        # (small angles)
         t_pass = (ds + first.radius_m + ha0) / max(vx - v_ob, MIN_CLOSING_MPS)
         t_end = min(p.pass_window_max_s, max(t_pass, 0.0))
         need = hc0 - sd * (ey0 - pr.e_y)
@@ -314,7 +329,10 @@ class Decider:
                 travel = x
             else:
                 travel = x * vx / closing if closing > 1e-6 else math.inf
-            if 0.5 * travel * travel * p.max_steer_rad / veh.wheelbase_m < need - REACH_TOL_M:
+            # sideways over that travel: along the ego's heading relative to the road, plus the tightest turn
+            heading = sd * float(st.xi0[3] - st.rpsi[0])
+            reach = travel * heading + 0.5 * travel * travel * pl.obstacle_rows.steer_bound_rad / veh.wheelbase_m
+            if math.isfinite(travel) and reach < need - REACH_TOL_M:
                 return "cannot_reach", None, t_end
         # room: the band beside the obstacle that its FCC/RCC lines leave, out to the road edge
         lw = float(np.interp(pr.s, obs.ref.s, obs.ref.left_width))
@@ -333,7 +351,13 @@ class Decider:
         users = [u for u in obs.users if u.id not in skip]
         # the ego's reach both ways along the road, as the rows' inflated boxes have it (h_along)
         reach = max(veh.cg_to_front_bumper_m, veh.length_m - veh.cg_to_front_bumper_m)
-        ego = EgoOnRoad(st.s0, ey0, vx, 2.0 * reach, veh.width_m, reach)
+        # against the cars ahead in the band: a pass taken up anew must have room also if the ego speeds up
+        # towards v_ref; the one under way keeps it while the ego may slow down behind them and still pass
+        # the obstacle (hysteresis: the room check does not chatter at its edge); against those behind: the
+        # ego's speed
+        v_top = max(min(float(np.max(qa_ref_speeds(pl, st))), vx + st.a_max * t_end), vx)
+        v_slow = min(vx, max(v_ob + MIN_CLOSING_MPS, 0.0))
+        ego = EgoOnRoad(st.s0, ey0, vx, 2.0 * reach, veh.width_m, reach, v_slow if incumbent else v_top, vx)
         verdict = room_in_band(
             band,
             users,
@@ -420,6 +444,20 @@ class Decider:
                 if any(obs.sel[i].obstacle.id == s.obstacle.id for i, _ in m.modes) or j in obs.decide:
                     v_along = s.obstacle.v * math.cos(s.proj.e_psi)
                     e.impact_mps = max(e.impact_mps, float(xi[ks[0], 2]) - v_along)
+        # after the horizon: an obstacle the candidate stays behind that the ego can no longer stop for from
+        # its terminal state at the braking bound (the horizon can end before the contact)
+        a_brake = -float(qc["u_lo"][-1, 1])
+        c, sn = math.cos(st.rpsi[-1]), math.sin(st.rpsi[-1])
+        for i, d in m.modes:
+            s = obs.sel[i]
+            if d.mode != "behind" or s.obstacle.id in e.hits or a_brake <= 0.0:
+                continue
+            ahead = (poses[0][i, -1] - xi[-1, 0]) * c + (poses[1][i, -1] - xi[-1, 1]) * sn
+            gap_n = ahead - 0.5 * s.obstacle.length - veh.cg_to_front_bumper_m
+            v_rel = float(xi[-1, 2]) - s.obstacle.v * math.cos(s.proj.e_psi)
+            if v_rel > 0.0 and gap_n < v_rel * v_rel / (2.0 * a_brake):
+                e.hits[s.obstacle.id] = pl.horizon + 1
+                e.impact_mps = max(e.impact_mps, math.sqrt(max(v_rel * v_rel - 2.0 * a_brake * max(gap_n, 0.0), 0.0)))
         return e
 
     @staticmethod
@@ -498,6 +536,7 @@ class Decider:
         why: str,
         least_harm: bool,
         unavoidable: set[str],
+        blockers: dict[str, str],
     ) -> dict[str, Any]:
         return {
             "obstacle": key,
@@ -517,5 +556,6 @@ class Decider:
                 for e in done
             },
             "rejected": dict(rejected),
+            "blockers": dict(blockers),
             "qps": len(done),
         }

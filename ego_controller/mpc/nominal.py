@@ -92,7 +92,7 @@ class NominalMPC:
         self.decider = Decider(self._new_qp, self.qp)
         self.v_ref_fixed = v_ref_mps
         self.prediction = PredictionModel(self.p, self.vehicle, self.horizon)
-        self.obstacle_rows = ObstacleRows(self.p, self.lead, self.vehicle, self.horizon)
+        self.obstacle_rows = ObstacleRows(self.p, self.lead, self.vehicle, self.horizon, self._heading_bound())
         self.reset()
         v = self.vehicle
         self._front = v.cg_to_front_bumper_m
@@ -278,6 +278,11 @@ class NominalMPC:
     def _customise(self, st: Step, qa: dict[str, Any]) -> None:
         """Hook: change the QP arguments of this step (model, affine terms, targets, extra rows,
         tightening). The nominal planner changes nothing."""
+
+    def _heading_bound(self) -> float:
+        """Hook: the largest heading relative to the road [rad] this planner's plans keep (its heading rows):
+        the nominal's max_planning_heading_rad (constraints.heading_rows)."""
+        return self.p.max_planning_heading_rad
 
     def _row_tightening(self, ax: np.ndarray, ay: np.ndarray) -> np.ndarray | float:
         """Hook: how much `_customise` tightened half-planes ax x + ay y <= b of this step (b is lowered by

@@ -98,15 +98,19 @@ class StepObstacles(NamedTuple):
     poses: tuple[np.ndarray, np.ndarray, np.ndarray] | None  # cx, cy, psi
 
 
-def pass_radius(radius_m: float, half_along_m: float, half_across_m: float, max_heading_rad: float) -> float:
+FCC_SLOPE_SHARE = 0.75  # the FCC line's slope at low speed: this share of the planner's heading bound
+
+
+def pass_radius(radius_m: float, half_along_m: float, half_across_m: float, heading_bound_rad: float) -> float:
     """The safety radius R of an obstacle's FCC/RCC/behind lines, raised at low speed so that a pass stays
-    possible: R >= h_along + h_across / tan(max_heading). The FCC line from P3 (R behind the centre) past
-    the inflated box's corner is then no steeper than the planner's largest relative heading; below it (at
+    possible: R >= h_along + h_across / tan(FCC_SLOPE_SHARE heading_bound). The FCC line from P3 (R behind
+    the centre) past the inflated box's corner is then less steep than the largest relative heading the
+    planner allows itself (its heading rows; the share leaves it room to turn onto the line); below it (at
     R = L_c = 6.2 m at standstill) the line that clears the corner passes ~8 m beside the obstacle
     (collision_rows' W), a pass no road has room for."""
-    if max_heading_rad <= 0.0:
+    if heading_bound_rad <= 0.0:
         return radius_m
-    return max(radius_m, half_along_m + half_across_m / math.tan(max_heading_rad))
+    return max(radius_m, half_along_m + half_across_m / math.tan(FCC_SLOPE_SHARE * heading_bound_rad))
 
 
 def start_off_distance(slope: float, wheelbase_m: float, max_steer_rad: float) -> float:
@@ -120,8 +124,21 @@ def start_off_distance(slope: float, wheelbase_m: float, max_steer_rad: float) -
 class ObstacleRows:
     """The obstacle rows of a planner with these parameters; keeps the sticky decisions between steps."""
 
-    def __init__(self, mpc: MPCParams, lead: LeadVehicleParams, vehicle: VehicleParams, horizon: int):
+    def __init__(
+        self,
+        mpc: MPCParams,
+        lead: LeadVehicleParams,
+        vehicle: VehicleParams,
+        horizon: int,
+        heading_bound_rad: float | None = None,
+    ):
+        """heading_bound_rad: the largest heading relative to the road the planner's plans keep (its heading
+        rows; None: MPCParams.max_planning_heading_rad), for `pass_radius`."""
         self.p = mpc
+        self.heading_bound = mpc.max_planning_heading_rad if heading_bound_rad is None else heading_bound_rad
+        # the steering bound of the planner's QP at low speed [rad] (a planner that tightens it sets its own):
+        # how sharply a pass can start off (start_off_distance, and module candidates' reach)
+        self.steer_bound_rad = mpc.max_steer_rad
         self.lead = lead
         self.vehicle = vehicle
         self.horizon = horizon
@@ -174,9 +191,7 @@ class ObstacleRows:
         for ob, pr, lw, rw in zip(obstacles, prs, lws, rws, strict=True):
             ds = pr.s - s0
             ha0, hc0 = inflated_extents(0.5 * ob.length, 0.5 * ob.width, reach, self.half_w, p.lateral_margin_m)
-            R = pass_radius(
-                safety_radius(vx, ob.v, p.t_gap_s, ob.length, self.lead.lr_m), ha0, hc0, p.max_planning_heading_rad
-            )
+            R = pass_radius(safety_radius(vx, ob.v, p.t_gap_s, ob.length, self.lead.lr_m), ha0, hc0, self.heading_bound)
             if not (-R - ob.length - REACH_MARGIN_M <= ds <= horizon_m + R + REACH_MARGIN_M):
                 continue
             if not (-rw - LATERAL_REACH_M <= pr.e_y <= lw + LATERAL_REACH_M):
@@ -270,9 +285,9 @@ class ObstacleRows:
             extra = 0.0
             if decide and decide[-1] == len(sel):  # an obstacle it may stop behind: room to start off again
                 ha0, hc0 = inflated_extents(0.5 * ob.length, 0.5 * ob.width, reach, self.half_w, p.lateral_margin_m)
-                R0 = pass_radius(0.0, ha0, hc0, p.max_planning_heading_rad)  # at standstill
+                R0 = pass_radius(0.0, ha0, hc0, self.heading_bound)  # at standstill
                 w0 = pass_offset(ha0, hc0, R0, p.lateral_safety_w_m)
-                extra = start_off_distance(w0 / R0, self.vehicle.wheelbase_m, p.max_steer_rad)
+                extra = start_off_distance(w0 / R0, self.vehicle.wheelbase_m, self.steer_bound_rad)
             sel.append(Selected(2 + j, ob, pr, R, dec, extra))
         if sel:
             self.halfplanes(hz, ref, sel, hp, active)

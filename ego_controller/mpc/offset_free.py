@@ -189,6 +189,10 @@ class OffsetFreeMPC(NominalMPC):
     def _plan_info(self, st: Step) -> dict[str, Any]:
         return {"d_hat": [float(x) for x in self.d_hat]}
 
+    def _heading_bound(self) -> float:
+        """Its |e_psi| rows' bound (paper off:const), where it is tighter than the footprint inflation's."""
+        return min(self.of.e_psi_max_rad, self.p.max_planning_heading_rad)
+
     def _fallback(self, ego: EgoState, ref: Reference, status: str, proj: Projection | None = None) -> Plan:
         self._last = None  # the applied input is not the model's: no prediction to compare with
         return super()._fallback(ego, ref, status, proj)

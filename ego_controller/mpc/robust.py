@@ -77,6 +77,11 @@ class RobustMPC(NominalMPC):
             float(v): tube_sets(TubeKey(float(v), self.vehicle, self.p, self.rp)) for v in self.bands
         }
         self._log_bands = np.log(self.bands)
+        # its tightened steering bound at low speed (the lowest band's U_bar, floored as in _customise): how
+        # sharply it can start off round an obstacle (obstacle_rows.start_off_distance, candidates' reach)
+        low = self.sets[float(self.bands[0])]
+        d_step = min(self.p.max_steer_rad, float(low.u_hi[0]))
+        self.obstacle_rows.steer_bound_rad = max(d_step - float(low.kz_hi[0]), self.rp.min_input_fraction * d_step)
         self._powers: dict[float, np.ndarray] = {}  # A_K^k, k = 0 .. N, per band
         for v, ts in self.sets.items():
             P = [np.eye(4)]
@@ -167,6 +172,11 @@ class RobustMPC(NominalMPC):
         rows[:, 3, 2], rows[:, 3, 3] = -sc, -sc * (pmax_lo + rpsi)
         qa["state_rows"] = rows
         self._step = TubeStep(band, ts, xbar0)
+
+    def _heading_bound(self) -> float:
+        """X's |e_psi| bound (label const:Robsut; the tube tightens it further), where it is tighter than the
+        footprint inflation's."""
+        return min(self.rp.e_psi_max_rad, self.p.max_planning_heading_rad)
 
     def _row_tightening(self, ax: np.ndarray, ay: np.ndarray) -> np.ndarray | float:
         """h_Z(a) of half-planes a = (ax, ay) with this step's tube (as `_customise` tightened the others)."""
