@@ -231,7 +231,9 @@ def _resolve(src_dir: Path, src: str, key: str, value: str) -> Path:
 
 
 def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
-    """Read and validate a scenario file. overrides: dotted keys -> values (e.g. CLI flags or a sweep)."""
+    """Read and validate a scenario file. overrides: dotted keys -> values (e.g. CLI flags or a sweep); a
+    key of a list of tables names one by index, "obstacle[1].pos" (without: the first), and
+    "obstacle.count" keeps the first n obstacles (applied after the others)."""
     path = Path(path)
     src = str(path)
     try:
@@ -244,13 +246,30 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{src}: TOML syntax error: {exc}") from None
-    for dotted, value in (overrides or {}).items():
+    for dotted, value in sorted((overrides or {}).items(), key=lambda kv: kv[0] == "obstacle.count"):
         sec, _, key = dotted.partition(".")
+        if dotted == "obstacle.count":  # keep the first `value` obstacles (a sweep over how many there are)
+            obs = data.get("obstacle", [])
+            obs = [obs] if isinstance(obs, dict) else obs
+            if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= len(obs):
+                raise ConfigError(f"{src}: obstacle.count: expected an integer 0..{len(obs)}, got {value!r}")
+            data["obstacle"] = obs[:value]
+            continue
+        index = 0
+        if sec.endswith("]") and "[" in sec:  # obstacle[2].pos: the third [[obstacle]] table
+            sec, _, idx = sec[:-1].partition("[")
+            if not idx.isdigit():
+                raise ConfigError(f"{src}: {dotted}: expected an index such as {sec}[1].{key}")
+            index = int(idx)
         table = data.setdefault(sec, {})
-        if isinstance(table, list):  # [[ego]] / [[obstacle]]: the override applies to the first one
+        if isinstance(table, list):  # [[ego]] / [[obstacle]]: the override applies to the first one (or [index])
             if not table:
                 table.append({})
-            table = table[0]
+            if index >= len(table):
+                raise ConfigError(f"{src}: {dotted}: there are {len(table)} [[{sec}]] tables (index 0..{len(table) - 1})")
+            table = table[index]
+        elif index:
+            raise ConfigError(f"{src}: {dotted}: [{sec}] is one table, not a list")
         table[key] = value
     for sec in data:
         if sec not in SCHEMA:

@@ -1,0 +1,48 @@
+"""The shipped decision scenarios (sumo_nets/scenarios/decisions/) in SUMO for every planner: a car alongside
+plus a stopped car on either side at 80 and 100 km/h, two stopped cars staggered in two lanes, a cut-in, a
+slow truck with a queue in the next lane, stopping behind a stopped car and driving round it once the lane is
+free. Every run: completed, no collision (footprints and SUMO), no road departure; the decisions are in the
+summary. Stop then go: the ego ends the run past the stopped car."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from ecas.ego_controller.mpc.registry import PLANNERS
+from ecas.tools.run import run_scenario
+from ecas.tools.scenario import load_scenario
+
+ROOT = Path(__file__).resolve().parents[2]
+DIR = ROOT / "sumo_nets" / "scenarios" / "decisions"
+NAMES = sorted(p.stem for p in DIR.glob("*.toml"))
+
+
+def test_the_decision_scenarios_are_shipped():
+    """Every case the decision logic is tested on in SUMO is there."""
+    want = {f"alongside_{side}_{v}" for side in ("left", "right") for v in (80, 100)}
+    assert want | {"staggered_stopped", "cut_in", "slow_truck_queue", "stop_then_go"} <= set(NAMES)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("planner", list(PLANNERS))
+@pytest.mark.parametrize("name", NAMES)
+def test_decision_scenario(name, planner, tmp_path):
+    """No collision (the project's footprint check and SUMO's), no road departure, completed; the run
+    records its decisions (at least one period with a decision)."""
+    sc = load_scenario(DIR / f"{name}.toml", {"controller.planner": planner})
+    s = run_scenario(sc, tmp_path, plots=False, quiet=True)
+    assert s["planner"] == planner and s["completed"], s["end_reason"]
+    assert not s["collision"] and s["sumo_collisions"] == 0, (s["min_gap_m"], s["impact_obstacle"])
+    assert not s["road_departure"], s["max_abs_ey_m"]
+    assert sum(s["decisions"]["chosen_periods"].values()) > 0
+    if name == "stop_then_go":
+        import numpy as np
+
+        from ecas.bridge.engine import TRACE_COLUMNS
+
+        trace = np.genfromtxt(tmp_path / "trace.csv", delimiter=",", skip_header=1)
+        v, s_ego = trace[:, TRACE_COLUMNS.index("vx")], trace[:, TRACE_COLUMNS.index("s")]
+        assert np.min(v) < 1.0  # it stopped (or nearly) behind the stopped car ...
+        assert s_ego[-1] > 260.0  # ... and went round it (its centre at s = 252 m)
