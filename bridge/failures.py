@@ -15,6 +15,13 @@ A planner period *fails* when
         in lane, the least impact speed;
       * it only meets something from behind or beside (braking would not help): the plan is kept
         (PLAN), counted, and counts towards the MRM only if the plan's own overlap is ahead of the ego.
+    A least-harm plan that passes (Plan.info["decision"]: every candidate manoeuvre of the planner collides,
+    and the one chosen meets only the obstacles it names unavoidable, braking at its limit beside them:
+    ecas.ego_controller.mpc.candidates) is the planner's decision and is kept (PLAN), counted towards the
+    MRM; a least-harm plan that stays in lane goes to EBRAKE as above (the same lane, braking harder).
+The obstacles move at constant speed along the reference (their lane), as the planner predicts them; a
+straight line along their heading would put a car beside the ego on a curve into the ego's lane within the
+horizon (1.5 m of drift in 35 m on R = 400 m).
 Every failure is counted by kind (FAILURE_KINDS; the first FAILURE_LOG_MAX one by one).
 
 After MRM_AFTER_FAILURES = K = 7 consecutive failures that count, the engine stops asking the planner
@@ -94,10 +101,16 @@ def lane_hold_states(plan: Plan, ref: Reference, pr: Projection, meas: VehicleMe
 
 
 def first_collision(
-    st: np.ndarray, obstacles: list[Obstacle], vehicle: VehicleParams, centre_offset_m: float, ts: float
+    st: np.ndarray,
+    obstacles: list[Obstacle],
+    vehicle: VehicleParams,
+    centre_offset_m: float,
+    ts: float,
+    ref: Reference | None = None,
 ) -> Obstacle | None:
-    """The first obstacle whose footprint the states (N+1, 4) [x, y, v, psi] overlap (obstacles at
-    constant velocity) at some step of the horizon, or None. centre_offset_m: the ego's geometric
+    """The first obstacle whose footprint the states (N+1, 4) [x, y, v, psi] overlap at some step of the
+    horizon, or None: the obstacles at constant speed along the reference (their lane, keeping their offset
+    and heading to it) when ref is given, else at constant velocity. centre_offset_m: the ego's geometric
     centre ahead of its CG."""
     if not obstacles:
         return None
@@ -110,16 +123,33 @@ def first_collision(
         r = ego_r + 0.5 * math.hypot(ob.length, ob.width)
         if math.hypot(ob.x - st[0, 0], ob.y - st[0, 1]) > reach + abs(ob.v) * n * ts + r + co:
             continue
+        path = _along_lane(ref, ob, n, ts) if ref is not None else None
         for k in range(1, n + 1):
-            ox, oy = ob.at(k * ts)
+            if path is None:
+                ox, oy = ob.at(k * ts)
+                opsi = ob.psi
+            else:
+                ox, oy, opsi = path[0][k - 1], path[1][k - 1], path[2][k - 1]
             ex, ey, epsi = float(st[k, 0]), float(st[k, 1]), float(st[k, 3])
             cx, cy = ex + co * math.cos(epsi), ey + co * math.sin(epsi)
             if math.hypot(cx - ox, cy - oy) > r:
                 continue
             fp = footprint(ex, ey, epsi, v.length_m, v.width_m, co)
-            if rect_gap(fp, footprint(ox, oy, ob.psi, ob.length, ob.width)) <= 0.0:
+            if rect_gap(fp, footprint(ox, oy, opsi, ob.length, ob.width)) <= 0.0:
                 return ob
     return None
+
+
+def _along_lane(ref: Reference, ob: Obstacle, n: int, ts: float) -> tuple[list[float], list[float], list[float]]:
+    """(x, y, psi) of the obstacle at steps 1..n moving at its speed along the reference, keeping its e_y and
+    e_psi (as the planner's obstacle rows predict it)."""
+    pr = ref.project(ob.x, ob.y, ob.psi)
+    v_along = ob.v * math.cos(pr.e_psi)
+    d = ref.sample(np.minimum(pr.s + v_along * ts * np.arange(1, n + 1), float(ref.s[-1])))
+    psi = d["psi"]
+    xs = d["x"] - pr.e_y * np.sin(psi)
+    ys = d["y"] + pr.e_y * np.cos(psi)
+    return xs.tolist(), ys.tolist(), (psi + pr.e_psi).tolist()
 
 
 class FailureMonitor:
@@ -143,7 +173,16 @@ class FailureMonitor:
         self.mrm: MrmLatch | None = None
 
     def collides(self, st: np.ndarray, obstacles: list[Obstacle]) -> Obstacle | None:
-        return first_collision(st, obstacles, self.vehicle, self.centre_offset_m, self.ts)
+        return first_collision(st, obstacles, self.vehicle, self.centre_offset_m, self.ts, self.ref)
+
+    def _least_harm_pass(self, plan: Plan, obstacles: list[Obstacle]) -> bool:
+        """The plan is the planner's least-harm pass: its decision says least harm, it leaves the lane
+        (not "behind"), and it overlaps no obstacle other than those it names unavoidable."""
+        dec = plan.info.get("decision") or {}
+        if not dec.get("least_harm") or dec.get("chosen") in (None, "behind"):
+            return False
+        unavoidable = set(dec.get("unavoidable", []))
+        return self.collides(plan.states, [ob for ob in obstacles if ob.id not in unavoidable]) is None
 
     def judge(
         self, plan: Plan, t_plan: float, obstacles: list[Obstacle], meas: VehicleMeasurement, pr: Projection
@@ -163,17 +202,18 @@ class FailureMonitor:
             hit = self.collides(plan.states, obstacles)
             if hit is not None:
                 kind = "collision_predicted"
-                lh_states = lane_hold_states(plan, self.ref, pr, meas, self.ts)
-                lh = self.collides(lh_states, obstacles)
-                if lh is None:  # the lane is clear: a handled failure that does not count towards the MRM
-                    mode = PeriodMode.LANE_HOLD
-                    self.lane_hold_periods += 1
-                    counts = False
-                elif ahead(lh, meas.X, meas.Y, meas.psi):  # the lane ahead is not clear either
-                    mode = PeriodMode.EBRAKE
-                    self.ebrake_periods += 1
-                else:  # only something from behind or beside: braking would not help; the plan, counted
-                    counts = ahead(hit, meas.X, meas.Y, meas.psi)
+                if not self._least_harm_pass(plan, obstacles):  # (that one: kept, counted; docstring)
+                    lh_states = lane_hold_states(plan, self.ref, pr, meas, self.ts)
+                    lh = self.collides(lh_states, obstacles)
+                    if lh is None:  # the lane is clear: a handled failure that does not count towards the MRM
+                        mode = PeriodMode.LANE_HOLD
+                        self.lane_hold_periods += 1
+                        counts = False
+                    elif ahead(lh, meas.X, meas.Y, meas.psi):  # the lane ahead is not clear either
+                        mode = PeriodMode.EBRAKE
+                        self.ebrake_periods += 1
+                    else:  # only something from behind or beside: braking would not help; the plan, counted
+                        counts = ahead(hit, meas.X, meas.Y, meas.psi)
         if kind is None:
             self.streak = []
             return Verdict(mode)

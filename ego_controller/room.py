@@ -11,8 +11,9 @@ A road user blocks the band when both hold:
   * laterally: its footprint [e_y - w/2, e_y + w/2] reaches into the band so that no slot of the band
     left free by the blocking users is wide enough for the ego's width plus the lateral margin on each
     side (`RoomMargins.lateral_margin_m`, the constraints' clearance);
-  * longitudinally: at some time t of [t_enter, t_end] (the ego in the band) the bumper gap between the
-    two is below the gap the follower needs: `headway_s` times the follower's speed plus `min_gap_m`
+  * longitudinally: at some time t of [t_enter, t_end] (the ego in the band; for a user ahead that the ego
+    catches up with before its CG reaches s_end, also later) the bumper gap between the two is below the
+    gap the follower needs: `headway_s` times the follower's speed plus `min_gap_m`
     (the car behind must not have to brake for the ego cutting in; the ego must not cut in behind a car
     closer than its own headway). Relative motion is linear in t, so the test is an interval test.
 The reason names the kind of conflict (`RoomReason`): a user overlapping the ego longitudinally now is
@@ -90,10 +91,13 @@ class EgoOnRoad:
 @dataclass(frozen=True)
 class RoomWindow:
     """When the ego is in the band [s]: from t_enter_s (the earliest it can get there) to t_end_s (the
-    manoeuvre is over), both from now."""
+    manoeuvre is over), both from now; and, optionally, where: until its CG reaches s_end_m [m] (a pass
+    ends beyond the obstacle, however long that takes): a user ahead that the ego catches up with before
+    then blocks too, also after t_end_s."""
 
     t_enter_s: float
     t_end_s: float
+    s_end_m: float | None = None
 
     def __post_init__(self) -> None:
         if not (0.0 <= self.t_enter_s <= self.t_end_s and math.isfinite(self.t_end_s)):
@@ -147,6 +151,10 @@ def _conflict_at(
     d0 = user.s_m - ego.s_m
     dv = user.v_mps - v_ego
     t0, t1 = win.t_enter_s, win.t_end_s
+    if win.s_end_m is not None and d0 > 0.0 and dv < 0.0:  # a user ahead it catches up with before s_end
+        t_catch = (hi - d0) / dv  # when d falls to hi (later than t1: no conflict within the time window)
+        if t_catch > t1 and ego.s_m + v_ego * t_catch <= win.s_end_m:
+            return t_catch, hi - ego.cg_to_front_m - half
     da, db = d0 + dv * t0, d0 + dv * t1
     if max(da, db) <= lo or min(da, db) >= hi:
         return None

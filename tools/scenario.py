@@ -266,7 +266,9 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
             if not table:
                 table.append({})
             if index >= len(table):
-                raise ConfigError(f"{src}: {dotted}: there are {len(table)} [[{sec}]] tables (index 0..{len(table) - 1})")
+                raise ConfigError(
+                    f"{src}: {dotted}: there are {len(table)} [[{sec}]] tables (index 0..{len(table) - 1})"
+                )
             table = table[index]
         elif index:
             raise ConfigError(f"{src}: {dotted}: [{sec}] is one table, not a list")

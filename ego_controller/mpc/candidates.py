@@ -362,7 +362,7 @@ class Decider:
             band,
             users,
             ego,
-            RoomWindow(t_enter, max(t_enter, t_end)),
+            RoomWindow(t_enter, max(t_enter, t_end), pr.s + first.radius_m + ha0),  # the pass ends R past it
             RoomMargins(m, p.behind_headway_s, p.room_min_gap_m),
         )
         if verdict.free:

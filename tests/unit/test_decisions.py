@@ -53,7 +53,8 @@ def overlap_steps(ref: Reference, plan: Plan, ob: Obstacle, tol_m: float = 0.0) 
         ox, oy = float(d["x"]) - pr.e_y * math.sin(psi), float(d["y"]) + pr.e_y * math.cos(psi)
         x, y, _, h = plan.states[k]
         gap = rect_gap(
-            footprint(x, y, h, VEH.length_m, VEH.width_m, OFFSET), footprint(ox, oy, psi + pr.e_psi, ob.length, ob.width)
+            footprint(x, y, h, VEH.length_m, VEH.width_m, OFFSET),
+            footprint(ox, oy, psi + pr.e_psi, ob.length, ob.width),
         )
         n += gap < -tol_m
     return n

@@ -111,3 +111,44 @@ def test_the_log_is_bounded_and_k_is_validated():
     for bad in (0, 1.5, True, "7"):
         with pytest.raises(ConfigError, match="mrm_after_failures"):
             FailureMonitor(REF, VehicleParams(), TS, mrm_after=bad)  # type: ignore[arg-type]
+
+
+def test_a_car_beside_on_a_curve_is_predicted_along_its_lane():
+    """A tight curve to the right (R = 150 m), the ego on its lane centre at 25 m/s with a plan along it, a
+    car 3.5 m to its right (the inside) beside it at the same speed. Along its lane (the judgement's prediction) the car stays beside
+    the ego: no collision predicted, the plan is followed. Extrapolated straight along its heading it drifts
+    into the ego's lane ((25 x 1.4)^2 / (2 x 150) = 4.1 m outwards within the horizon): it would be."""
+    from ecas.bridge.failures import first_collision
+    from ecas.ego_controller.reference import Reference
+
+    ref = Reference.from_curvature([(600.0, -1.0 / 150.0, -1.0 / 150.0)], left_width=5.25, right_width=5.25)
+    v = 25.0
+    d = ref.sample(100.0 + v * TS * np.arange(15))
+    states = np.column_stack([d["x"], d["y"], np.full(15, v), d["psi"]])
+    c = ref.sample(100.0)
+    psi = float(c["psi"])
+    beside = Obstacle(float(c["x"]) + 3.5 * math.sin(psi), float(c["y"]) - 3.5 * math.cos(psi), psi, v, 4.5, 1.8, "b")
+    veh = VehicleParams()
+    off = veh.cg_to_front_bumper_m - 0.5 * veh.length_m
+    assert first_collision(states, [beside], veh, off, TS) is beside
+    assert first_collision(states, [beside], veh, off, TS, ref) is None
+    fm = FailureMonitor(ref, veh, TS)
+    meas = Plant(x=float(c["x"]), y=float(c["y"]), psi=psi, vx=v).measure()
+    verdict = fm.judge(Plan("solved", np.zeros((14, 2)), states), 0.0, [beside], meas, ref.project(c["x"], c["y"]))
+    assert verdict.mode is PeriodMode.PLAN and fm.counts["collision_predicted"] == 0
+
+
+def test_a_least_harm_pass_is_the_planners_decision():
+    """A plan that swerves right into a stopped car ahead (its footprint overlaps it) and says it is the
+    planner's least-harm pass with that car unavoidable: kept (PLAN), counted towards the MRM. The same plan
+    without that word, or naming another car unavoidable, goes to EBRAKE (the lane ahead is blocked)."""
+    meas, pr = _ego()
+    car = _ahead(30.0, e_y=-1.0, oid="stopped")
+    plan = _plan(e_y=-1.0)
+    plan.info["decision"] = {"least_harm": True, "chosen": "right", "unavoidable": ["stopped"]}
+    fm = FailureMonitor(REF, VehicleParams(), TS)
+    assert fm.judge(plan, 0.0, [car], meas, pr).mode is PeriodMode.PLAN
+    assert fm.counts["collision_predicted"] == 1 and fm.streak == ["collision_predicted"]
+    for info in ({}, {"least_harm": True, "chosen": "right", "unavoidable": ["other"]}):
+        plan.info["decision"] = info
+        assert FailureMonitor(REF, VehicleParams(), TS).judge(plan, 0.0, [car], meas, pr).mode is PeriodMode.EBRAKE

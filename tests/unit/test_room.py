@@ -104,3 +104,14 @@ def test_bad_bands_and_windows_are_refused():
         LateralBand(float("nan"), 1.0)
     with pytest.raises(ConfigError, match="RoomWindow"):
         RoomWindow(2.0, 1.0)
+
+
+def test_a_stopped_car_before_the_end_of_the_pass_blocks_after_the_time_window():
+    """The stopped car 60 m ahead of the first test, with a window of 1.5 s that does not reach it: free;
+    with the pass ending at s = 200 m (the ego's CG there), the ego catches up with it (at 1.93 s, its CG at
+    142 m) before the end: "ahead"; with the pass ending at s = 130 m it does not."""
+    stopped = [car(160.0, 0.0, cid="stopped")]
+    assert room_in_band(LEFT, stopped, EGO, RoomWindow(0.5, 1.5), MARGINS).free
+    v = room_in_band(LEFT, stopped, EGO, RoomWindow(0.5, 1.5, 200.0), MARGINS)
+    assert not v.free and v.reason == "ahead" and v.t_s == pytest.approx((60.0 - 17.61) / 22.0, abs=1e-9)
+    assert room_in_band(LEFT, stopped, EGO, RoomWindow(0.5, 1.5, 130.0), MARGINS).free
