@@ -124,9 +124,9 @@ def test_car_alongside_on_the_right_and_a_stopped_car_9m_ahead_never_accelerates
 def test_an_ego_stopped_behind_a_stopped_car_drives_round_it_once_the_lane_is_free(name):
     """The ego approaches a stopped car at 8 m/s with a car keeping pace beside it in the other lane, and
     replans on its own plans' states until it stands still ("behind" all the way once the car is in reach,
-    where that planner's behind line stops it); speed reference 50 km/h. Once the car beside is gone it chooses to pass on the
-    left: the first input accelerates and steers left, and no QP of the step runs to OSQP's iteration cap
-    (1000 with the backup solver behind it)."""
+    where that planner's behind line stops it); speed reference 50 km/h. Once the car beside is gone it
+    chooses to pass on the left: the first input accelerates and steers left, and no QP of the step runs
+    to OSQP's iteration cap (1000 with the backup solver behind it)."""
     pl = make_planner(name, v_ref_mps=50.0 * KMH)
     ego = ego_on(TWO, 100.0, 0.0, 8.0)
     stopped = on_road(TWO, stopped_ahead(100.0, 60.0), 0.0, 0.0, "stopped")

@@ -115,9 +115,10 @@ def test_the_log_is_bounded_and_k_is_validated():
 
 def test_a_car_beside_on_a_curve_is_predicted_along_its_lane():
     """A tight curve to the right (R = 150 m), the ego on its lane centre at 25 m/s with a plan along it, a
-    car 3.5 m to its right (the inside) beside it at the same speed. Along its lane (the judgement's prediction) the car stays beside
-    the ego: no collision predicted, the plan is followed. Extrapolated straight along its heading it drifts
-    into the ego's lane ((25 x 1.4)^2 / (2 x 150) = 4.1 m outwards within the horizon): it would be."""
+    car 3.5 m to its right (the inside) beside it at the same speed. Along its lane (the judgement's
+    prediction) the car stays beside the ego: no collision predicted, the plan is followed. Extrapolated
+    straight along its heading it drifts into the ego's lane ((25 x 1.4)^2 / (2 x 150) = 4.1 m outwards
+    within the horizon): it would be."""
     from ecas.bridge.failures import first_collision
     from ecas.ego_controller.reference import Reference
 
