@@ -71,6 +71,13 @@ REASONS = (
 )
 MIN_CLOSING_MPS = 1.0  # m/s, the pass window's relative speed floor (a pass of a car at the ego's speed)
 REACH_TOL_M = 0.1  # m, the reach test rejects a pass only when even the tightest turn misses by more than this
+# a stay-behind QP (a line across the road on the predicted positions, the speeds braking to it) takes OSQP's
+# ADMM 1300-1600 iterations from a cold start where a pass takes 100-300 (docs/design-notes/h-decide.md):
+# with a backup (PIQP's interior point, ~18 iterations) it goes there first
+BEHIND_ON_BACKUP = True
+# the rough settings of the candidates ranked against the previous step's choice (OSQP; the planner's own are
+# solvers.OSQP_EPS_ABS / _REL): costs differ between candidates by far more than this accuracy
+ROUGH_OSQP = dict(eps=1e-3, eps_rel=1e-3, max_iter=100)
 ROAD_TOL_M = 0.05  # m, a plan whose road slack exceeds this leaves the road's margin (ranked after those that do not)
 
 
@@ -98,6 +105,7 @@ class Evaluated:
     impact_mps: float = 0.0  # relative speed at the first contact with an obstacle in the ego's way
     pinned: bool = False  # a_x pinned at the braking bound (least harm)
     road_m: float = 0.0  # largest road slack of the plan (its footprint beyond the road's margin) [m]
+    rough: bool = False  # solved on the rough settings (ranked only: solved again if chosen)
 
     @property
     def ok(self) -> bool:
@@ -132,8 +140,17 @@ class Decider:
     """The candidate manoeuvres of one planner (module docstring): a TrackingQP per kind, the previous
     choice per obstacle, and the comparison."""
 
-    def __init__(self, make_qp: Callable[[], TrackingQP], main: TrackingQP):
+    def __init__(
+        self,
+        make_qp: Callable[[], TrackingQP],
+        main: TrackingQP,
+        make_rough: Callable[[], TrackingQP] | None = None,
+    ):
+        """make_rough: a TrackingQP of the same pattern on looser solver settings (None: none), for the
+        candidates other than the previous step's choice: they are only ranked against it, and solved again
+        at the planner's own settings when one of them wins."""
         self._make_qp = make_qp
+        self._make_rough = make_rough
         self._pool: dict[str, TrackingQP] = {"lane": main}
         self.reset()
 
@@ -142,10 +159,11 @@ class Decider:
         self._step = 0
         self._last_z: dict[int, tuple[int, Frame, np.ndarray]] = {}  # id(TrackingQP) -> (step, frame, solution)
 
-    def qp(self, kind: str) -> TrackingQP:
-        if kind not in self._pool:
-            self._pool[kind] = self._make_qp()
-        return self._pool[kind]
+    def qp(self, kind: str, rough: bool = False) -> TrackingQP:
+        key = kind + "~" if rough else kind
+        if key not in self._pool:
+            self._pool[key] = self._make_rough() if rough and self._make_rough is not None else self._make_qp()
+        return self._pool[key]
 
     # ------------------------------------------------------------------ the step
     def solve(self, pl: NominalMPC, st: Step, qa: dict[str, Any]) -> Chosen:
@@ -235,22 +253,30 @@ class Decider:
 
         done: list[Evaluated] = []
         tail = (max(window_s - t_h, 0.0) / p.ts_s, max(v_ob, 0.0))
-        for m in todo:
+        # the previous step's choice at the planner's settings, the others roughly (ranked against it)
+        rough = self._make_rough is not None and any(m.kind == prev_kind for m in todo)
+
+        def evaluate(m: Manoeuvre, pin: bool, rough_ok: bool) -> Evaluated:
             behind_kind = m.kind == "behind"
-            done.append(
-                self._evaluate(
-                    pl, st, obs, qa, m, no_accel or (hold and behind_kind), stop_impossible and behind_kind, tail
-                )
-            )
+            cap = no_accel or (hold and behind_kind)
+            return self._evaluate(pl, st, obs, qa, m, cap, pin, tail, rough=rough_ok and not pin)
+
+        for m in todo:
+            done.append(evaluate(m, stop_impossible and m.kind == "behind", rough and m.kind != prev_kind))
         clean = [e for e in done if e.ok and not e.hits]
         if not clean and "behind" in rejected and rejected["behind"] == "committed":
             del rejected["behind"]  # the pass failed: the least-harm base after all
             done.append(self._evaluate(pl, st, obs, qa, behind, no_accel or hold, stop_impossible, tail))
         least_harm = False
-        if clean:  # the ones that stay on the road first, then by cost
+        while clean:  # the ones that stay on the road first, then by cost
             chosen = min(clean, key=lambda e: (e.road_m > ROAD_TOL_M, self._score(e, pref, prev_kind, p)))
             why_chosen = "only clean candidate" if len(clean) == 1 else "lowest cost"
-        else:
+            if not chosen.rough:
+                break
+            exact = evaluate(chosen.m, chosen.pinned, False)  # a rough winner: solved again at the settings
+            done[done.index(chosen)] = exact
+            clean = [e for e in done if e.ok and not e.hits]
+        if not clean:
             solved = [e for e in done if e.ok]
             if not solved:
                 e0 = done[0]
@@ -265,6 +291,8 @@ class Decider:
             why_chosen = "least harm: every candidate collides"
             if not chosen.pinned:
                 again = self._evaluate(pl, st, obs, qa, chosen.m, no_accel, True, tail)
+                if not again.ok and chosen.rough:  # (the rough solution is not what the plan is made of)
+                    again = evaluate(chosen.m, False, False)
                 if again.ok:
                     done[done.index(chosen)] = chosen = again
         for e in done:
@@ -379,12 +407,15 @@ class Decider:
         no_accel: bool,
         pin: bool,
         tail: tuple[float, float],
+        rough: bool = False,
     ) -> Evaluated:
         """Rows, bounds and QP of candidate m; its solution's costs (`_tail_cost` added) and predicted
         contacts. tail: (steps after the horizon to the end of the pass window, the obstacle's speed)."""
-        hp, act = qa["hp"].copy(), qa["hp_active"].copy()
-        changed = [obs.sel[i]._replace(decision=d) for i, d in m.modes]
+        hp, act = qa["hp"], qa["hp_active"]
+        # the rows already hold the decisions of the previous choice: only the others are built anew
+        changed = [obs.sel[i]._replace(decision=d) for i, d in m.modes if obs.sel[i].decision != d]
         if changed:
+            hp, act = hp.copy(), act.copy()
             tmp, tmp_act = np.zeros_like(st.hp), np.zeros_like(st.active)
             pl.obstacle_rows.halfplanes(obs.hz, obs.ref, changed, tmp, tmp_act)
             rows = [c.row for c in changed]
@@ -409,9 +440,13 @@ class Decider:
                 k = min(max(k, 0), pl.horizon)
                 hi[:k, 1] = lo[:k, 1]
             qc["u_lo"], qc["u_hi"] = lo, hi
-        qp = self.qp(m.kind if not pin else m.kind + "!")
-        _, res = self._run(pl, qp, qc, st)
-        e = Evaluated(m, qc, qp, res, pinned=pin)
+        qp = self.qp(m.kind if not pin else m.kind + "!", rough)
+        _, res = self._run(pl, qp, qc, st, behind=m.side == 0 and not rough)
+        if rough and res.status != "solved":  # not within the rough settings: at the planner's own
+            rough = False
+            qp = self.qp(m.kind if not pin else m.kind + "!")
+            _, res = self._run(pl, qp, qc, st, behind=m.side == 0)
+        e = Evaluated(m, qc, qp, res, pinned=pin, rough=rough)
         if not e.ok or res.x is None:
             return e
         track, e.slack_cost = qp.objective(res.x)
@@ -500,11 +535,15 @@ class Decider:
         u_w[:-1], u_w[-1] = u[1:], u[-1]
         return qp.pack(u_w, xi_w, 0.0)
 
-    def _run(self, pl: NominalMPC, qp: TrackingQP, qa: dict[str, Any], st: Step) -> tuple[TrackingQP, QPResult]:
-        """One QP: update, solve from its warm start (`_warm`); the backup solver's calls counted."""
+    def _run(
+        self, pl: NominalMPC, qp: TrackingQP, qa: dict[str, Any], st: Step, behind: bool = False
+    ) -> tuple[TrackingQP, QPResult]:
+        """One QP: update, solve from its warm start (`_warm`); the backup solver's calls counted. behind:
+        a stay-behind QP goes to the backup solver first when there is one (BEHIND_ON_BACKUP)."""
         qp.update(**qa)
         b0, r0 = qp.backup_solves, qp.backup_rescues
-        res = qp.solve(self._warm(pl, qp, st) if qp is not self._pool["lane"] else pl._warm_start(st))
+        warm = self._warm(pl, qp, st) if qp is not self._pool["lane"] else pl._warm_start(st)
+        res = qp.solve(warm, backup_first=True) if behind and BEHIND_ON_BACKUP else qp.solve(warm)
         pl.counters["qp_backup_solves"] += qp.backup_solves - b0
         pl.counters["qp_backup_rescues"] += qp.backup_rescues - r0
         pl.counters["qp_solves"] = pl.counters.get("qp_solves", 0) + 1

@@ -29,7 +29,7 @@ from ..params import LeadVehicleParams, MPCParams, VehicleParams
 from ..reference import Projection, Reference
 from ..types import EgoState, Obstacle
 from .base import Plan
-from .candidates import Decider
+from .candidates import ROUGH_OSQP, Decider
 from .fallback import brake_plan, shifted_plan
 from .frame import Frame, Horizon, Step
 from .input_bounds import bound_rows, input_bounds, steer_bound
@@ -40,7 +40,7 @@ from .solvers import SOLVERS
 
 # OSQP's iteration cap when a backup solver stands behind it: past it, on the hard steps (an obstacle slack
 # active), the interior-point backup is cheaper than more ADMM iterations (docs/design-notes.md)
-OSQP_MAX_ITER_WITH_BACKUP = 1000
+OSQP_MAX_ITER_WITH_BACKUP = 250
 HEADING_ROW_SCALE_M_PER_RAD = 10.0  # m/rad: the heading rows' slack is the road slack, 10 m per rad
 
 
@@ -89,7 +89,7 @@ class NominalMPC:
         self._dynamic = self.p.slip_model == "dynamic"
         self._qp_setup = (backup_solver, settings)
         self.qp = self._new_qp()
-        self.decider = Decider(self._new_qp, self.qp)
+        self.decider = Decider(self._new_qp, self.qp, self._new_rough_qp if solver == "osqp" else None)
         self.v_ref_fixed = v_ref_mps
         self.prediction = PredictionModel(self.p, self.vehicle, self.horizon)
         self.obstacle_rows = ObstacleRows(self.p, self.lead, self.vehicle, self.horizon, self._heading_bound())
@@ -124,6 +124,21 @@ class NominalMPC:
             steer_delay=self.p.steer_delay_s > 0.0,
             nx=6 if self._dynamic else 4,
             **settings,
+        )
+
+    def _new_rough_qp(self) -> TrackingQP:
+        """A TrackingQP of this planner's pattern on OSQP at candidates.ROUGH_OSQP, without a backup (the
+        candidates ranked against the previous step's choice)."""
+        return TrackingQP(
+            self.horizon,
+            self.rows_per_step,
+            "osqp",
+            state_rows=self.STATE_ROWS,
+            backup=None,
+            ltv=self.p.ltv_heading or self._dynamic,
+            steer_delay=self.p.steer_delay_s > 0.0,
+            nx=6 if self._dynamic else 4,
+            **ROUGH_OSQP,
         )
 
     def reset(self) -> None:

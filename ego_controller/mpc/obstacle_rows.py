@@ -154,6 +154,17 @@ class ObstacleRows:
         self.last: StepObstacles | None = None  # this step's obstacles (set by fill)
         self._poses: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
+    def _stop_extra(self, ob: Obstacle) -> float:
+        """How much farther back than max(R, h_along) the "behind" line of this obstacle stands: the room to
+        start off round it from standstill (`start_off_distance` along its FCC line at standstill)."""
+        p = self.p
+        ha0, hc0 = inflated_extents(
+            0.5 * ob.length, 0.5 * ob.width, max(self.front, self.rear), self.half_w, p.lateral_margin_m
+        )
+        R0 = pass_radius(0.0, ha0, hc0, self.heading_bound)
+        w0 = pass_offset(ha0, hc0, R0, p.lateral_safety_w_m)
+        return start_off_distance(w0 / R0, self.vehicle.wheelbase_m, self.steer_bound_rad)
+
     def fill(
         self,
         hz: Horizon,
@@ -192,7 +203,8 @@ class ObstacleRows:
             ds = pr.s - s0
             ha0, hc0 = inflated_extents(0.5 * ob.length, 0.5 * ob.width, reach, self.half_w, p.lateral_margin_m)
             R = pass_radius(safety_radius(vx, ob.v, p.t_gap_s, ob.length, self.lead.lr_m), ha0, hc0, self.heading_bound)
-            if not (-R - ob.length - REACH_MARGIN_M <= ds <= horizon_m + R + REACH_MARGIN_M):
+            # ahead: out to where a "behind" line of it can be (R and the start-off room behind it)
+            if not (-R - ob.length - REACH_MARGIN_M <= ds <= horizon_m + R + self._stop_extra(ob) + REACH_MARGIN_M):
                 continue
             if not (-rw - LATERAL_REACH_M <= pr.e_y <= lw + LATERAL_REACH_M):
                 continue
@@ -282,12 +294,8 @@ class ObstacleRows:
                 continue
             if dec.mode != "side" and pr.s - s0 > -R:
                 engaged = True
-            extra = 0.0
-            if decide and decide[-1] == len(sel):  # an obstacle it may stop behind: room to start off again
-                ha0, hc0 = inflated_extents(0.5 * ob.length, 0.5 * ob.width, reach, self.half_w, p.lateral_margin_m)
-                R0 = pass_radius(0.0, ha0, hc0, self.heading_bound)  # at standstill
-                w0 = pass_offset(ha0, hc0, R0, p.lateral_safety_w_m)
-                extra = start_off_distance(w0 / R0, self.vehicle.wheelbase_m, self.steer_bound_rad)
+            # an obstacle it may stop behind: room to start off again
+            extra = self._stop_extra(ob) if decide and decide[-1] == len(sel) else 0.0
             sel.append(Selected(2 + j, ob, pr, R, dec, extra))
         if sel:
             self.halfplanes(hz, ref, sel, hp, active)

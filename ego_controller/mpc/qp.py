@@ -266,6 +266,8 @@ class TrackingQP:
         self.backup_rescues = 0  # of which "solved"
         self._backup_setup = False
         self._A_csc, self._P_csc = A_csc, P_csc
+        self._diag_at: np.ndarray | None = None  # `objective`: where P's diagonal sits in its CSC data
+        self._diag_var = np.zeros(0, dtype=np.int64)
         self._is_setup = False
 
     # ------------------------------------------------------------------
@@ -444,7 +446,14 @@ class TrackingQP:
         else:
             solver.update(self.P.data(), self.q, self.A.data(), self.l, self.u)
 
-    def solve(self, warm_z: np.ndarray | None = None) -> QPResult:
+    def solve(self, warm_z: np.ndarray | None = None, backup_first: bool = False) -> QPResult:
+        """This step's QP on the solver, and on the backup when the solver does not return "solved".
+        backup_first: straight to the backup (a problem the caller knows the first solver to be slow on);
+        the first solver then if the backup does not return "solved"."""
+        if backup_first and self.backup is not None:
+            res = self._solve_backup(QPResult("skipped", None, 0, 0.0), warm_z)
+            if res.status == "solved":
+                return res
         self._load(self.solver, self._is_setup)
         self._is_setup = True
         res = self.solver.solve(warm_z)
@@ -494,10 +503,15 @@ class TrackingQP:
         cost:Nom). The tracking cost is >= 0 (a sum of weighted squares)."""
         P = self._P_csc
         P.data = self.P.data()
-        Pz = P @ z + P.T @ z - P.diagonal() * z  # P holds the upper triangle
+        if self._diag_at is None:  # the CSC slots of P's diagonal (the pattern is fixed)
+            rows, cols = P.indices, np.repeat(np.arange(P.shape[1]), np.diff(P.indptr))
+            on = rows == cols
+            self._diag_at, self._diag_var = np.flatnonzero(on), cols[on]
+        d = np.zeros(self.n)
+        d[self._diag_var] = P.data[self._diag_at]
+        # z' P_full z = 2 z' P_upper z - sum(diag z^2) (P holds the upper triangle); the slack block is diagonal
+        quad = float(z @ (P @ z)) - 0.5 * float(d @ (z * z))
         s = z[self.n_ux :]
         k = self.n_ux
-        quad = 0.5 * float(z @ Pz)
-        lin = float(self.q @ z)
-        slack = 0.5 * float(s @ Pz[k:]) + float(self.q[k:] @ s)
-        return quad + lin + self._const - slack, slack
+        slack = 0.5 * float(d[k:] @ (s * s)) + float(self.q[k:] @ s)
+        return quad + float(self.q @ z) + self._const - slack, slack

@@ -99,9 +99,11 @@ def test_control_law_is_nominal_input_plus_ancillary_feedback():
 
 def test_half_planes_are_tightened_by_the_support_of_z():
     """The first plan's step-1 half-planes equal the nominal planner's (same front end) with b reduced by
-    h_Z(a) (here |a_y| times Z's y extent: Z is symmetric and lives in the (y, psi) plane)."""
+    h_Z(a) (here |a_y| times Z's y extent: Z is symmetric and lives in the (y, psi) plane). No obstacle in
+    the ego's way (a stopped car and a slower car in the left lane): the same rows, no decision between
+    candidate manoeuvres (which may differ between the planners)."""
     ego = EgoState(100.0, 0.0, 0.0, RP.v_nom_mps)
-    obs = [Obstacle(160.0, 0.0, 0.0, 0.0, 4.5, 1.8, "stopped"), Obstacle(95.0, 5.0, 0.0, 18.0, 4.5, 1.8, "left")]
+    obs = [Obstacle(160.0, 5.0, 0.0, 0.0, 4.5, 1.8, "stopped"), Obstacle(95.0, 5.0, 0.0, 18.0, 4.5, 1.8, "left")]
     nom = make_planner("nominal").plan(ego, STRAIGHT, obs)
     rob = make_planner("robust").plan(ego, STRAIGHT, obs)
     assert len(nom.constraints) == len(rob.constraints) >= 3
