@@ -72,8 +72,9 @@ REASONS = (
 MIN_CLOSING_MPS = 1.0  # m/s, the pass window's relative speed floor (a pass of a car at the ego's speed)
 REACH_TOL_M = 0.1  # m, the reach test rejects a pass only when even the tightest turn misses by more than this
 # a stay-behind QP (a line across the road on the predicted positions, the speeds braking to it) takes OSQP's
-# ADMM 1300-1600 iterations from a cold start where a pass takes 100-300 (docs/design-notes/h-decide.md):
-# with a backup (PIQP's interior point, ~18 iterations) it goes there first
+# ADMM 1300-1600 iterations from a cold start where a pass takes 100-300 (docs/design-notes/decisions.md):
+# with a backup (PIQP's interior point, ~18 iterations) it goes there first while the ego moves; held at
+# standstill (a_x <= 0 behind its line) OSQP needs 60-90 warm-started iterations and PIQP many more
 BEHIND_ON_BACKUP = True
 # the rough settings of the candidates ranked against the previous step's choice (OSQP; the planner's own are
 # solvers.OSQP_EPS_ABS / _REL): costs differ between candidates by far more than this accuracy
@@ -157,7 +158,26 @@ class Decider:
     def reset(self) -> None:
         self._prev: dict[str, tuple[str, bool]] = {}  # obstacle id -> (kind chosen, was it clean)
         self._step = 0
+        self._last: tuple[Step, list[Evaluated], Evaluated] | None = None  # the last decision (candidate_states)
         self._last_z: dict[int, tuple[int, Frame, np.ndarray]] = {}  # id(TrackingQP) -> (step, frame, solution)
+
+    def candidate_states(self) -> dict[str, np.ndarray]:
+        """The last step's solved candidates' predicted states, kind -> (N+1, 4) [x, y, v, psi] in the fixed
+        frame (their QP solutions; for plots and analysis). Empty after a step without a decision."""
+        if self._last is None:
+            return {}
+        st, done, _ = self._last
+        out = {}
+        for e in done:
+            if not e.ok or e.res.x is None:
+                continue
+            _, xi, _ = e.qp.unpack(e.res.x)
+            gx, gy = st.frame.to_global(xi[:, 0], xi[:, 1])
+            states = np.empty((xi.shape[0] + 1, 4))
+            states[0] = (st.ego.x, st.ego.y, st.ego.vx, st.ego.psi)
+            states[1:, 0], states[1:, 1], states[1:, 2], states[1:, 3] = gx, gy, xi[:, 2], xi[:, 3] + st.frame.th
+            out[e.m.kind + (" (pinned braking)" if e.pinned else "")] = states
+        return out
 
     def qp(self, kind: str, rough: bool = False) -> TrackingQP:
         key = kind + "~" if rough else kind
@@ -170,6 +190,7 @@ class Decider:
         """Solve this step's candidates and choose (module docstring); without an obstacle to decide on,
         the planner's single QP."""
         self._step += 1
+        self._last = None
         obs = pl.obstacle_rows.last
         if obs is None or not obs.decide or obs.poses is None:
             return Chosen(qa, *self._run(pl, self._pool["lane"], qa, st))
@@ -301,6 +322,7 @@ class Decider:
                 if not e.ok:
                     rejected[e.m.kind] = "infeasible"
         self._remember(key, obs, chosen.m, not chosen.hits and chosen.road_m <= ROAD_TOL_M, pl)
+        self._last = (st, done, chosen)
         info = self._info(key, chosen, done, rejected, why_chosen, least_harm, unavoidable, blockers)
         return Chosen(chosen.qa, chosen.qp, chosen.res, info)
 
@@ -441,11 +463,12 @@ class Decider:
                 hi[:k, 1] = lo[:k, 1]
             qc["u_lo"], qc["u_hi"] = lo, hi
         qp = self.qp(m.kind if not pin else m.kind + "!", rough)
-        _, res = self._run(pl, qp, qc, st, behind=m.side == 0 and not rough)
+        moving = float(st.xi0[2]) > MOVING_MPS  # (at standstill the held stay-behind QP is easy for OSQP)
+        _, res = self._run(pl, qp, qc, st, behind=m.side == 0 and not rough and moving)
         if rough and res.status != "solved":  # not within the rough settings: at the planner's own
             rough = False
             qp = self.qp(m.kind if not pin else m.kind + "!")
-            _, res = self._run(pl, qp, qc, st, behind=m.side == 0)
+            _, res = self._run(pl, qp, qc, st, behind=m.side == 0 and moving)
         e = Evaluated(m, qc, qp, res, pinned=pin, rough=rough)
         if not e.ok or res.x is None:
             return e
