@@ -379,9 +379,11 @@ class Decider:
                 travel = x
             else:
                 travel = x * vx / closing if closing > 1e-6 else math.inf
-            # sideways over that travel: along the ego's heading relative to the road, plus the tightest turn
-            heading = sd * float(st.xi0[3] - st.rpsi[0])
-            reach = travel * heading + 0.5 * travel * travel * pl.obstacle_rows.steer_bound_rad / veh.wheelbase_m
+            # sideways over that travel: along the ego's heading relative to the road and its side slip on the
+            # steering bound (the kinematic model's beta = lr / L delta), plus the tightest turn
+            d_max = pl.obstacle_rows.steer_bound_rad
+            heading = sd * float(st.xi0[3] - st.rpsi[0]) + veh.lr_m / veh.wheelbase_m * d_max
+            reach = travel * heading + 0.5 * travel * travel * d_max / veh.wheelbase_m
             if math.isfinite(travel) and reach < need - REACH_TOL_M:
                 return "cannot_reach", None, t_end
         # room: the band beside the obstacle that its FCC/RCC lines leave, out to the road edge
