@@ -18,18 +18,22 @@ What must stay clear is the ego's footprint, not only its CG: every half-plane i
 the ego's extent (half width, and its length times the sine of its heading relative to the line),
 see `ego_extent`.
 
-Passing-side rule (`choose_side`, documented in the README): for each obstacle,
+Passing-side rule (`choose_side`, documented in the README and docs/decisions.md): for each obstacle,
 1. an obstacle already laterally clear of the ego (lateral offset between them, measured across
    the road, larger than the inflated half-widths) keeps the ego on its own side: a "side"
    half-plane parallel to the road at the ego (`side_rows`) pushes the ego back into its own lane,
-   never across the obstacle;
+   never across the obstacle, while the two are within the follower's headway along the road
+   (`side_active`, the room check's clearance);
 2. an obstacle overlapping the ego laterally (e.g. in the ego's lane) is passed on the side
-   with room for the ego's footprint plus margins, left first when both sides have room
-   (the paper's overtaking manoeuvre), right otherwise; FCC applies while the ego is behind
-   it, RCC once the ego's CG has passed its centre;
+   with room for the ego's footprint plus margins, the traffic rule's side first (`preferred_side`,
+   MPCParams.pass_side) when both sides have room, the other otherwise; FCC applies while the ego is
+   behind it, RCC once the ego's CG has passed its centre. For an obstacle ahead this is the default
+   of the rows only: the planner compares the candidate manoeuvres (pass left, pass right, stay behind)
+   every step by their QPs (ego_controller/mpc/candidates.py), with the room of module room;
 3. when neither side has room, the ego must stay behind it ("behind" half-plane at the
    safety distance): the region stays non-empty and the planner brakes in its lane;
-4. a decision is sticky per obstacle id (hysteresis), so the side does not chatter;
+4. a pass under way is sticky per obstacle id (hysteresis), so the side does not chatter (the
+   candidates' own hysteresis is a cost factor, not a lock);
 5. a vehicle behind the ego and overlapping it laterally (a follower in its lane) that the ego is
    not passing adds no constraint: keeping its distance is the follower's duty;
 6. the room check of rule 2 counts, besides the vehicles near the obstacle, those coming up from

@@ -37,7 +37,9 @@ def _scene() -> tuple[Reference, EgoState, list[Obstacle]]:
     def at(s: float, e_y: float, speed: float, oid: str) -> Obstacle:
         d = ref.sample(s)
         psi = float(d["psi"])
-        return Obstacle(float(d["x"]) - e_y * math.sin(psi), float(d["y"]) + e_y * math.cos(psi), psi, speed, 4.5, 1.8, oid)
+        return Obstacle(
+            float(d["x"]) - e_y * math.sin(psi), float(d["y"]) + e_y * math.cos(psi), psi, speed, 4.5, 1.8, oid
+        )
 
     stopped = at(s0 + veh.cg_to_front_bumper_m + 40.0 + 2.25, 0.0, 0.0, "stopped car")
     closing = at(s0 - 12.0, LANE_M, v + 6.0, "closing car")

@@ -71,3 +71,35 @@ def test_obstacle_length_error_names_the_range(scenario):
         load_scenario(scenario, {"obstacle.length": 60.0})
     with pytest.raises(ConfigError, match=r"obstacle\[0\]\.length: 0\.05 m is out of range: must be >= 0\.1 m$"):
         load_scenario(scenario, {"obstacle.length": 0.05})
+
+
+def test_indexed_obstacle_overrides_and_the_obstacle_count(tmp_path):
+    """obstacle[i].key sets the i-th [[obstacle]] table's key, obstacle.count keeps the first n (after the
+    other overrides); an index beyond the tables, a count beyond them and an index on a single table are
+    ConfigErrors naming the key."""
+    (tmp_path / "net.xml").write_text("<net/>")
+    path = tmp_path / "s.toml"
+    path.write_text(BASE + '[[obstacle]]\nedge = "e0"\n[[obstacle]]\nedge = "e0"\n')
+    sc = load_scenario(path, {"obstacle[2].pos": 33.0, "obstacle[1].speed_kmh": 50.0})
+    assert [o.pos for o in sc.obstacles] == [0.0, 0.0, 33.0] and sc.obstacles[1].speed_kmh == 50.0
+    assert len(load_scenario(path, {"obstacle.count": 1, "obstacle[2].pos": 5.0}).obstacles) == 1
+    for bad, key in (({"obstacle[3].pos": 1.0}, "obstacle\\[3\\].pos"), ({"obstacle.count": 4}, "obstacle.count")):
+        with pytest.raises(ConfigError, match=key):
+            load_scenario(path, bad)
+    with pytest.raises(ConfigError, match="one table"):
+        load_scenario(path, {"ego[1].lane": 1})
+
+
+def test_a_scripted_lane_change_needs_both_keys(tmp_path):
+    """change_lane_at_s and change_to_lane go together; each is range-checked like the other keys."""
+    (tmp_path / "net.xml").write_text("<net/>")
+    path = tmp_path / "s.toml"
+    path.write_text(BASE + "change_lane_at_s = 1.0\nchange_to_lane = 1\n")
+    ob = load_scenario(path).obstacles[0]
+    assert (ob.change_lane_at_s, ob.change_to_lane) == (1.0, 1)
+    path.write_text(BASE + "change_lane_at_s = 1.0\n")
+    with pytest.raises(ConfigError, match="go together"):
+        load_scenario(path)
+    path.write_text(BASE + "change_lane_at_s = -1.0\nchange_to_lane = 1\n")
+    with pytest.raises(ConfigError, match="change_lane_at_s"):
+        load_scenario(path)
