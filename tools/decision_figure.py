@@ -93,7 +93,8 @@ def decision_figure(out: Path) -> Path:
     axes[-1].set_xlabel("x from the ego [m] (lateral exaggerated x2)")
     axes[0].set_xlim(-20.0, 70.0)
     fig.suptitle(
-        "Candidate manoeuvres of one planner step (nominal/osqp, 80 km/h): footprints every 0.2 s over the 1.4 s horizon",
+        "Candidate manoeuvres of one planner step (nominal/osqp, 80 km/h): "
+        "footprints every 0.2 s over the 1.4 s horizon",
         fontsize=11,
     )
     fig.tight_layout()
