@@ -29,12 +29,15 @@ def test_the_decision_scenarios_are_shipped():
 @pytest.mark.parametrize("planner", list(PLANNERS))
 @pytest.mark.parametrize("name", NAMES)
 def test_decision_scenario(name, planner, tmp_path):
-    """No collision (the project's footprint check and SUMO's), no road departure, completed; the run
-    records its decisions (at least one period with a decision)."""
+    """No collision (the project's footprint check, the primary one, with at least 0.3 m of gap; and SUMO's
+    own, except in the cut-in: SUMO's per-lane check counts a car in the middle of a continuous lane change
+    as overlapping the ego at a footprint gap of ~1 m), no road departure, completed; the run records its
+    decisions (at least one period with a decision)."""
     sc = load_scenario(DIR / f"{name}.toml", {"controller.planner": planner})
     s = run_scenario(sc, tmp_path, plots=False, quiet=True)
     assert s["planner"] == planner and s["completed"], s["end_reason"]
-    assert not s["collision"] and s["sumo_collisions"] == 0, (s["min_gap_m"], s["impact_obstacle"])
+    assert not s["collision"] and s["min_gap_m"] > 0.3, (s["min_gap_m"], s["impact_obstacle"])
+    assert s["sumo_collisions"] == 0 or name == "cut_in", s["world_events"]
     assert not s["road_departure"], s["max_abs_ey_m"]
     assert sum(s["decisions"]["chosen_periods"].values()) > 0
     if name == "stop_then_go":
