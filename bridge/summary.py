@@ -27,7 +27,8 @@ class RunSummary:
     completed: bool = _f("-", "the run reached its duration or the end of the ego's route")
     end_reason: str = _f(
         "-",
-        "why the run ended: duration, route_end, plant_nonfinite, ego_removed, world_ended, simulation_end (plugin)",
+        "why the run ended: duration, route_end, stuck (standing with nothing ahead that explains it),"
+        " plant_nonfinite, ego_removed, world_ended, simulation_end (plugin)",
     )
     collision: bool = _f("-", "the ego's footprint overlapped an obstacle's (the project's primary check)")
     world_collisions: int = _f("-", "collisions with the ego the world reported (SUMO's own per-lane check)")
@@ -40,16 +41,27 @@ class RunSummary:
     max_abs_beta_rad: float = _f("rad", "peak |sideslip angle| over the run")
     max_abs_plan_ey_m: float = _f("m", "peak |lateral error| of the actual path to the planned one (its own frame)")
     max_abs_plan_epsi_rad: float = _f("rad", "peak |heading error| of the actual path to the planned one")
-    max_abs_ey_after_m: float | None = _f(
-        "m", "peak |lateral error| after the manoeuvre window; null without a window or if it never closed"
+    max_abs_track_ey_m: float = _f(
+        "m",
+        "the paper's tracking error: peak |lateral error| of the actual path to every plan's prediction over its "
+        "whole horizon, within the manoeuvre window (kpi.PlanTracker); 0 without a window",
     )
-    max_abs_epsi_after_rad: float | None = _f("rad", "peak |heading error| after the manoeuvre window; as above")
+    max_abs_track_epsi_rad: float = _f("rad", "the same for the heading")
+    max_abs_ey_after_m: float | None = _f(
+        "m",
+        "peak |lateral error| to the lane centre after the manoeuvre, from the first local minimum of |e_y| after "
+        "the window on (the last value if it only fell); null without a window or if it never closed",
+    )
+    max_abs_epsi_after_rad: float | None = _f("rad", "peak |heading error| after the manoeuvre; as above")
     manoeuvre_window_s: list[float | None] = _f(
         "s",
         "[t_in, t_fin]: while the planner is engaged with an obstacle and until the ego is back near its lane "
         "centre (the whole run without an engagement)",
     )
-    iaca_delta_rad: float | None = _f("rad", "mean |steering command| over the manoeuvre window (IACA)")
+    iaca_delta_rad: float | None = _f("rad", "mean |road-wheel steering command| over the manoeuvre window (IACA)")
+    iaca_delta_sw_rad: float | None = _f(
+        "rad", "the same as a steering-wheel angle: iaca_delta_rad times VehicleParams.steering_ratio (the paper's)"
+    )
     iaca_ax_mps2: float | None = _f("m/s^2", "mean |a_x command| over the manoeuvre window (IACA)")
     iaca_mz_nm: float | None = _f("N m", "mean |yaw moment of the torque vectoring| over the manoeuvre window (IACA)")
     # the stack
@@ -98,6 +110,12 @@ class RunSummary:
     timing_s: dict[str, float] = _f(
         "s", "wall-clock time by part: world_s, planner_s, tv_s, plant_s, kpi_s (+ can_s, realtime_wait_s with CAN)"
     )
+    # the road model (lane-level route, signals, right of way)
+    road_waits: dict[str, int] = _f(
+        "periods", "planner periods with a stop line ahead, by reason (red, yellow, yield, stop sign, gap)"
+    )
+    lane_changes_planned: int = _f("-", "lane changes the lane-level route needs (the road model's plan)")
+    reference_rebuilds: int = _f("-", "times a forced lane change waited for a gap and the reference moved it")
     # optional
     world_events: dict | None = _f(
         "-", "the world's event counts, the first events (log) and end_detected_t_s; CoSim runs only", None

@@ -374,8 +374,9 @@ class TubeSets:
 
 def steer_bound(v_c_mps: float, mpc: MPCParams, robust: RobustParams, vehicle: VehicleParams) -> float:
     """|delta| bound of U at band centre v_c: the steering that gives max_lat_accel at v_c (steady
-    state v^2 delta / L), capped at the planner's max_steer_rad."""
-    return min(mpc.max_steer_rad, robust.max_lat_accel_mps2 * vehicle.wheelbase_m / (v_c_mps * v_c_mps))
+    state v^2 delta / L), capped at RobustParams.max_steer_rad and the planner's max_steer_rad."""
+    cap = min(mpc.max_steer_rad, robust.max_steer_rad)
+    return min(cap, robust.max_lat_accel_mps2 * vehicle.wheelbase_m / (v_c_mps * v_c_mps))
 
 
 def state_box(v_c_mps: float, mpc: MPCParams, robust: RobustParams) -> tuple[np.ndarray, np.ndarray]:
@@ -393,7 +394,7 @@ def state_box(v_c_mps: float, mpc: MPCParams, robust: RobustParams) -> tuple[np.
 @functools.lru_cache(maxsize=256)
 def tube_sets(key: TubeKey) -> TubeSets:
     """The tube data of one parameter set, computed once (cached). Raises InfeasibleError when the
-    tightened sets are empty (ARCHITECTURE: fail loudly)."""
+    tightened sets are empty (docs/architecture.md: fail loudly)."""
     veh, mpc, rp, v_c = key.vehicle, key.mpc, key.robust, key.v_c_mps
     ts = mpc.ts_s
     speeds, models, A_bar, B_bar = lpv_models(v_c, ts, veh, rp.speed_spread, rp.n_vertices)

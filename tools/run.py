@@ -21,15 +21,19 @@ from pathlib import Path
 
 from ecas.bridge.loop import CoSim
 from ecas.bridge.probes import Probes
+from ecas.bridge.road.driver import RoadDriver
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.sumo import SumoWorld
+from ecas.bridge.sumo.junctions import JunctionQueries
 from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.params import KMH
-from ecas.ego_controller.reference import Reference
+from ecas.ego_controller.params import KMH, EstimationParams
 from ecas.tools.output import format_summary, write_run
 from ecas.tools.progress import Progress
 from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
+
+PLUGIN_OPEN_END_S = 86400.0  # s, a study with neither [run] duration nor a sumocfg end runs until every
+#                             ego's route ends (or SUMO has no vehicles left), at most this long
 
 
 def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
@@ -39,7 +43,13 @@ def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
 
 def stack_config(sc: Scenario) -> StackConfig:
     """The ego stack's settings of a scenario."""
-    return StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring, mpc=sc.mpc_params())
+    return StackConfig(
+        planner=sc.planner,
+        solver=sc.solver,
+        torque_vectoring=sc.torque_vectoring,
+        mpc=sc.mpc_params(),
+        est=sc.estimation or EstimationParams(),
+    )
 
 
 def run_scenario(
@@ -129,12 +139,14 @@ def run_scenario(
                 v.length_m,
                 v.width_m,
             )
-            geo = sw.ego_reference(list(sc.ego_route), sc.ego_lane)
+            road = sw.ego_road(sc.ego_id, sc.ego_lane, sc.ego_depart_pos, sc.ego_speed_kmh * KMH)
         except ConfigError as exc:
             raise _prefixed(sc.path, exc) from None
-        ref = Reference.from_polyline(geo.xy, geo.left_width_m, geo.right_width_m, geo.friction)
-        # SUMO's depart position is the front bumper's; the plant starts with its CG on the lane centre
-        s_cg = max(sc.ego_depart_pos - v.cg_to_front_bumper_m, 0.0)
+        ref = road.reference()
+        # SUMO's depart position is the front bumper's (a lane position, along the lane's 3-D shape); the
+        # plant starts with its CG on the reference that far behind it
+        s_front = road.geometry.s_at(f"{sc.ego_route[0]}_{sc.ego_lane}", sc.ego_depart_pos)
+        s_cg = max((s_front or 0.0) - v.cg_to_front_bumper_m, 0.0)
         d = ref.sample(s_cg)
         planner, tv, plant = build_stack(
             cfg, float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH, probes=probes
@@ -169,8 +181,19 @@ def run_scenario(
             plant = RemotePlant(
                 channel, channel.connect(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
             )
+        driver = RoadDriver(road, JunctionQueries(sw.api, sw.network), sc.ego_id, v.length_m, v.cg_to_front_bumper_m)
         sim = CoSim(
-            world, ref, planner, tv, plant, v, cfg.plant, friction_override=sc.friction, channel=channel, probes=probes
+            world,
+            ref,
+            planner,
+            tv,
+            plant,
+            v,
+            cfg.plant,
+            friction_override=sc.friction,
+            channel=channel,
+            probes=probes,
+            road=driver,
         )
         bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
         result = sim.run(sc.duration_s, progress=bar)
@@ -260,10 +283,15 @@ def _run_plugins(
                 )
         except ConfigError as exc:
             raise _prefixed(sc.path, exc) from None
-        bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
         t0 = sw.time_s
+        # without [run] duration: until the sumocfg's end (SUMO's --end) or the end of every ego's route
+        end = sw.end_time_s if not sc.duration_given else None
+        limit = sc.duration_s if sc.duration_given or end is None else end - t0
+        if not sc.duration_given and end is None:
+            limit = PLUGIN_OPEN_END_S
+        bar = Progress(limit, sc.path.stem, enabled=progress if not quiet else False)
         shot_pending = screenshot is not None
-        while sw.time_s - t0 < sc.duration_s - 1e-9:
+        while sw.time_s - t0 < limit - 1e-9:
             sw.step()
             for p in plugins:
                 p.step()
@@ -276,8 +304,11 @@ def _run_plugins(
             if sw.api.simulation.getMinExpectedNumber() == 0:
                 break
         bar.close()
+        ended_by = "duration" if sc.duration_given or end is None else "simulation_end"
         summaries = []
         for p in plugins:
+            if p.end_reason is None and p.active:
+                p.end_reason = ended_by
             try:
                 r = p.finish()
             except ConfigError as exc:

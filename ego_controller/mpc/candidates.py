@@ -72,7 +72,7 @@ REASONS = (
 MIN_CLOSING_MPS = 1.0  # m/s, the pass window's relative speed floor (a pass of a car at the ego's speed)
 REACH_TOL_M = 0.1  # m, the reach test rejects a pass only when even the tightest turn misses by more than this
 # a stay-behind QP (a line across the road on the predicted positions, the speeds braking to it) takes OSQP's
-# ADMM 1300-1600 iterations from a cold start where a pass takes 100-300 (docs/design-notes/decisions.md):
+# ADMM 1300-1600 iterations from a cold start where a pass takes 100-300 (docs/design-notes.md):
 # with a backup (PIQP's interior point, ~18 iterations) it goes there first while the ego moves; held at
 # standstill (a_x <= 0 behind its line) OSQP needs 60-90 warm-started iterations and PIQP many more
 BEHIND_ON_BACKUP = True
@@ -381,7 +381,9 @@ class Decider:
                 travel = x * vx / closing if closing > 1e-6 else math.inf
             # sideways over that travel: along the ego's heading relative to the road and its side slip on the
             # steering bound (the kinematic model's beta = lr / L delta), plus the tightest turn
-            d_max = pl.obstacle_rows.steer_bound_rad
+            # (the QP's bound at this speed: the lateral-acceleration cap is far below the planner's
+            # low-speed bound at motorway speeds)
+            d_max = min(pl.obstacle_rows.steer_bound_rad, st.d_max)
             heading = sd * float(st.xi0[3] - st.rpsi[0]) + veh.lr_m / veh.wheelbase_m * d_max
             reach = travel * heading + 0.5 * travel * travel * d_max / veh.wheelbase_m
             if math.isfinite(travel) and reach < need - REACH_TOL_M:
@@ -455,7 +457,13 @@ class Decider:
             qc["ref"] = ref
         if no_accel or pin:
             lo, hi = qa["u_lo"].copy(), qa["u_hi"].copy()
-            hi[:, 1] = np.minimum(hi[:, 1], 0.0)
+            # a_x <= 0, or the hair that holds the hard row v_k >= 0 against the model's affine speed term
+            # (v_k+1 = v_k + ts a_x + c_k: an estimated longitudinal disturbance or a linearisation offset
+            # c_k < 0 makes a_x <= 0 infeasible at standstill)
+            a_cap = np.zeros(pl.horizon)
+            if qa.get("affine") is not None:
+                a_cap = np.maximum(-np.asarray(qa["affine"])[:, 2] / pl.p.ts_s, 0.0)
+            hi[:, 1] = np.minimum(hi[:, 1], a_cap)
             if pin:
                 # a_x at the braking bound while the ego still moves (v_k >= 0 is a hard row): steps k with
                 # v_0 + a_min ts (k + 1) >= 0

@@ -48,6 +48,10 @@ REACH_MARGIN_M = 10.0  # m, obstacles this far beyond R ahead of the horizon or 
 LATERAL_REACH_M = 3.0  # m, ... nor those this far beyond a road edge
 MOVING_MPS = 0.5  # m/s, rule 7 follows a lead that moves at least this fast (a stopped car is decided on, also by
 #                  an ego at standstill)
+CROSSING_HEADING_RAD = math.radians(60.0)  # rad, a road user this far off the road's heading crosses or
+#                                            comes the other way: no passing side, "behind" while it is in
+#                                            the ego's path (junctions: the road model's yielding keeps the ego
+#                                            out of a crossing's way), no row while it is not
 
 
 class Nearby(NamedTuple):
@@ -136,9 +140,10 @@ class ObstacleRows:
         rows; None: MPCParams.max_planning_heading_rad), for `pass_radius`."""
         self.p = mpc
         self.heading_bound = mpc.max_planning_heading_rad if heading_bound_rad is None else heading_bound_rad
-        # the steering bound of the planner's QP at low speed [rad] (a planner that tightens it sets its own):
-        # how sharply a pass can start off (start_off_distance, and module candidates' reach)
-        self.steer_bound_rad = mpc.max_steer_rad
+        # how sharply a pass can start off [rad] (start_off_distance, module candidates' reach and start-off
+        # target): the planner's low-speed steering bound, at most MPCParams.start_off_steer_rad (a planner
+        # that tightens its bound sets its own)
+        self.steer_bound_rad = min(mpc.max_steer_rad, mpc.start_off_steer_rad)
         self.lead = lead
         self.vehicle = vehicle
         self.horizon = horizon
@@ -173,10 +178,12 @@ class ObstacleRows:
         obstacles: list[Obstacle],
         hp: np.ndarray,
         active: np.ndarray,
+        s_stop: float = math.inf,
     ) -> tuple[int, bool]:
         """Fill the obstacle rows of hp (N, H, 3) / active (N, H) (rows 2..). Returns (obstacles with rows,
         engaged): engaged while an obstacle is being passed or stayed behind of (FCC/RCC or behind mode,
-        not yet R past it): the manoeuvre window of the IACA indicators. ey0: the ego's e_y."""
+        not yet R past it): the manoeuvre window of the IACA indicators. ey0: the ego's e_y. s_stop: the
+        nearest stop line [m]: road users wholly beyond it get no row (the ego stops before them)."""
         p, frame, s0 = self.p, hz.frame, hz.s0
         self.last = None
         self._poses = None
@@ -208,6 +215,8 @@ class ObstacleRows:
                 continue
             if not (-rw - LATERAL_REACH_M <= pr.e_y <= lw + LATERAL_REACH_M):
                 continue
+            if pr.s - 0.5 * ob.length > s_stop:
+                continue
             cand.append(Nearby(abs(ds), ob, pr, R, lw, rw))
         cand.sort(key=lambda c: c.dist_m)
         cand = cand[: p.max_obstacles]
@@ -236,6 +245,17 @@ class ObstacleRows:
             key = ob.id or f"#{j}"
             prev = self.sides.get(key)
             ds = pr.s - s0
+            if abs(pr.e_psi) > CROSSING_HEADING_RAD:
+                # across the road (its length spans the lateral direction) or oncoming
+                reach = 0.5 * (ob.length * abs(math.sin(pr.e_psi)) + ob.width * abs(math.cos(pr.e_psi)))
+                if abs(ey0 - pr.e_y) >= reach + across0 + p.lateral_margin_m:
+                    continue
+                dec = SideDecision(1 if ey0 >= pr.e_y else -1, "behind")
+                self.sides[key] = dec
+                if ds > -R:
+                    engaged = True
+                sel.append(Selected(2 + j, ob, pr, R, dec))
+                continue
             lead = ds > 0.0 and abs(ey0 - pr.e_y) < hc_now and v_t >= vx and v_t > MOVING_MPS
             if lead and not (prev is not None and prev.mode == "fcc"):
                 # rule 7 (constraints docstring): a lead in the ego's lane that is not slower than the ego

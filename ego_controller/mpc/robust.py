@@ -80,7 +80,7 @@ class RobustMPC(NominalMPC):
         # its tightened steering bound at low speed (the lowest band's U_bar, floored as in _customise): how
         # sharply it can start off round an obstacle (obstacle_rows.start_off_distance, candidates' reach)
         low = self.sets[float(self.bands[0])]
-        d_step = min(self.p.max_steer_rad, float(low.u_hi[0]))
+        d_step = min(self.p.max_steer_rad, self.p.start_off_steer_rad, float(low.u_hi[0]))
         self.obstacle_rows.steer_bound_rad = max(d_step - float(low.kz_hi[0]), self.rp.min_input_fraction * d_step)
         self._powers: dict[float, np.ndarray] = {}  # A_K^k, k = 0 .. N, per band
         for v, ts in self.sets.items():

@@ -13,6 +13,7 @@ import pytest
 from ecas.ego_controller.kpi import footprint, rect_gap
 from ecas.ego_controller.mpc.base import Plan
 from ecas.ego_controller.mpc.footprints import overlaps
+from ecas.ego_controller.mpc.nominal import OSQP_MAX_ITER_WITH_BACKUP, STANDSTILL_STEER_MPS
 from ecas.ego_controller.mpc.qp import TrackingQP
 from ecas.ego_controller.mpc.registry import PLANNERS, make_planner
 from ecas.ego_controller.mpc.solvers import SOLVERS
@@ -125,8 +126,10 @@ def test_an_ego_stopped_behind_a_stopped_car_drives_round_it_once_the_lane_is_fr
     """The ego approaches a stopped car at 8 m/s with a car keeping pace beside it in the other lane, and
     replans on its own plans' states until it stands still ("behind" all the way once the car is in reach,
     where that planner's behind line stops it); speed reference 50 km/h. Once the car beside is gone it
-    chooses to pass on the left: the first input accelerates and steers left, and no QP of the step runs
-    to OSQP's iteration cap (1000 with the backup solver behind it)."""
+    chooses to pass on the left: the first input accelerates, the plan steers left from the first step
+    whose guessed speed gives steering authority (below nominal.STANDSTILL_STEER_MPS the wheels hold the
+    lane-keeping angle) and ends left of the lane centre, and no QP of the step runs to OSQP's iteration cap
+    (OSQP_MAX_ITER_WITH_BACKUP, with the backup solver behind it)."""
     pl = make_planner(name, v_ref_mps=50.0 * KMH)
     ego = ego_on(TWO, 100.0, 0.0, 8.0)
     stopped = on_road(TWO, stopped_ahead(100.0, 60.0), 0.0, 0.0, "stopped")
@@ -144,8 +147,11 @@ def test_an_ego_stopped_behind_a_stopped_car_drives_round_it_once_the_lane_is_fr
         plan = pl.plan(ego, TWO, [stopped])
     d = plan.info["decision"]
     assert d["chosen"] == "left", d
-    assert plan.u[0, 1] > 0.0 and plan.u[0, 0] > 0.0
-    assert all(c["iterations"] < 1000 for c in d["candidates"].values()), d["candidates"]
+    assert plan.u[0, 1] > 0.0
+    moving = plan.states[:-1, 2] >= STANDSTILL_STEER_MPS  # the speed each input is applied at
+    assert moving.any() and np.all(plan.u[moving, 0] > 0.0), (plan.states[:, 2], plan.u[:, 0])
+    assert TWO.project(*plan.states[-1, :2]).e_y > 0.0
+    assert all(c["iterations"] < OSQP_MAX_ITER_WITH_BACKUP for c in d["candidates"].values()), d["candidates"]
 
 
 def test_each_obstacle_pays_for_its_own_slack():
