@@ -37,6 +37,7 @@ EXPECTED = {
     "curve_r700",
     "curve_r750",
     "s_curve_3lane",
+    "curve_r400_3lane35",
     "junction_net",
     "long_loop",
 }
