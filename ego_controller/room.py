@@ -1,10 +1,11 @@
 """Room in a lateral band of the road over a time window: may the ego move there now?
 
-One pure function, `room_in_band`, for every manoeuvre that puts the ego into another part of the road for
-a while: passing an obstacle (the band beside it, for as long as the pass lasts) and a lane change (the
-target lane, until the change is done). Everything is in road coordinates on the reference: arc length s
-(the CG's for the ego, the centre's for the others) and the lateral offset e_y (left positive), speeds
-along the road. The road users move at constant speed along the road over the window, the ego at the
+One pure function, `room_in_band`, for every manoeuvre that puts the ego into another part of the road for a
+while: passing an obstacle (the band beside it, for as long as the pass lasts: mpc/candidates.py) and a lane
+change of the road model (the target lane, until the change is done: bridge/road/driver.py), both with the
+clearances of `RoomMargins.of` the planner's settings. Everything is in road coordinates on the reference:
+arc length s (the CG's for the ego, the centre's for the others) and the lateral offset e_y (left positive),
+speeds along the road. The road users move at constant speed along the road over the window, the ego at the
 manoeuvre's speed (`EgoOnRoad.v_mps`).
 
 A road user blocks the band when both hold:
@@ -30,6 +31,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 from .errors import ConfigError
+from .params import MPCParams
 
 RoomReason = Literal["free", "too_narrow", "alongside", "closing", "ahead"]
 
@@ -112,6 +114,12 @@ class RoomMargins:
     lateral_margin_m: float
     headway_s: float
     min_gap_m: float = 0.0
+
+    @classmethod
+    def of(cls, mpc: MPCParams) -> RoomMargins:
+        """The clearances of these planner settings (lateral_margin_m, behind_headway_s, room_min_gap_m):
+        what a pass and a lane change of the road model both keep."""
+        return cls(mpc.lateral_margin_m, mpc.behind_headway_s, mpc.room_min_gap_m)
 
 
 @dataclass(frozen=True)

@@ -28,6 +28,7 @@ from ecas.bridge.sumo.junctions import JunctionQueries
 from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import KMH, EstimationParams
+from ecas.ego_controller.room import RoomMargins
 from ecas.tools.output import format_summary, write_run
 from ecas.tools.progress import Progress
 from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
@@ -181,7 +182,15 @@ def run_scenario(
             plant = RemotePlant(
                 channel, channel.connect(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
             )
-        driver = RoadDriver(road, JunctionQueries(sw.api, sw.network), sc.ego_id, v.length_m, v.cg_to_front_bumper_m)
+        driver = RoadDriver(
+            road,
+            JunctionQueries(sw.api, sw.network),
+            sc.ego_id,
+            v.length_m,
+            v.cg_to_front_bumper_m,
+            v.width_m,
+            RoomMargins.of(planner.p),
+        )
         sim = CoSim(
             world,
             ref,

@@ -13,10 +13,12 @@ stands at the line first. Where it has priority it still waits for vehicles alre
 ones approaching the crossing lanes that can no longer stop (SUMO's drivers do not anticipate the
 moved ego).
 
-Forced lane changes: before a change of the lane plan starts, the target lane needs room (a gap ahead
-of and behind the ego's footprint that covers the time headway and what the relative speed closes
-during the change). Without room the change slides ahead with the ego, up to its latest start; there
-the ego waits at a stop line in its lane, and the change starts from where it stands once a gap comes.
+Forced lane changes: before a change of the lane plan starts, the target lane needs room by the rule of a
+pass (`lane_change_room`: ecas.ego_controller.room over the change's LANE_CHANGE_TIME_S, with the planner's
+clearances: every road user in the target lane, alongside, ahead, behind and closing, at its predicted
+position, keeps the follower's headway from the ego's footprint). Without room the change slides ahead with
+the ego, up to its latest start; there the ego waits at a stop line in its lane, and the change starts from
+where it stands once a gap comes.
 
 Stuck: standing for STUCK_AFTER_S with no stop line, no vehicle close ahead and no change waiting ends
 the run ("stuck").
@@ -33,6 +35,15 @@ import numpy as np
 
 from ecas.ego_controller.mpc.road_targets import STOP_MARGIN_M
 from ecas.ego_controller.reference import Reference
+from ecas.ego_controller.room import (
+    EgoOnRoad,
+    LateralBand,
+    RoadUser,
+    RoomMargins,
+    RoomVerdict,
+    RoomWindow,
+    room_in_band,
+)
 from ecas.ego_controller.speed_profile import COMFORT_DECEL_MPS2
 from ecas.ego_controller.types import Obstacle, StopLine
 
@@ -48,8 +59,6 @@ STOP_SIGN_HOLD_S = 1.0  # s, standing time at a stop sign before the ego may go
 INSIDE_M = 1.0  # m, the ego's front this far past a junction's entry has entered it (committed)
 FOE_WAITING_S = 5.0  # s, a foe with priority standing at its line this long waits for someone else (the major
 #                     road, a pedestrian): the ego no longer waits for it (deadlock breaking, as drivers do)
-GAP_HEADWAY_S = 0.8  # s, time headway a lane change keeps to the vehicles in the target lane
-GAP_MIN_M = 4.0  # m, the smallest gap (bumper to bumper) a lane change accepts
 CHANGE_GATE_S = 3.0  # s, a change's room is checked this long before its start
 REPLAN_STEP_M = 10.0  # m, a waiting change slides ahead in steps of at least this
 STANDING_MPS = 0.2  # m/s
@@ -68,6 +77,18 @@ class JunctionView(Protocol):
     def foes(self, from_lane: str, to_lane: str, via: Sequence[str], exclude: Sequence[str]) -> list: ...
 
     def prepare(self, from_lane: str, to_lane: str, via: Sequence[str]) -> None: ...
+
+
+def lane_change_room(
+    lane_centre_m: float, lane_width_m: float, users: Sequence[RoadUser], ego: EgoOnRoad, margins: RoomMargins
+) -> RoomVerdict:
+    """The room for a lane change into the lane whose centre is lane_centre_m (e_y on the reference) [m]:
+    the band of that lane (at least the ego's width plus its lateral margins: a lane narrower than that
+    still takes the ego) from now until the change is done (LANE_CHANGE_TIME_S), by the rule of a pass
+    (ecas.ego_controller.room.room_in_band)."""
+    half = 0.5 * max(lane_width_m, ego.width_m + 2.0 * margins.lateral_margin_m)
+    band = LateralBand(lane_centre_m - half, lane_centre_m + half)
+    return room_in_band(band, users, ego, RoomWindow(0.0, LANE_CHANGE_TIME_S), margins)
 
 
 @dataclass(frozen=True)
@@ -114,6 +135,8 @@ class RoadDriver:
     ego_id: str
     ego_length_m: float
     cg_to_front_m: float
+    ego_width_m: float
+    margins: RoomMargins  # the clearances of a lane change: the planner's (RoomMargins.of)
     _go_on_yellow: set[int] = field(default_factory=set)
     _stop_sign_since: dict[int, float] = field(default_factory=dict)
     _changes: dict[int, _ChangeState] = field(default_factory=dict)
@@ -265,8 +288,6 @@ class RoadDriver:
     # ------------------------------------------------------------------ lane changes
     def _room(
         self,
-        change_to: int,
-        change_from: int,
         s_cg: float,
         v: float,
         obstacles: Sequence[Obstacle],
@@ -274,24 +295,14 @@ class RoadDriver:
         lane_offset_m: float,
         lane_width_m: float,
     ) -> bool:
-        """True when the target lane has a gap for the ego's footprint (module docstring)."""
-        target = lane_offset_m
+        """True when the target lane (its centre lane_offset_m from the reference, the ego's lane) has room
+        for the change (`lane_change_room`)."""
+        users = []
         for ob in obstacles:
             pr = ref.project(ob.x, ob.y, ob.psi, s_hint=s_cg, window_m=80.0)
-            if abs(pr.e_y - target) > 0.5 * (lane_width_m + ob.width) - 0.2:
-                continue
-            v_o = ob.v * math.cos(pr.e_psi)
-            half = 0.5 * (ob.length + self.ego_length_m)
-            ds = pr.s - s_cg
-            if ds >= 0.0:  # ahead
-                need = max(GAP_MIN_M, v * GAP_HEADWAY_S + max(v - v_o, 0.0) * LANE_CHANGE_TIME_S)
-                if ds - half < need:
-                    return False
-            else:  # behind
-                need = max(GAP_MIN_M, v_o * GAP_HEADWAY_S + max(v_o - v, 0.0) * LANE_CHANGE_TIME_S)
-                if -ds - half < need:
-                    return False
-        return True
+            users.append(RoadUser(ob.id, pr.s, pr.e_y, ob.v * math.cos(pr.e_psi), ob.length, ob.width))
+        ego = EgoOnRoad(s_cg, 0.0, v, self.ego_length_m, self.ego_width_m, self.cg_to_front_m)
+        return lane_change_room(lane_offset_m, lane_width_m, users, ego, self.margins).free
 
     def _changes_step(self, s_cg: float, v: float, obstacles: Sequence[Obstacle], ref: Reference):
         """(new reference or None, direction of the change due, stop line while waiting for a gap)."""
@@ -310,7 +321,7 @@ class RoadDriver:
             lanes = self.road.plan.steps[[st.edge for st in self.road.plan.steps].index(ch.edge)].lanes
             w_from, w_to = lanes[ch.from_index].width_m, lanes[ch.to_index].width_m
             offset = ch.direction * 0.5 * (w_from + w_to)
-            if self._room(ch.to_index, ch.from_index, s_cg, v, obstacles, ref, offset, w_to):
+            if self._room(s_cg, v, obstacles, ref, offset, w_to):
                 state.released = True
                 if state.waiting_stop:  # start from where the ego stands (a short change at low speed)
                     state.waiting_stop = False

@@ -417,7 +417,7 @@ class Decider:
             users,
             ego,
             RoomWindow(t_enter, max(t_enter, t_end), pr.s + first.radius_m + ha0),  # the pass ends R past it
-            RoomMargins(m, p.behind_headway_s, p.room_min_gap_m),
+            RoomMargins.of(p),
         )
         if verdict.free:
             return None, None, t_end

@@ -20,6 +20,8 @@ from dataclasses import dataclass
 from ecas.bridge.road.driver import RoadDriver
 from ecas.bridge.sumo import SumoWorld
 from ecas.bridge.sumo.junctions import JunctionQueries
+from ecas.ego_controller.params import MPCParams
+from ecas.ego_controller.room import RoomMargins
 from ecas.sumo_nets import data_path
 
 from .samples import ms_stats
@@ -112,7 +114,7 @@ def _periods(case: RouteCase, seconds: float) -> dict:
         road = sw.ego_road("ego", case.lane, 5.0, case.speed_mps)
         ref = road.reference()
         jq = JunctionQueries(sw.api, sw.network)
-        drv = RoadDriver(road, jq, "ego", 4.5, 3.4)
+        drv = RoadDriver(road, jq, "ego", 4.5, 3.4, 1.8, RoomMargins.of(MPCParams()))
         s = 5.0 - 3.4
         v = case.speed_mps
         samples: list[float] = []
