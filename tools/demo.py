@@ -19,10 +19,15 @@ from ecas.tools.output import format_summary, write_run
 from ecas.tools.progress import Progress
 
 
-def demo_reference(radius_m: float = 750.0, lane_width_m: float = 5.0) -> Reference:
+def demo_segments(radius_m: float = 750.0) -> list[tuple[float, float, float]]:
+    """The demo road's (length m, curvature at its start 1/m, at its end 1/m) segments (Reference.from_curvature)."""
     k = -1.0 / radius_m  # curving right
+    return [(60.0, 0.0, 0.0), (60.0, 0.0, k), (700.0, k, k)]
+
+
+def demo_reference(radius_m: float = 750.0, lane_width_m: float = 5.0) -> Reference:
     return Reference.from_curvature(
-        [(60.0, 0.0, 0.0), (60.0, 0.0, k), (700.0, k, k)], left_width=1.5 * lane_width_m, right_width=0.5 * lane_width_m
+        demo_segments(radius_m), left_width=1.5 * lane_width_m, right_width=0.5 * lane_width_m
     )
 
 

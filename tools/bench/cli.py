@@ -1,5 +1,10 @@
 """`ecas bench planner | run`: timing benchmarks.
 
+`ecas bench versus TREE [--steps N] [--rounds R] [--json FILE]`
+  This version's nominal planner against the one of another checkout (e.g. main), both in this process
+  on `ecas bench planner`'s recorded sequence, alternating per step: the ratio of the medians
+  (tools/bench/versus.py).
+
 `ecas bench planner [--steps N] [--rounds R] [--solvers osqp,piqp] [--no-cvxpy] [--json FILE]`
   The nominal MPC (N = 14) on a realistic sequence of planner steps: a closed-loop run on the
   demo road (R = 750 m, 80 km/h) with three obstacles (a stopped car in the ego's lane, a slower
@@ -74,6 +79,11 @@ def main(argv: list[str] | None = None) -> int:
     pc.add_argument("--repeat", type=int, default=1, help="scenario runs per mode (default 1)")
     pc.add_argument("--no-runs", action="store_true", help="skip the two scenario runs")
     pc.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pv = sub.add_parser("versus", help="this version's planner step against another checkout's, side by side")
+    pv.add_argument("tree", type=Path, help="an ECAS checkout (its ego_controller/ is loaded as the baseline)")
+    pv.add_argument("--steps", type=int, default=150, help="recorded closed-loop steps (default 150 = 15 s)")
+    pv.add_argument("--rounds", type=int, default=5, help="timed replays of the recorded sequence (default 5)")
+    pv.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
     pd = sub.add_parser("road", help="the lane-level road model: build time per route, cost per planner period")
     pd.add_argument("--repeat", type=int, default=5, help="builds per route (default 5)")
     pd.add_argument("--seconds", type=float, default=30.0, help="simulated seconds per junction (default 30)")
@@ -90,6 +100,13 @@ def main(argv: list[str] | None = None) -> int:
             use_cvxpy = False
         res = bench_planner(args.steps, args.rounds, solvers, use_cvxpy, args.max_obstacles)
         print(format_planner(res))
+    elif args.what == "versus":
+        if args.steps < 1 or args.rounds < 1:
+            raise ConfigError("--steps and --rounds must be >= 1")
+        from ecas.tools.bench.versus import bench_versus, format_versus
+
+        res = bench_versus(args.tree, args.steps, args.rounds)
+        print(format_versus(res))
     elif args.what == "road":
         if args.repeat < 1 or not args.seconds > 0:
             raise ConfigError("--repeat must be >= 1 and --seconds > 0")
