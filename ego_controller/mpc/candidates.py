@@ -444,7 +444,9 @@ class Decider:
             hp, act = hp.copy(), act.copy()
             tmp, tmp_act = np.zeros_like(st.hp), np.zeros_like(st.active)
             pl.obstacle_rows.halfplanes(obs.hz, obs.ref, changed, tmp, tmp_act)
-            rows = [c.row for c in changed]
+            # (rows from stop_row0 on hold the step's stop lines when every slot was taken: they stay)
+            keep = [j for j, c in enumerate(changed) if c.row < pl.stop_row0]
+            rows = [changed[j].row for j in keep]
             r = tmp[:, rows]
             r[..., 2] -= pl._row_tightening(r[..., 0], r[..., 1])
             hp[:, rows], act[:, rows] = r, tmp_act[:, rows]

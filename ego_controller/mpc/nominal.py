@@ -158,6 +158,7 @@ class NominalMPC:
         self._s_hint: float | None = None
         self._xi_extra: np.ndarray | None = None  # the dynamic model's v_y, r over the last plan (warm start)
         self.v_ref = self.v_ref_fixed
+        self.stop_row0 = self.rows_per_step  # the first QP row of this step's stop lines (set by _front_end)
         # a speed target per predicted step 1..N [m/s] in place of v_ref (set by a driver model each step, e.g.
         # ecas.tools.manoeuvres' speed profile along the course); None: v_ref at every step
         self.v_ref_steps: np.ndarray | None = None
@@ -233,9 +234,12 @@ class NominalMPC:
         hz = Horizon(frame, s0, xi0, pred, s_pred, rx, ry, rpsi)
         s_stop = min((st.s_m for st in self._stops), default=math.inf)
         n_obs, engaged = self.obstacle_rows.fill(hz, ref, proj.e_y, obstacles, hp, active, s_stop=s_stop)
+        self.stop_row0 = H  # the first row of a stop line (road_targets.stop_rows), H: none
         if self._stops:
             horizon_m = float(s_pred[-1] - s0)
-            stop_rows(self._stops, ref, frame, s0, horizon_m, self._front, hp, active, n_obs, (float(lx), float(ly)))
+            self.stop_row0 = stop_rows(
+                self._stops, ref, frame, s0, horizon_m, self._front, hp, active, n_obs, (float(lx), float(ly))
+            )
         return Step(
             ego=ego,
             proj=proj,

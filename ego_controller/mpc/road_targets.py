@@ -51,9 +51,10 @@ def stop_rows(
     ego_xy_local: tuple[float, float] = (0.0, 0.0),
 ) -> int:
     """Write the rows of the stop lines within reach into hp/active (rows 2 + n_obstacle_rows .. ; the
-    last rows when those are taken); returns how many were written. A line the ego's CG has already
-    reached (it crept up, or the line appeared late) is moved to where the CG is: the row holds the ego
-    there instead of asking it to drive backwards (an infeasible row the solvers fight at standstill)."""
+    last rows when those are taken); returns the first row written (H = hp.shape[1]: none). A line the
+    ego's CG has already reached (it crept up, or the line appeared late) is moved to where the CG is: the
+    row holds the ego there instead of asking it to drive backwards (an infeasible row the solvers fight at
+    standstill)."""
     H = hp.shape[1]
     due = sorted((st for st in stops if s0 < st.s_m <= s0 + horizon_m + STOP_REACH_M), key=lambda st: st.s_m)
     due = due[: max(H - 2, 0)]
@@ -67,4 +68,4 @@ def stop_rows(
         b = tx * float(px) + ty * float(py) - (front_m + STOP_MARGIN_M)
         hp[:, row, 2] = max(b, tx * ego_xy_local[0] + ty * ego_xy_local[1] + HOLD_SLACK_M)
         active[:, row] = True
-    return len(due)
+    return first if due else H

@@ -221,3 +221,25 @@ def test_the_decision_is_explained():
     assert all(r in REASONS for r in d["rejected"].values())
     for c in d["candidates"].values():
         assert {"status", "cost", "collides", "pinned_braking", "iterations", "road_slack_m"} <= set(c)
+
+
+@pytest.mark.parametrize("solver", SOLVERS)
+def test_a_stop_line_in_the_last_row_slot_stays_in_every_candidate(solver):
+    """One obstacle row slot (max_obstacles 1) taken by a stopped car 20 m ahead that needs a decision, and a
+    stop line 30 m ahead of the ego's front (beyond the car) at 10 m/s, the other lane free: the stop line's
+    row takes the last slot (road_targets.stop_rows), and no candidate's rows for the car may overwrite it:
+    every solved candidate's QP holds the step's stop row unchanged (exact: the same numbers)."""
+    from ecas.ego_controller.types import StopLine
+
+    pl = make_planner("nominal", solver=solver, mpc=MPCParams(max_obstacles=1))
+    s0 = 100.0
+    stopped = on_road(TWO, stopped_ahead(s0, 20.0), 0.0, 0.0, "stopped")
+    line = StopLine(s0 + VEH.cg_to_front_bumper_m + 30.0, "red")
+    plan = pl.plan(ego_on(TWO, s0, 0.0, 10.0), TWO, [stopped], stops=[line])
+    assert plan.status == "solved" and "decision" in plan.info and plan.active_obstacles == 1
+    row = pl.stop_row0
+    assert row == pl.rows_per_step - 1  # the last slot, where the car's row was
+    st, done, _ = pl.decider._last
+    assert len(done) >= 2
+    for e in done:
+        assert np.array_equal(e.qa["hp"][:, row], st.hp[:, row]) and e.qa["hp_active"][:, row].all(), e.m.kind
