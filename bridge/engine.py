@@ -40,6 +40,8 @@ from ecas.ego_controller.speed_loop import SpeedTarget
 from ecas.ego_controller.torque_vectoring import TV_PERIOD_S, TorqueVectoring
 from ecas.ego_controller.types import EgoState, Obstacle
 
+from .decisions import TRACE_COLUMNS as DECISION_COLUMNS
+from .decisions import DecisionRecord
 from .failures import MRM_AFTER_FAILURES, FailureMonitor, PeriodMode
 from .guard import CommandGuard
 from .probes import Probes
@@ -81,6 +83,7 @@ TRACE_COLUMNS = (
     "stop_m",  # m, from the ego's front to the nearest stop line of this period (NaN: none)
     "lane_code",  # index into LoopResult.labels["lane"]: the SUMO lane of the ego's station on its road
     "status_code",  # index into LoopResult.labels["status"]: this period's plan status and mode
+    *DECISION_COLUMNS,  # the planner's decision this period (bridge/decisions.py: codes of candidates.KINDS, REASONS)
 )
 
 
@@ -244,6 +247,7 @@ class EgoEngine:
         self.timings = Timings()
         self.planner_ms: list[float] = []
         self.statuses: dict[str, int] = {}
+        self.decisions = DecisionRecord()
         self.impact: Impact | None = None
         self.end_reason: str | None = None  # set when the ego's own run ends (route end, plant non-finite)
         # the world as perceived, and as used by this period's plan (at its time)
@@ -351,6 +355,7 @@ class EgoEngine:
         self._plan_obstacles = self._visible(t_plan)
         self._t_plan = t_plan
         if self._mode is PeriodMode.MRM:  # latched: the planner is no longer asked
+            self.decisions.period(t_plan, None)
             self._status_code = self._code("status", "mrm")
             self._mrm_plan(t_plan)
             return
@@ -376,6 +381,7 @@ class EgoEngine:
         self.timings.planner_s += dt_plan
         self.planner_ms.append(dt_plan * 1e3)
         self.statuses[plan.status] = self.statuses.get(plan.status, 0) + 1
+        self.decisions.period(t_plan, plan.info.get("decision"))
         verdict = self.failures.judge(plan, t_plan, self._plan_obstacles, m, self._pr)
         self._mode = mode = verdict.mode
         self._status_code = self._code(
@@ -564,6 +570,7 @@ class EgoEngine:
                     self._stop_m(pr.s),
                     self._code("lane", self.road.lane_at(pr.s) if self.road is not None else ""),
                     self._status_code,
+                    *self.decisions.codes,
                 )
             )
         self.timings.tv_s += t1 - t0
@@ -690,6 +697,7 @@ class EgoEngine:
             impact_obstacle=imp.obstacle if imp else None,
             impact_obstacle_ahead=imp.ahead if imp else None,
             impact_ey_m=imp.ey_m if imp else None,
+            decisions=self.decisions.summary(),
             timing_s=timings,
             road_waits=dict(self.road_waits),
             lane_changes_planned=len(self.road.road.geometry.changes) if self.road is not None else 0,

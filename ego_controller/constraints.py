@@ -18,18 +18,22 @@ What must stay clear is the ego's footprint, not only its CG: every half-plane i
 the ego's extent (half width, and its length times the sine of its heading relative to the line),
 see `ego_extent`.
 
-Passing-side rule (`choose_side`, documented in docs/planner.md): for each obstacle,
+Passing-side rule (`choose_side`, documented in docs/planner.md and docs/decisions.md): for each obstacle,
 1. an obstacle already laterally clear of the ego (lateral offset between them, measured across
    the road, larger than the inflated half-widths) keeps the ego on its own side: a "side"
    half-plane parallel to the road at the ego (`side_rows`) pushes the ego back into its own lane,
-   never across the obstacle;
+   never across the obstacle, while the two are within the follower's headway along the road
+   (`side_active`, the room check's clearance);
 2. an obstacle overlapping the ego laterally (e.g. in the ego's lane) is passed on the side
-   with room for the ego's footprint plus margins, left first when both sides have room
-   (the paper's overtaking manoeuvre), right otherwise; FCC applies while the ego is behind
-   it, RCC once the ego's CG has passed its centre;
+   with room for the ego's footprint plus margins, the traffic rule's side first (`preferred_side`,
+   MPCParams.pass_side) when both sides have room, the other otherwise; FCC applies while the ego is
+   behind it, RCC once the ego's CG has passed its centre. For an obstacle ahead this is the default
+   of the rows only: the planner compares the candidate manoeuvres (pass left, pass right, stay behind)
+   every step by their QPs (ego_controller/mpc/candidates.py), with the room of module room;
 3. when neither side has room, the ego must stay behind it ("behind" half-plane at the
    safety distance): the region stays non-empty and the planner brakes in its lane;
-4. a decision is sticky per obstacle id (hysteresis), so the side does not chatter;
+4. a pass under way is sticky per obstacle id (hysteresis), so the side does not chatter (the
+   candidates' own hysteresis is a cost factor, not a lock);
 5. a vehicle behind the ego and overlapping it laterally (a follower in its lane) that the ego is
    not passing adds no constraint: keeping its distance is the follower's duty;
 6. the room check of rule 2 counts, besides the vehicles near the obstacle, those coming up from
@@ -167,6 +171,17 @@ def road_halfplanes(
     )
 
 
+def heading_rows(psi_ref: np.ndarray, max_heading_rad: float, scale_m_per_rad: float) -> np.ndarray:
+    """(N, 2, 4) rows [cx, cy, cpsi, b] of |psi_k - psi_ref,k| <= max_heading (the largest relative heading
+    the footprint inflation allows for: `ego_extent` at MPCParams.max_planning_heading_rad), each scaled by
+    scale_m_per_rad so that its slack is in metres (the state rows share the road's slack, qp.py)."""
+    n = psi_ref.shape[0]
+    rows = np.zeros((n, 2, 4))
+    rows[:, 0, 2], rows[:, 0, 3] = scale_m_per_rad, scale_m_per_rad * (psi_ref + max_heading_rad)
+    rows[:, 1, 2], rows[:, 1, 3] = -scale_m_per_rad, -scale_m_per_rad * (psi_ref - max_heading_rad)
+    return rows
+
+
 # ---------------------------------------------------------------------------------- obstacles
 
 
@@ -190,10 +205,19 @@ def side_rows(
     return Rows(ms * nx, ms * ny, ms * (nx * qx + ny * qy))
 
 
-def side_active(gap_s_m: np.ndarray, radius_m: np.ndarray, half_along_m: np.ndarray) -> np.ndarray:
-    """The steps at which a "side" row holds: the ego within R + h_along of the obstacle along the road
-    (gap_s: the ego's arc length minus the obstacle's)."""
-    return np.abs(gap_s_m) <= radius_m + half_along_m
+def side_active(
+    gap_s_m: np.ndarray,
+    half_along_m: np.ndarray,
+    clear_ahead_m: np.ndarray | float,
+    clear_behind_m: np.ndarray | float,
+) -> np.ndarray:
+    """The steps at which a "side" row holds (gap_s: the ego's arc length minus the obstacle's): while the
+    two are closer along the road than h_along plus the clearance the follower needs, clear_ahead_m with
+    the ego behind the obstacle (gap_s < 0: the ego's own headway), clear_behind_m with the ego ahead of it
+    (the obstacle's headway). Outside that window the ego may move into the obstacle's part of the road:
+    ahead of it with the headway its driver needs, or behind it with the ego's own (module room's test,
+    with the same clearances: room and rows agree)."""
+    return (gap_s_m >= -(half_along_m + clear_ahead_m)) & (gap_s_m <= half_along_m + clear_behind_m)
 
 
 def behind_arcs(s_obs_m: np.ndarray, radius_m: np.ndarray, half_along_m: np.ndarray) -> np.ndarray:
@@ -254,6 +278,14 @@ def closing_from_behind(
     t_pass = min(max(t_pass, window_min_s), window_max_s)
     gap = s_ego_m - s_other_m - 0.5 * (len_ego_m + len_other_m)
     return gap < max(v_other_mps - v_ego_mps, 0.0) * t_pass + headway_s * max(v_other_mps, 0.0)
+
+
+def pass_offset(half_along_m: float, half_across_m: float, radius_m: float, lateral_w_m: float) -> float:
+    """The lateral offset [m] of the ego's CG from an obstacle's centre that its FCC/RCC lines demand beside
+    it, on a straight road (P3 on the obstacle's axis): `collision_rows`' W raised to clear the inflated
+    box's corner, max(W, h_across r3 / (r3 - h_along)) with r3 = max(R, h_along + 0.5)."""
+    r3 = max(radius_m, half_along_m + 0.5)
+    return max(lateral_w_m, half_across_m * r3 / (r3 - half_along_m))
 
 
 def collision_rows(
@@ -400,12 +432,14 @@ def choose_side(
     blocked: Sequence[tuple[float, float]] = (),
     previous: SideDecision | None = None,
     obstacle_behind: bool = False,
+    preferred_side: Side = 1,
 ) -> SideDecision:
     """The passing-side rule of this module's docstring, in road coordinates (e_y, left positive).
 
     left_edge_ey_m / right_edge_ey_m: the road edges' e_y at the obstacle (right one negative).
     blocked: (e_y_min, e_y_max) intervals occupied by other obstacles near the same s.
     obstacle_behind: its centre is behind the ego's CG along the road.
+    preferred_side: the side tried first when both have room (+1 left: right-hand traffic).
     Returns the side and whether to pass (fcc), stay clear (side), stay behind (behind), or nothing
     (follower: a vehicle behind the ego in its lane that the ego is not passing)."""
     need = ego_width_m + 2.0 * margin_m
@@ -434,7 +468,8 @@ def choose_side(
             start = max(start, b)
         return max(best, hi - start)
 
-    sides: tuple[Side, Side] = (1, -1)
+    other: Side = 1 if preferred_side < 0 else -1
+    sides: tuple[Side, Side] = (preferred_side, other)
     fits = {sd: room(sd) >= need for sd in sides}
     if previous is not None and sticky and (fits[previous.side] or previous.side * d >= half_across_m):
         return previous  # sticky: an overtaking manoeuvre under way keeps its side

@@ -251,6 +251,7 @@ class PlantParams(Validated):
 
 
 SLIP_MODELS = ("auto", "kinematic", "steady_state", "dynamic")  # MPCParams.slip_model (mpc/prediction.py)
+PASS_SIDES = ("left", "right")  # MPCParams.pass_side: right-hand traffic passes on the left
 
 
 @dataclass(frozen=True)
@@ -285,6 +286,15 @@ class MPCParams(Validated):
         "radius: urban turns); above ~25 km/h the lateral-acceleration bound max_lat_accel_frac binds first",
     )
     max_steer_rate_radps: float = p(0.3, 0.001, 10.0, "rad/s", "planned steering rate bound")
+    start_off_steer_rad: float = p(
+        0.08,
+        0.001,
+        0.5,
+        "rad",
+        "the steering angle the room to start off round a stopped obstacle assumes (obstacle_rows."
+        "start_off_distance; capped at max_steer_rad): at the 0.45 rad low-speed bound the ego stops so close "
+        "that the pass starting off sits at the edge of its FCC and heading rows (docs/design-notes.md)",
+    )
     max_lat_accel_frac: float = p(0.8, 0.05, 1.5, "-", "steering bound also keeps v^2 delta/L <= frac mu g")
     min_ax_mps2: float = p(-8.0, -15.0, 0.0, "m/s^2", "braking bound (also capped at -0.9 mu g)")
     max_ax_mps2: float = p(2.0, 0.0, 10.0, "m/s^2", "traction bound")
@@ -313,6 +323,28 @@ class MPCParams(Validated):
         "target lane keeps when it reaches the ego (constraints.closing_from_behind)",
     )
     pass_window_max_s: float = p(4.0, 0.1, 30.0, "s", "passing-side rule 6: longest pass considered")
+    # the decisions among candidate manoeuvres (mpc/candidates.py, room.py)
+    pass_side: str = "left"  # the passing side of the traffic rule: "left" (right-hand traffic) or "right"
+    max_candidates: int = p(
+        3, 1, 6, "-", "candidate manoeuvres (pass left / right / stay behind, combinations) solved per planner step"
+    )
+    decision_hysteresis: float = p(
+        0.2,
+        0.0,
+        0.9,
+        "-",
+        "the previous step's choice competes with its cost times (1 - this): switching needs a clearly better plan",
+    )
+    off_side_cost: float = p(
+        0.1,
+        0.0,
+        10.0,
+        "-",
+        "a pass on the side the traffic rule does not prefer competes with its cost times (1 + this)",
+    )
+    room_min_gap_m: float = p(
+        2.0, 0.0, 50.0, "m", "room check: bumper gap kept at standstill to a road user in the target band (room.py)"
+    )
     # nominal planner only (the other planners' sets and observer are built on the paper's LTI kinematic model):
     # ltv_heading: linearise the prediction about the guessed heading of each step (models.heading_ltv_matrices)
     # instead of the frame's, for paths that turn by tenths of a radian within the horizon;
@@ -367,6 +399,13 @@ class MPCParams(Validated):
     secant_stiffness: bool = False
 
     def _check(self) -> None:
+        if self.pass_side not in PASS_SIDES:
+            raise ConfigError(
+                f"MPCParams.pass_side: {self.pass_side!r} is not one of {', '.join(PASS_SIDES)}"
+                f"{nearest(str(self.pass_side), PASS_SIDES)}"
+            )
+        if not isinstance(self.max_candidates, int) or isinstance(self.max_candidates, bool):
+            raise ConfigError(f"MPCParams.max_candidates: expected an integer, got {self.max_candidates!r}")
         if not isinstance(self.ltv_heading, bool):
             raise ConfigError(f"MPCParams.ltv_heading: expected true or false, got {self.ltv_heading!r}")
         if not isinstance(self.secant_stiffness, bool):

@@ -44,6 +44,8 @@ class ObstacleSpec:
     brake_decel_mps2: float | None = None
     appear_at_s: float | None = None  # fault injection: inserted at this time (s), not at the start
     remove_at_s: float | None = None  # fault injection: removed from SUMO at this time (s)
+    change_lane_at_s: float | None = None  # a scripted lane change (a cut-in): at this time (s) ...
+    change_to_lane: int | None = None  # ... to this lane index of its edge (SUMO's --lanechange.duration: how long)
 
 
 @dataclass(frozen=True)
@@ -196,6 +198,8 @@ SCHEMA: dict[str, dict[str, Check]] = {
         "brake_decel_mps2": _num(BRAKE_DECEL_MPS2),
         "appear_at_s": _num(_TIME_S),
         "remove_at_s": _num(_TIME_S),
+        "change_lane_at_s": _num(_TIME_S),
+        "change_to_lane": _int(_INDEX),
     },
     "road": {"friction": _num(FRICTION)},
     "controller": {
@@ -233,7 +237,9 @@ def _resolve(src_dir: Path, src: str, key: str, value: str) -> Path:
 
 
 def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
-    """Read and validate a scenario file. overrides: dotted keys -> values (e.g. CLI flags or a sweep)."""
+    """Read and validate a scenario file. overrides: dotted keys -> values (e.g. CLI flags or a sweep); a
+    key of a list of tables names one by index, "obstacle[1].pos" (without: the first), and
+    "obstacle.count" keeps the first n obstacles (applied after the others)."""
     path = Path(path)
     src = str(path)
     try:
@@ -246,13 +252,32 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{src}: TOML syntax error: {exc}") from None
-    for dotted, value in (overrides or {}).items():
+    for dotted, value in sorted((overrides or {}).items(), key=lambda kv: kv[0] == "obstacle.count"):
         sec, _, key = dotted.partition(".")
+        if dotted == "obstacle.count":  # keep the first `value` obstacles (a sweep over how many there are)
+            obs = data.get("obstacle", [])
+            obs = [obs] if isinstance(obs, dict) else obs
+            if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= len(obs):
+                raise ConfigError(f"{src}: obstacle.count: expected an integer 0..{len(obs)}, got {value!r}")
+            data["obstacle"] = obs[:value]
+            continue
+        index = 0
+        if sec.endswith("]") and "[" in sec:  # obstacle[2].pos: the third [[obstacle]] table
+            sec, _, idx = sec[:-1].partition("[")
+            if not idx.isdigit():
+                raise ConfigError(f"{src}: {dotted}: expected an index such as {sec}[1].{key}")
+            index = int(idx)
         table = data.setdefault(sec, {})
-        if isinstance(table, list):  # [[ego]] / [[obstacle]]: the override applies to the first one
+        if isinstance(table, list):  # [[ego]] / [[obstacle]]: the override applies to the first one (or [index])
             if not table:
                 table.append({})
-            table = table[0]
+            if index >= len(table):
+                raise ConfigError(
+                    f"{src}: {dotted}: there are {len(table)} [[{sec}]] tables (index 0..{len(table) - 1})"
+                )
+            table = table[index]
+        elif index:
+            raise ConfigError(f"{src}: {dotted}: [{sec}] is one table, not a list")
         table[key] = value
     for sec in data:
         if sec not in SCHEMA:
@@ -300,6 +325,10 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
             raise ConfigError(f"{src}: obstacle[{i}].edge: missing (the edge the obstacle starts on)")
         if t.get("remove_at_s") is not None and t["remove_at_s"] <= t.get("appear_at_s", -1.0):
             raise ConfigError(f"{src}: obstacle[{i}].remove_at_s: {t['remove_at_s']} s must be after appear_at_s")
+        if ("change_lane_at_s" in t) != ("change_to_lane" in t):
+            raise ConfigError(
+                f"{src}: obstacle[{i}].change_lane_at_s: change_lane_at_s and change_to_lane go together (got one)"
+            )
         obstacles.append(ObstacleSpec(**t))
     road = _check_table(src, "road", data.get("road", {}), SCHEMA["road"])
     ctrl = _check_table(src, "controller", data.get("controller", {}), SCHEMA["controller"])

@@ -7,8 +7,10 @@ MPCParams' model options say otherwise.
 
 A step is `_front_end` (shared by the three planners: frame, reference, input bounds, road rows, the
 obstacle rows of module obstacle_rows) -> `_qp_args` -> `_customise` (hook: the offset-free and robust
-planners change the model, add affine terms, targets, state rows, tightening) -> QP from `_warm_start`
--> `_finish` (hook: the robust planner's ancillary feedback) -> Plan. Without a usable solution the
+planners change the model, add affine terms, targets, state rows, tightening) -> the QP from `_warm_start`,
+or with an obstacle in the ego's way one QP per candidate manoeuvre and the choice among them (module
+candidates; `_row_tightening` is the hook that tightens a candidate's own rows as `_customise` did the
+others) -> `_finish` (hook: the robust planner's ancillary feedback) -> Plan. Without a usable solution the
 step falls back (module fallback). The hooks of the nominal planner leave everything as it was.
 """
 
@@ -22,13 +24,14 @@ from typing import Any, cast
 import numpy as np
 
 from ..angles import wrap_angle
-from ..constraints import ego_extent, road_rows
+from ..constraints import ego_extent, heading_rows, road_rows
 from ..errors import ConfigError
 from ..lane_keeping import lane_keeping_steer, limit_steer
 from ..params import LeadVehicleParams, MPCParams, PlantParams, TyreParams, VehicleParams
 from ..reference import Projection, Reference
 from ..types import EgoState, Obstacle, StopLine
 from .base import Plan
+from .candidates import ROUGH_OSQP, Decider
 from .fallback import brake_plan, shifted_plan
 from .frame import Frame, Horizon, Step
 from .input_bounds import bound_rows, input_bounds, steer_bound
@@ -41,14 +44,17 @@ from .solvers import SOLVERS
 STANDSTILL_STEER_MPS = 0.3  # m/s, steps guessed slower than this hold the lane-keeping steering angle
 # OSQP's iteration cap when a backup solver stands behind it: past it, on the hard steps (an obstacle slack
 # active), the interior-point backup is cheaper than more ADMM iterations (docs/design-notes.md)
-OSQP_MAX_ITER_WITH_BACKUP = 1000
+OSQP_MAX_ITER_WITH_BACKUP = 250
+HEADING_ROW_SCALE_M_PER_RAD = 10.0  # m/rad: the heading rows' slack is the road slack, 10 m per rad
 
 
 class NominalMPC:
     """The nominal planner; `OffsetFreeMPC` and `RobustMPC` build on its front end."""
 
     name = "nominal"
-    STATE_ROWS = 0  # rows per step of TrackingQP's state block (offset-free and robust: e_y / e_psi bounds)
+    # rows per step of TrackingQP's state block: the nominal planner's |e_psi| <= max_planning_heading_rad
+    # (constraints.heading_rows); the offset-free and robust planners' e_y / e_psi bounds in their place
+    STATE_ROWS = 2
     # MPCParams.ltv_heading, slip_model and steer_delay_s are available (the others build on the kinematic LTI model)
     MODEL_OPTIONS = True
 
@@ -93,20 +99,12 @@ class NominalMPC:
         # the heading-LTV prediction on the steps that turn or change speed much (MPCParams.ltv_turn_rad);
         # the offset-free and robust planners' observer and sets are built on the LTI model: not for them
         self._ltv_auto = self.MODEL_OPTIONS and self.p.ltv_turn_rad > 0.0 and not self.p.ltv_heading
-        self.qp = TrackingQP(
-            self.horizon,
-            self.rows_per_step,
-            solver,
-            state_rows=self.STATE_ROWS,
-            backup=backup_solver,
-            ltv=self.p.ltv_heading or self._dynamic or self._ltv_auto,
-            steer_delay=self.p.steer_delay_s > 0.0,
-            nx=6 if self._dynamic else 4,
-            **settings,
-        )
+        self._qp_setup = (backup_solver, settings)
+        self.qp = self._new_qp()
+        self.decider = Decider(self._new_qp, self.qp, self._new_rough_qp if solver == "osqp" else None)
         self.v_ref_fixed = v_ref_mps
         self.prediction = PredictionModel(self.p, self.vehicle, self.horizon, self.tyre)
-        self.obstacle_rows = ObstacleRows(self.p, self.lead, self.vehicle, self.horizon)
+        self.obstacle_rows = ObstacleRows(self.p, self.lead, self.vehicle, self.horizon, self._heading_bound())
         self.reset()
         v = self.vehicle
         self._front = v.cg_to_front_bumper_m
@@ -125,7 +123,38 @@ class NominalMPC:
             slack_weight=self.p.slack_weight,
         )
 
+    def _new_qp(self) -> TrackingQP:
+        """A TrackingQP of this planner's pattern (the single QP, and one per candidate manoeuvre)."""
+        backup_solver, settings = self._qp_setup
+        return TrackingQP(
+            self.horizon,
+            self.rows_per_step,
+            self.solver,
+            state_rows=self.STATE_ROWS,
+            backup=backup_solver,
+            ltv=self.p.ltv_heading or self._dynamic or self._ltv_auto,
+            steer_delay=self.p.steer_delay_s > 0.0,
+            nx=6 if self._dynamic else 4,
+            **settings,
+        )
+
+    def _new_rough_qp(self) -> TrackingQP:
+        """A TrackingQP of this planner's pattern on OSQP at candidates.ROUGH_OSQP, without a backup (the
+        candidates ranked against the previous step's choice)."""
+        return TrackingQP(
+            self.horizon,
+            self.rows_per_step,
+            "osqp",
+            state_rows=self.STATE_ROWS,
+            backup=None,
+            ltv=self.p.ltv_heading or self._dynamic or self._ltv_auto,
+            steer_delay=self.p.steer_delay_s > 0.0,
+            nx=6 if self._dynamic else 4,
+            **ROUGH_OSQP,
+        )
+
     def reset(self) -> None:
+        self.decider.reset()
         self._prev: Plan | None = None
         self._prev_age = 0
         self._u_applied = np.zeros(2)
@@ -134,6 +163,7 @@ class NominalMPC:
         self._s_hint: float | None = None
         self._xi_extra: np.ndarray | None = None  # the dynamic model's v_y, r over the last plan (warm start)
         self.v_ref = self.v_ref_fixed
+        self.stop_row0 = self.rows_per_step  # the first QP row of this step's stop lines (set by _front_end)
         # a speed target per predicted step 1..N [m/s] in place of v_ref (set by a driver model each step, e.g.
         # ecas.tools.manoeuvres' speed profile along the course); None: v_ref at every step
         self.v_ref_steps: np.ndarray | None = None
@@ -144,6 +174,7 @@ class NominalMPC:
             "fallback_brake": 0,
             "qp_backup_solves": 0,
             "qp_backup_rescues": 0,
+            "qp_solves": 0,  # QPs solved (one per candidate manoeuvre)
         }
 
     # ------------------------------------------------------------------ public
@@ -208,9 +239,12 @@ class NominalMPC:
         hz = Horizon(frame, s0, xi0, pred, s_pred, rx, ry, rpsi)
         s_stop = min((st.s_m for st in self._stops), default=math.inf)
         n_obs, engaged = self.obstacle_rows.fill(hz, ref, proj.e_y, obstacles, hp, active, s_stop=s_stop)
+        self.stop_row0 = H  # the first row of a stop line (road_targets.stop_rows), H: none
         if self._stops:
             horizon_m = float(s_pred[-1] - s0)
-            stop_rows(self._stops, ref, frame, s0, horizon_m, self._front, hp, active, n_obs, (float(lx), float(ly)))
+            self.stop_row0 = stop_rows(
+                self._stops, ref, frame, s0, horizon_m, self._front, hp, active, n_obs, (float(lx), float(ly))
+            )
         return Step(
             ego=ego,
             proj=proj,
@@ -282,6 +316,12 @@ class NominalMPC:
             q_w=self._qw,
             terminal=self.prediction.terminal(v_nom),
         )
+        if self.STATE_ROWS == 2:  # the footprint inflation's heading bound (ego_extent), soft on the road slack
+            qa["state_rows"] = heading_rows(st.rpsi[1:], p.max_planning_heading_rad, HEADING_ROW_SCALE_M_PER_RAD)
+            # held while the guessed heading turns away from the road by half the bound (inactive rows on a
+            # plain lane keep the QP as it was: OSQP's accuracy on inactive rows of this scale)
+            turns = np.max(np.abs(st.pred[:, 3] - st.rpsi)) > 0.5 * p.max_planning_heading_rad
+            qa["state_active"] = np.full((N, 2), bool(turns))
         if b1 is not None:  # the delayed steering's column (steer_delay_s > 0)
             qa["b1"] = b1
         if affine is not None:  # the turned heading's offsets
@@ -291,6 +331,16 @@ class NominalMPC:
     def _customise(self, st: Step, qa: dict[str, Any]) -> None:
         """Hook: change the QP arguments of this step (model, affine terms, targets, extra rows,
         tightening). The nominal planner changes nothing."""
+
+    def _heading_bound(self) -> float:
+        """Hook: the largest heading relative to the road [rad] this planner's plans keep (its heading rows):
+        the nominal's max_planning_heading_rad (constraints.heading_rows)."""
+        return self.p.max_planning_heading_rad
+
+    def _row_tightening(self, ax: np.ndarray, ay: np.ndarray) -> np.ndarray | float:
+        """Hook: how much `_customise` tightened half-planes ax x + ay y <= b of this step (b is lowered by
+        it), for the rows a candidate manoeuvre builds afterwards. The nominal planner: none."""
+        return 0.0
 
     def _finish(self, st: Step, qa: dict[str, Any], u: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Hook: the applied inputs and the predicted states (local frame, steps 1..N) from the QP's
@@ -323,15 +373,12 @@ class NominalMPC:
         st = self._front_end(ego, ref, obstacles)
         qa = self._qp_args(st)
         self._customise(st, qa)
-        self.qp.update(**qa)
-        b0, r0 = self.qp.backup_solves, self.qp.backup_rescues
-        res = self.qp.solve(self._warm_start(st))
-        self.counters["qp_backup_solves"] += self.qp.backup_solves - b0
-        self.counters["qp_backup_rescues"] += self.qp.backup_rescues - r0
+        ch = self.decider.solve(self, st, qa)  # one QP, or the candidate manoeuvres and the choice
+        qa, res = ch.qa, ch.res
         if res.status != "solved" or res.x is None:
             self.counters["qp_failures"] += 1
             return self._fallback(ego, ref, res.status, proj=st.proj)
-        u, xi, slack = self.qp.unpack(res.x)
+        u, xi, slack = ch.qp.unpack(res.x)
         if not np.isfinite(res.x[: self.qp.n_ux]).all():  # u and xi
             self.counters["qp_failures"] += 1
             return self._fallback(ego, ref, "nonfinite_solution", proj=st.proj)
@@ -363,6 +410,7 @@ class NominalMPC:
                 "a_min": st.a_min,
                 "v_ref": self.v_ref,
                 "engaged": st.engaged,
+                **({"decision": ch.info} if ch.info is not None else {}),
                 **self._plan_info(st),
             },
         )

@@ -26,8 +26,8 @@ class CvxpyMPC:
     a cp.Parameter (DPP-compliant: parameters only multiply variables, never each other), the
     problem is compiled once, OSQP solves it warm-started with the project's settings.
 
-    Variables: U (N, 2) [delta, a_x], X (N+1, 4) [x, y, v, psi] with X[0] == xi0, S (N, 2)
-    slacks [road, obstacle]. The A_d / B_d entries that the TrackingQP writes are scalar
+    Variables: U (N, 2) [delta, a_x], X (N+1, 4) [x, y, v, psi] with X[0] == xi0, S (N, H - 1)
+    slacks [road, one per obstacle row slot]. The A_d / B_d entries that the TrackingQP writes are scalar
     parameters; the tracking errors along the reference axes enter as parameterised affine
     forms (weights folded into the coefficients: sqrt(w) n . p - sqrt(w) n . p_ref), the
     terminal (e_y, e_psi) block through a 2x2 factor F with F'F = [[P_ey, P_ey_psi], [., P_psi]]."""
@@ -40,6 +40,7 @@ class CvxpyMPC:
         horizon: int,
         rows_per_step: int,
         q_w: dict,
+        state_rows: int = 0,
         eps: float = OSQP_EPS_ABS,
         eps_rel: float = OSQP_EPS_REL,
         max_iter: int = 4000,
@@ -49,6 +50,7 @@ class CvxpyMPC:
         self.cp = cp
         N, H = horizon, rows_per_step
         self.N, self.H = N, H
+        self.E = E = int(state_rows)
         self.q_w = dict(q_w)
         self.opts = dict(
             eps_abs=eps,
@@ -59,13 +61,16 @@ class CvxpyMPC:
             check_termination=10,
             warm_starting=True,
         )
-        U, X, S = cp.Variable((N, 2)), cp.Variable((N + 1, 4)), cp.Variable((N, 2))
+        U, X, S = cp.Variable((N, 2)), cp.Variable((N + 1, 4)), cp.Variable((N, max(H - 1, 1)))
         self.U, self.X, self.S = U, X, S
         P = cp.Parameter
         self.ad = {ij: P(name=f"ad{ij[0]}{ij[1]}") for ij in self.AD_PAT}
         self.bd = {ij: P(name=f"bd{ij[0]}{ij[1]}") for ij in self.BD_PAT}
         self.xi0 = P(4, name="xi0")
         self.hax, self.hay, self.hb = P((N, H), name="hax"), P((N, H), name="hay"), P((N, H), name="hb")
+        if E:  # the state rows (TrackingQP's state block), soft on the road slack
+            self.sx, self.sy = P((N, E), name="sx"), P((N, E), name="sy")
+            self.sp, self.sb = P((N, E), name="sp"), P((N, E), name="sb")
         self.u_lo, self.u_hi = P((N, 2), name="u_lo"), P((N, 2), name="u_hi")
         self.rate = P(nonneg=True, name="rate")
         self.u_prev = P(2, name="u_prev")
@@ -88,10 +93,18 @@ class CvxpyMPC:
             X[1:, 3] == a[3, 3] * psi + b[3, 0] * d,
         ]
         for h in range(H):
-            col = 0 if h < 2 else 1
+            col = max(h - 1, 0)  # rows 0, 1: the road's slack; row h >= 2: its own
             cons.append(
                 cp.multiply(self.hax[:, h], X[1:, 0]) + cp.multiply(self.hay[:, h], X[1:, 1]) - S[:, col]
                 <= self.hb[:, h]
+            )
+        for e in range(E):
+            cons.append(
+                cp.multiply(self.sx[:, e], X[1:, 0])
+                + cp.multiply(self.sy[:, e], X[1:, 1])
+                + cp.multiply(self.sp[:, e], X[1:, 3])
+                - S[:, 0]
+                <= self.sb[:, e]
             )
         cons += [
             cp.abs(d[0] - self.u_prev[0]) <= self.rate,
@@ -139,6 +152,8 @@ class CvxpyMPC:
         v_max: float,
         q_w: dict,
         terminal: tuple[float, float, float, float] | None = None,
+        state_rows: np.ndarray | None = None,
+        state_active: np.ndarray | None = None,
     ) -> None:
         """The same arguments as TrackingQP.update, written into the parameters."""
         from ecas.ego_controller.mpc.qp import BIG
@@ -157,6 +172,14 @@ class CvxpyMPC:
         self.rate.value = float(rate_max)
         self.u_prev.value = np.asarray(u_prev, float)
         self.v_max.value = float(v_max)
+        if self.E:
+            if state_rows is None:
+                raise ValueError(f"cvxpy baseline: built with {self.E} state rows per step, none given")
+            act = np.ones(state_rows.shape[:2], dtype=bool) if state_active is None else state_active
+            self.sx.value = np.where(act, state_rows[..., 0], 0.0)
+            self.sy.value = np.where(act, state_rows[..., 1], 0.0)
+            self.sp.value = np.where(act, state_rows[..., 2], 0.0)
+            self.sb.value = np.where(act, state_rows[..., 3], BIG)
 
         c, s = np.cos(psi_ref), np.sin(psi_ref)
         xr, yr, vr, pr = ref[:, 0], ref[:, 1], ref[:, 2], ref[:, 3]
