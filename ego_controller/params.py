@@ -58,7 +58,7 @@ class Validated:
                 bad |= lo is not None and (v <= lo if lo_open else v < lo)
                 bad |= hi is not None and v > hi
                 if bad:
-                    unit = f" {meta['unit']}" if meta["unit"] else ""
+                    unit = f" {meta['unit']}" if meta["unit"] not in ("", "-") else ""  # "-": dimensionless
                     raise ConfigError(
                         f"{type(self).__name__}.{f.name}: {v!r}{unit} is outside the allowed range "
                         f"{_fmt_range(lo, hi, lo_open)}{unit}"
@@ -352,7 +352,7 @@ class Limit:
             raise ConfigError(f"{key}: expected a finite number, got {v!r}")
         f = float(v)
         if not self.contains(f):
-            unit = f" {self.unit}" if self.unit else ""
+            unit = f" {self.unit}" if self.unit not in ("", "-") else ""  # "-": dimensionless
             raise ConfigError(f"{key}: {f:g}{unit} is outside {_fmt_range(self.lo, self.hi, self.lo_open)}{unit}")
         return f
 

@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 
 from .errors import ConfigError
+from .params import VEHICLE_LENGTH_M, VEHICLE_WIDTH_M
 
 
 def _finite(owner: str, **values: float) -> None:
@@ -61,10 +62,8 @@ class Obstacle:
 
     def __post_init__(self) -> None:
         _finite("Obstacle", x=self.x, y=self.y, psi=self.psi, v=self.v)
-        if not (0.1 <= self.length <= 50.0):
-            raise ConfigError(f"Obstacle.length: {self.length} m is outside [0.1, 50] m")
-        if not (0.1 <= self.width <= 10.0):
-            raise ConfigError(f"Obstacle.width: {self.width} m is outside [0.1, 10] m")
+        VEHICLE_LENGTH_M.check("Obstacle.length", self.length)  # any road user's size (params: one home)
+        VEHICLE_WIDTH_M.check("Obstacle.width", self.width)
 
     def at(self, t_s: float) -> tuple[float, float]:
         """Constant-velocity prediction of the centre after t_s seconds."""

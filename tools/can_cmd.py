@@ -1,7 +1,10 @@
 """`ecas can decode LOG` and `ecas can replay LOG --can BUS`: CAN log files (.asc, .blf, .log).
 
 decode: every frame with its decoded signals (the shipped DBC, or --dbc FILE), and for every
-  E2E-protected frame its check (CRC, alive counter per message); a closing summary line.
+  E2E-protected frame its check: the frames go, in their 10 ms cycles, through the target-ECU
+  emulator's own checks (bridge/can/ecu.py: CRC, alive counter, the same MaxDeltaCounter), so the
+  closing line counts what the ECU counts, in the same words (AUTOSAR E2E: repeated, wrong
+  sequence, lost). A file python-can cannot read as a log, or an empty one, is an error.
 replay: the log's frames sent on a bus at their recorded timing (--speed 2: twice as fast, 0: as
   fast as possible); --only commands sends only the controller's frames (to drive `ecas ecu`).
 """
@@ -18,22 +21,62 @@ import can
 from ecas.bridge.can import messages as M
 from ecas.bridge.can.bus import BusSpec, Frame
 from ecas.bridge.can.codec import Codec
-from ecas.bridge.can.e2e import E2EChecker, E2EStatus
+from ecas.bridge.can.ecu import EcuParams, TargetEcu
 from ecas.ego_controller.errors import ConfigError
 
 LOG_SUFFIXES = (".asc", ".blf", ".log")
+CYCLE_S = 0.01  # s, the command frames' cycle (the ECU's task period)
+# lines of an ASC file that are no frame (python-can's ASCWriter writes them; other tools too)
+ASC_NON_FRAME = (
+    "date ",
+    "base ",
+    "internal events",
+    "no internal events",
+    "begin triggerblock",
+    "end triggerblock",
+    "//",
+)
+
+
+def _asc_foreign_lines(path: Path) -> tuple[int, str]:
+    """(number of lines of an ASC file that are neither a header, a comment nor a frame-like line,
+    the first of them): python-can's ASCReader skips what it cannot parse without a word."""
+    n, first = 0, ""
+    with path.open(errors="replace") as fh:
+        for line in fh:
+            t = line.strip()
+            low = t.lower()
+            if not t or low.startswith(ASC_NON_FRAME) or "start of measurement" in low:
+                continue
+            if t.split(maxsplit=1)[0].replace(".", "", 1).isdigit():  # "<timestamp> ...": a frame or event
+                continue
+            n += 1
+            first = first or t[:60]
+    return n, first
 
 
 def read_log(path: Path):
-    """The frames of a python-can log file (a list of can.Message, in file order)."""
+    """The frames of a python-can log file (a list of can.Message, in file order). ConfigError for a file
+    that is missing, empty, of an unknown format or not readable as a log of its format."""
     if not path.exists():
         raise ConfigError(f"{path}: file not found")
     if path.suffix.lower() not in LOG_SUFFIXES:
         raise ConfigError(f"{path}: unknown log format {path.suffix!r}; allowed: {', '.join(LOG_SUFFIXES)}")
+    if path.is_dir():
+        raise ConfigError(f"{path}: is a directory, not a CAN log")
+    if path.stat().st_size == 0:
+        raise ConfigError(f"{path}: empty file, not a CAN log")
     try:
-        return [m for m in can.LogReader(str(path)) if not m.is_error_frame]
+        frames = [m for m in can.LogReader(str(path)) if not m.is_error_frame]
     except Exception as exc:  # the readers raise several types on a damaged file
         raise ConfigError(f"{path}: cannot read the log: {type(exc).__name__}: {exc}") from None
+    if path.suffix.lower() == ".asc":
+        n, first = _asc_foreign_lines(path)
+        if n and not frames:
+            raise ConfigError(
+                f"{path}: not an ASC log: no frame, {n} line(s) python-can cannot read (first: {first!r})"
+            )
+    return frames
 
 
 def _fmt(v) -> str:
@@ -59,11 +102,11 @@ def decode_log(
     """Print the decoded log; returns the counts (frames, per message, E2E results)."""
     out = out or sys.stdout
     codec = Codec(dbc)
-    checkers: dict[int, E2EChecker] = {}
+    ecu = TargetEcu(EcuParams(), codec)  # its E2E checks and counters (module docstring)
     counts: dict[str, int] = {}
-    e2e = {"checked": 0, "ok": 0, "crc_errors": 0, "counter_errors": 0}
-    unknown = 0
+    checked = ok = unknown = 0
     frames = read_log(path)
+    t_first = next((m.timestamp for m in frames if m.arbitration_id in ecu.protected_ids), 0.0)
     for m in frames:
         fid = m.arbitration_id
         c = codec.by_id.get(fid)
@@ -80,28 +123,35 @@ def decode_log(
             continue
         counts[c.name] = counts.get(c.name, 0) + 1
         note = ""
-        if c.protected:
-            chk = checkers.setdefault(fid, E2EChecker(fid))
-            st = chk.check(m.data)
-            e2e["checked"] += 1
-            if st is E2EStatus.WRONG_CRC:
-                e2e["crc_errors"] += 1
-            elif not st.accepted:
-                e2e["counter_errors"] += 1
-            else:
-                e2e["ok"] += 1
-            note = f"  [E2E {st.value}]"
+        if fid in ecu.protected_ids:
+            cycle = int(round((m.timestamp - t_first) / CYCLE_S))  # the 10 ms cycle the frame was sent in
+            while ecu.cycles < cycle:
+                ecu.cycle()
+            st = ecu.receive(fid, m.data)
+            checked += 1
+            ok += st is not None and st.accepted
+            note = f"  [E2E {st.value if st is not None else '?'}]"
         if not summary_only:
             print(
                 f"{m.timestamp:12.6f} {direction} 0x{fid:03X} {c.name:<24} {_signals_text(c, bytes(m.data))}{note}",
                 file=out,
             )
+    e = ecu.counters
+    e2e = {
+        "checked": checked,
+        "ok": ok,
+        "crc_errors": e["crc_errors"],
+        "wrong_data_id": e["wrong_data_id"],
+        "repeated": e["counter_repeated"],
+        "wrong_sequence": e["counter_wrong_sequence"] + e["counter_stale"],
+        "stale": e["counter_stale"],
+        "lost": e["frames_lost"],
+    }
     res = {"frames": len(frames), "messages": counts, "unknown": unknown, "e2e": e2e}
     per = ", ".join(f"{k} {v}" for k, v in sorted(counts.items()))
     print(
         f"{path.name}: {len(frames)} frames ({per}{f', {unknown} not in the DBC' if unknown else ''}); "
-        f"E2E: {e2e['checked']} protected frames, {e2e['ok']} ok, {e2e['crc_errors']} CRC errors, "
-        f"{e2e['counter_errors']} counter errors",
+        f"E2E: {checked} protected frames, {ok} ok; {ecu.e2e_text()}",
         file=out,
     )
     return res

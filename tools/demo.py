@@ -15,7 +15,7 @@ from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticObstacle, AnalyticWorld
 from ecas.ego_controller.params import KMH
 from ecas.ego_controller.reference import Reference
-from ecas.tools.output import format_summary, write_run
+from ecas.tools.output import check_out_dir, format_summary, write_run
 from ecas.tools.progress import Progress
 
 
@@ -64,6 +64,7 @@ def main(argv=None) -> int:
     ap.add_argument("--duration", type=float, default=14.0)
     ap.add_argument("--no-plots", action="store_true")
     args = ap.parse_args(argv)
+    check_out_dir(args.out)
     s = run_demo(args.out, args.planner, args.solver, args.tv, args.speed_kmh, args.duration, plots=not args.no_plots)
     print(f"ecas demo: {args.out}/summary.json")
     print(format_summary(s))

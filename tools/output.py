@@ -10,6 +10,7 @@ import numpy as np
 
 from ecas.bridge.engine import TRACE_COLUMNS
 from ecas.bridge.loop import LoopResult
+from ecas.tools.outdir import check_out_dir
 
 
 def clean_json(obj):
@@ -37,6 +38,7 @@ def write_trace(path: Path, trace: np.ndarray) -> None:
 
 
 def write_run(out: Path, result: LoopResult, ref, title: str = "", plots: bool = True) -> dict:
+    check_out_dir(out, "out")
     out.mkdir(parents=True, exist_ok=True)
     write_summary(out / "summary.json", result.summary)
     write_trace(out / "trace.csv", result.trace)

@@ -26,6 +26,7 @@ import numpy as np
 
 from ecas.ego_controller.mpc.registry import available_planners
 from ecas.sumo_nets import data_path
+from ecas.tools.outdir import check_out_dir
 from ecas.tools.sweep import Case, Sweep, run_sweep
 
 SCENARIOS = data_path("scenarios")
@@ -493,6 +494,7 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="reduced grid (60/80 km/h; R = 500/750 m)")
     ap.add_argument("--workers", type=int, default=None)
     args = ap.parse_args(argv)
+    check_out_dir(args.out)
     res = run_paper(args.out, args.quick, args.workers)
     print(
         f"ecas paper: {res['runs']} runs ({res['failed']} failed) with planners {', '.join(res['planners'])} in "

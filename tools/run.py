@@ -27,14 +27,10 @@ from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import KMH
 from ecas.ego_controller.reference import Reference
+from ecas.tools.outdir import check_out_dir
 from ecas.tools.output import format_summary, write_run
 from ecas.tools.progress import Progress
 from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
-
-
-def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
-    msg = str(exc)
-    return ConfigError(msg if msg.startswith(str(src)) else f"{src}: {msg}")
 
 
 def stack_config(sc: Scenario) -> StackConfig:
@@ -62,21 +58,22 @@ def run_scenario(
     without CAN); else a bus spec (bridge/can/bus.py) and the command goes through the ECU emulator.
     probes: hooks into the stack, the loop and the CAN channel (one ego inserted by ECAS only)."""
     cfg = stack_config(sc)
+    check_out_dir(out)
     if screenshot is not None and not gui:
         raise ConfigError("--screenshot: needs --gui")
     if gui or sc.config is not None or len(sc.egos) > 1 or sc.egos[0].take_over:
         if probes is not None:
-            raise ConfigError(f"{sc.path}: probes work with one ego inserted by ECAS")
+            raise ConfigError(f"{sc.source}: probes work with one ego inserted by ECAS")
         if realtime or can_log or can_fault or ecu != "local":
             raise ConfigError(
-                f"{sc.path}: --realtime, --can-log, --can-fault and --ecu remote work with one "
+                f"{sc.source}: --realtime, --can-log, --can-fault and --ecu remote work with one "
                 f"ego inserted by ECAS; this scenario uses sumo.config, ego.id take-over or [[ego]]"
             )
         if any(e.remove_at_s is not None for e in sc.egos) or any(
             o.appear_at_s is not None or o.remove_at_s is not None for o in sc.obstacles
         ):
             raise ConfigError(
-                f"{sc.path}: appear_at_s / remove_at_s (fault injection) work with one ego inserted "
+                f"{sc.source}: appear_at_s / remove_at_s (fault injection) work with one ego inserted "
                 f"by ECAS; this scenario uses sumo.config, ego.id take-over, [[ego]] or --gui"
             )
         return _run_plugins(sc, cfg, out, plots, progress, quiet, can, gui, screenshot, screenshot_at_s)
@@ -102,7 +99,7 @@ def run_scenario(
     except ConfigError as exc:
         if channel is not None:
             channel.close()
-        raise _prefixed(sc.path, exc) from None
+        raise sc.error(exc) from None
     try:
         try:
             for i, ob in enumerate(sc.obstacles):
@@ -130,7 +127,7 @@ def run_scenario(
             )
             geo = sw.ego_reference(list(sc.ego_route), sc.ego_lane)
         except ConfigError as exc:
-            raise _prefixed(sc.path, exc) from None
+            raise sc.error(exc) from None
         ref = Reference.from_polyline(geo.xy, geo.left_width_m, geo.right_width_m, geo.friction)
         # SUMO's depart position is the front bumper's; the plant starts with its CG on the lane centre
         s_cg = max(sc.ego_depart_pos - v.cg_to_front_bumper_m, 0.0)
@@ -160,7 +157,7 @@ def run_scenario(
             if sc.egos[0].remove_at_s is not None:
                 world.schedule_remove(sc.egos[0].remove_at_s, sc.ego_id)
         except ConfigError as exc:
-            raise _prefixed(sc.path, exc) from None
+            raise sc.error(exc) from None
         world.push_ego(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
         world.step()
         if ecu == "remote":  # the vehicle side starts its session at the same pose and speed
@@ -215,7 +212,7 @@ def _run_plugins(
             gui=gui,
         )
     except ConfigError as exc:
-        raise _prefixed(sc.path, exc) from None
+        raise sc.error(exc) from None
     multi = len(sc.egos) > 1
     plugins = []
     try:
@@ -256,7 +253,7 @@ def _run_plugins(
                     )
                 )
         except ConfigError as exc:
-            raise _prefixed(sc.path, exc) from None
+            raise sc.error(exc) from None
         bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
         t0 = sw.time_s
         shot_pending = screenshot is not None
@@ -278,7 +275,7 @@ def _run_plugins(
             try:
                 r = p.finish()
             except ConfigError as exc:
-                raise _prefixed(sc.path, exc) from None
+                raise sc.error(exc) from None
             write_run((out / p.ego_id) if multi else out, r.loop, r.reference, r.title, plots=plots)
             s = r.summary
             s["scenario"] = str(sc.path)  # after writing: an ego's summary.json has no "scenario" key
@@ -361,7 +358,7 @@ def main(argv=None) -> int:
     if args.duration is not None:
         overrides["run.duration"] = args.duration
     sc = load_scenario(path, overrides)
-    out = args.out or Path("runs") / sc.path.stem
+    out = check_out_dir(args.out or Path("runs") / sc.path.stem)
     s = run_scenario(
         sc,
         out,
@@ -384,12 +381,16 @@ def main(argv=None) -> int:
         print(format_summary(s))
     c = s.get("can")
     if c and c.get("mode") != "none":
-        inj = c["injected"]
+        from ecas.bridge.can.ecu import format_e2e
+
+        inj, k = c["injected"], c["counter"]
+        e2e = format_e2e(
+            c["crc_errors"], k["repeated"], k["wrong_sequence"], k["stale"] or 0, k["lost"], c["wrong_data_id"] or 0
+        )
         print(
-            f"  {'CAN ' + c['interface']:<22} {c['frames_sent']} frames sent, crc/counter errors "
-            f"{c['crc_errors']}/{c['counter_errors']}, timeouts {c['timeouts']}, safe-state entries "
-            f"{c['safe_state_entries']}; injected drop {inj['drop']} corrupt {inj['corrupt']} "
-            f"delay {inj['delay']} repeat {inj['repeat']}"
+            f"  {'CAN ' + c['interface']:<22} {c['frames_sent']} frames sent; E2E at the ECU: {e2e}; timeouts "
+            f"{c['timeouts']}, safe-state entries {c['safe_state_entries']}; injected drop {inj['drop']} corrupt "
+            f"{inj['corrupt']} delay {inj['delay']} repeat {inj['repeat']}"
         )
     if s.get("realtime"):
         r = s["realtime"]

@@ -64,7 +64,7 @@ class EgoSpec:
 
 @dataclass(frozen=True)
 class Scenario:
-    path: Path
+    path: Path  # resolved
     net: Path | None
     routes: tuple[Path, ...] = ()
     config: Path | None = None  # a user's .sumocfg (then net/routes come from it)
@@ -88,6 +88,19 @@ class Scenario:
     extra: dict = field(default_factory=dict)
     # [mpc]: planner settings (ecas.ego_controller.params.MPCParams fields), validated at load; None: the defaults
     mpc: MPCParams | None = None
+    source: str = ""  # the scenario's path as the user gave it: every error line names it so
+    files: tuple[tuple[str, str, str], ...] = ()  # (resolved path, key, value as written) of its files
+
+    def error(self, exc: ConfigError) -> ConfigError:
+        """exc as a scenario error: `<source>: <key>: ...`, a message about one of its files (which names
+        the resolved path) rewritten to name the key and the file as written in the scenario."""
+        msg = str(exc)
+        for resolved, key, value in self.files:
+            if msg.startswith(resolved + ":"):
+                msg = f"{key}: {value}{msg[len(resolved) :]}"
+                break
+        src = self.source or str(self.path)
+        return ConfigError(msg if msg.startswith(src + ":") else f"{src}: {msg}")
 
     def mpc_params(self) -> MPCParams:
         """The planner settings: [mpc] (or the defaults) with [controller] horizon / t_gap_s over them."""
@@ -318,6 +331,9 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
     routes = sumo.get("routes", [])
     routes = [routes] if isinstance(routes, str) else routes
     route_paths = tuple(_resolve(base, src, "sumo.routes", r) for r in routes)
+    files = [(str(config), "sumo.config", sumo["config"])] if config is not None else []
+    files += [(str(net), "sumo.net", sumo["net"])] if net is not None else []
+    files += [(str(rp), "sumo.routes", r) for rp, r in zip(route_paths, routes, strict=True)]
     for rp in route_paths:
         if rp.stat().st_size == 0:
             raise ConfigError(f"{src}: sumo.routes: {rp.name} is empty")
@@ -347,4 +363,6 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
         t_gap_s=ctrl.get("t_gap_s"),
         duration_s=float(run.get("duration", 20.0)),
         mpc=mpc,
+        source=src,
+        files=tuple(files),
     )

@@ -23,6 +23,7 @@ import numpy as np
 
 from ecas.ego_controller.params import KMH, MPCParams, RobustParams, VehicleParams
 from ecas.ego_controller.robust_sets import STATE_NAMES, STATE_UNITS, TubeKey, band_centres, tube_sets
+from ecas.tools.outdir import check_out_dir
 
 
 def compute(robust: RobustParams, mpc: MPCParams, vehicle: VehicleParams, v_mps: float | None = None) -> dict:
@@ -158,6 +159,7 @@ def main(argv=None) -> int:
     ap.add_argument("--speed-kmh", type=float, default=None, help="speed whose band is plotted (default 80 km/h)")
     ap.add_argument("--spread", type=float, default=None, help="LPV speed spread (default RobustParams: 0.2)")
     args = ap.parse_args(argv)
+    check_out_dir(args.out)
     rp = RobustParams()
     if args.spread is not None:
         s = args.spread

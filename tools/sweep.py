@@ -42,6 +42,7 @@ from typing import Any
 
 from ecas.ego_controller.errors import ConfigError, EcasError
 from ecas.ego_controller.params import nearest
+from ecas.tools.outdir import check_out_dir
 from ecas.tools.progress import Progress
 
 SWEEP_KEYS = ("base", "axes", "case", "timeout_s", "plots", "can")
@@ -400,6 +401,7 @@ def main(argv=None) -> int:
         help="run on a Dask scheduler at ADDRESS (tcp://host:8786), or 'local' for a LocalCluster",
     )
     args = ap.parse_args(argv)
+    check_out_dir(args.out)
     if args.workers is not None and args.workers < 1:
         raise ConfigError(f"--workers: {args.workers} must be >= 1")
     sweep = load_sweep(args.sweep)

@@ -117,6 +117,18 @@ COUNTER_KEYS = (
 )
 
 
+def format_e2e(crc: int, repeated: int, wrong_sequence: int, stale: int, lost: int, wrong_data_id: int) -> str:
+    """The E2E checks' counts in AUTOSAR E2E Profile 1's words, one vocabulary for the ECU's summary
+    (`ecas run`) and `ecas can decode`: WRONGCRC (CRC errors; wrong data ID: the CRC of another
+    protected message), REPEATED, WRONGSEQUENCE (stale frames, behind the last accepted one,
+    included), and the frames lost in the counter gaps of accepted frames (OKSOMELOST)."""
+    stale_s = f" (stale {stale})" if stale else ""
+    return (
+        f"CRC errors {crc}, wrong data ID {wrong_data_id}, repeated {repeated}, "
+        f"wrong sequence {wrong_sequence + stale}{stale_s}, lost {lost}"
+    )
+
+
 class TargetEcu:
     """See the module docstring. `receive` every frame of a cycle, then `cycle()` once."""
 
@@ -152,6 +164,7 @@ class TargetEcu:
         self._e2e_error = False
         self.last_planner_status: dict | None = None
         self._ids = tuple(self._codecs)
+        self.protected_ids = frozenset(self._ids)  # the controller's E2E-protected frames this ECU checks
         self.cycles = 0  # ECU cycles run; frames received before cycle() belong to cycle number `cycles`
         # time slots: a message sent every n cycles (its DBC cycle time) with counter c belongs to cycle
         # n c + base (mod 15 n); base learned from its first frame
@@ -312,3 +325,15 @@ class TargetEcu:
 
     def summary(self) -> dict:
         return dict(self.counters)
+
+    def e2e_text(self) -> str:
+        """format_e2e of this ECU's counters."""
+        c = self.counters
+        return format_e2e(
+            c["crc_errors"],
+            c["counter_repeated"],
+            c["counter_wrong_sequence"],
+            c["counter_stale"],
+            c["frames_lost"],
+            c["wrong_data_id"],
+        )

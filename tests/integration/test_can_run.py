@@ -393,4 +393,7 @@ def test_can_decode_cli(runs, capsys):
     assert cli.main(["can", "decode", str(runs["log"]), "--id", "ECAS_PLANNER_STATUS"]) == 0
     out = capsys.readouterr().out.splitlines()
     assert len(out) == 200 + 1 and "PlannerSt_QPStatus=solved" in out[0] and "[E2E initial]" in out[0]
-    assert "E2E: 200 protected frames, 200 ok, 0 CRC errors, 0 counter errors" in out[-1]
+    assert (
+        "E2E: 200 protected frames, 200 ok; CRC errors 0, wrong data ID 0, repeated 0, wrong sequence 0, lost 0"
+        in (out[-1])
+    )

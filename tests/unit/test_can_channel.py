@@ -160,7 +160,16 @@ def test_log_has_simulation_timestamps_and_decodes_with_valid_e2e(tmp_path, suff
     assert {m.arbitration_id for m in tx} == set(M.ids(M.PROTECTED))
     res = decode_log(path)
     out = capsys.readouterr().out
-    assert res["e2e"] == {"checked": 105, "ok": 105, "crc_errors": 0, "counter_errors": 0}
+    assert res["e2e"] == {
+        "checked": 105,
+        "ok": 105,
+        "crc_errors": 0,
+        "wrong_data_id": 0,
+        "repeated": 0,
+        "wrong_sequence": 0,
+        "stale": 0,
+        "lost": 0,
+    }
     assert "ECAS_STEER_CMD" in out and "SteerCmd_Angle=" in out and "[E2E ok]" in out
 
 

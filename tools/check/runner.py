@@ -14,6 +14,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from ecas.ego_controller.errors import ConfigError
+from ecas.tools.outdir import check_out_dir
 
 from . import __doc__ as CAMPAIGN_DOC
 from .child import in_child
@@ -82,6 +83,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--skip", default=None, metavar="PATTERNS", help="comma-separated case names or globs to leave out")
     ap.add_argument("--workers", type=int, default=2, help="cases run in parallel (default 2)")
     args = ap.parse_args(argv)
+    check_out_dir(args.out)
     if not args.soak_minutes > 0 or not math.isfinite(args.soak_minutes):
         raise ConfigError(f"--soak-minutes: expected a positive number, got {args.soak_minutes}")
     if args.workers < 1:

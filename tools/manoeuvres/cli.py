@@ -40,6 +40,7 @@ from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import FRICTION
 from ecas.tools.manoeuvres.iso3888_run import iso3888_2, iso3888_2_series
 from ecas.tools.manoeuvres.sine_with_dwell import fmvss126
+from ecas.tools.outdir import check_out_dir
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -64,6 +65,8 @@ def main(argv: list[str] | None = None) -> int:
         "--mu", type=float, default=1.0, help=f"road friction coefficient, ({FRICTION.lo:g}, {FRICTION.hi:g}]"
     )
     args = ap.parse_args(argv)
+    if args.out is not None:
+        check_out_dir(args.out)
     try:
         FRICTION.check("--mu", args.mu)
     except ConfigError as exc:
