@@ -122,6 +122,22 @@ def first_collision(
     return None
 
 
+def overlapping(
+    x: float, y: float, psi: float, vehicle: VehicleParams, obstacles: list[Obstacle]
+) -> list[tuple[str, float]]:
+    """(id, distance [m] between the two footprints' centres) of every obstacle whose footprint overlaps or
+    touches the ego's at its CG pose (x, y, psi): at the start of a run such an obstacle is bad input,
+    not a collision to report."""
+    co = vehicle.cg_to_front_bumper_m - 0.5 * vehicle.length_m
+    fp = footprint(x, y, psi, vehicle.length_m, vehicle.width_m, co)
+    cx, cy = x + co * math.cos(psi), y + co * math.sin(psi)
+    out = []
+    for ob in obstacles:
+        if rect_gap(fp, footprint(ob.x, ob.y, ob.psi, ob.length, ob.width)) <= 0.0:
+            out.append((ob.id, math.hypot(ob.x - cx, ob.y - cy)))
+    return out
+
+
 class FailureMonitor:
     """Judges each planner period (module docstring), counts the failures by kind, keeps the first ones
     in a log and the run of consecutive failures, and latches the MRM after `mrm_after` of them."""

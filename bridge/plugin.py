@@ -87,6 +87,12 @@ class EgoPlugin:
             raise ConfigError(f"solver: unknown solver {solver!r}; allowed: {', '.join(SOLVERS)}")
         if planner not in PLANNERS:
             raise ConfigError(f"planner: unknown planner {planner!r}; allowed: {', '.join(PLANNERS)}")
+        if not isinstance(can, str):
+            raise ConfigError(f"can: expected a bus spec such as 'none', 'virtual' or 'socketcan:vcan0', got {can!r}")
+        if can != "none":  # the bus fails here, not at take-over inside step()
+            from .can.bus import BusSpec  # python-can only when a bus is used
+
+            BusSpec.parse(can, where="can").check_available(where="can:")
         self.api = sumo
         self.ego_id = ego_id
         self.cfg = StackConfig(
@@ -121,6 +127,11 @@ class EgoPlugin:
         """Call once after each of the user's SUMO steps."""
         if self._result is not None or self.end_reason is not None:
             return
+        if not self.world.running:
+            raise ConfigError(
+                f"EgoPlugin({self.ego_id!r}).step: the SUMO simulation is not running (closed?); "
+                f"finish() gives the result up to t = {self._t_last:g} s"
+            )
         t = float(self.world.time_s)
         self._t_last = t
         if self.engine is None:

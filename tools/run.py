@@ -19,6 +19,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from ecas.bridge.failures import overlapping
 from ecas.bridge.loop import CoSim
 from ecas.bridge.probes import Probes
 from ecas.bridge.stack import StackConfig, build_stack
@@ -36,6 +37,27 @@ from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
 def stack_config(sc: Scenario) -> StackConfig:
     """The ego stack's settings of a scenario."""
     return StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring, mpc=sc.mpc_params())
+
+
+def check_clear_start(sc: Scenario, ego_id: str, x: float, y: float, psi: float, vehicle, sumo_obstacles) -> None:
+    """A road user overlapping the ego's footprint at the start is bad input (the run would begin with a
+    collision): ConfigError naming the scenario key of the obstacle (ECAS's obstacle<i> is
+    obstacle[i]), or the vehicle of the route files / the other ego."""
+    hits = overlapping(x, y, psi, vehicle, sumo_obstacles((x, y), 30.0))
+    if not hits:
+        return
+    vid, dist = hits[0]
+    key = (
+        f"obstacle[{vid[len('obstacle') :]}]"
+        if vid.startswith("obstacle") and vid[8:].isdigit()
+        else f"vehicle {vid!r}"
+    )
+    raise sc.error(
+        ConfigError(
+            f"{key}: overlaps the footprint of ego {ego_id!r} at the start (centres {dist:.2f} m apart): move "
+            f"it along its lane (pos) or the ego (depart_pos)"
+        )
+    )
 
 
 def run_scenario(
@@ -160,6 +182,7 @@ def run_scenario(
             raise sc.error(exc) from None
         world.push_ego(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
         world.step()
+        check_clear_start(sc, sc.ego_id, float(d["x"]), float(d["y"]), float(d["psi"]), v, sw.obstacles)
         if ecu == "remote":  # the vehicle side starts its session at the same pose and speed
             plant = RemotePlant(
                 channel, channel.connect(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
@@ -257,10 +280,17 @@ def _run_plugins(
         bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
         t0 = sw.time_s
         shot_pending = screenshot is not None
+        started: set[str] = set()  # egos checked for a clear start (at their take-over)
         while sw.time_s - t0 < sc.duration_s - 1e-9:
             sw.step()
             for p in plugins:
                 p.step()
+                if p.engine is not None and p.ego_id not in started:
+                    started.add(p.ego_id)
+                    x, y, psi, _ = p.engine.pose()
+                    check_clear_start(
+                        sc, p.ego_id, x, y, psi, v, lambda xy, r, e=p.ego_id: sw.obstacles(xy, r, exclude=[e])
+                    )
             if shot_pending and sw.time_s - t0 >= screenshot_at_s - 1e-9:
                 plugins[0].screenshot(Path(screenshot).resolve())  # SUMO writes it at its next step
                 shot_pending = False
@@ -383,9 +413,14 @@ def main(argv=None) -> int:
     if c and c.get("mode") != "none":
         from ecas.bridge.can.ecu import format_e2e
 
-        inj, k = c["injected"], c["counter"]
+        inj, k = c["injected"], c.get("counter", {})
         e2e = format_e2e(
-            c["crc_errors"], k["repeated"], k["wrong_sequence"], k["stale"] or 0, k["lost"], c["wrong_data_id"] or 0
+            c["crc_errors"],
+            k.get("repeated"),
+            k.get("wrong_sequence"),
+            k.get("stale"),
+            k.get("lost"),
+            c.get("wrong_data_id"),
         )
         print(
             f"  {'CAN ' + c['interface']:<22} {c['frames_sent']} frames sent; E2E at the ECU: {e2e}; timeouts "

@@ -130,15 +130,17 @@ class BusSpec:
         """A frame sent is in the receiver's queue when send() returns (in-process virtual bus)."""
         return self.kind == "virtual"
 
-    def check_available(self) -> None:
+    def check_available(self, where: str = "--can") -> None:
+        """ConfigError "<where> <spec>: ..." when the bus cannot exist here (a missing SocketCAN interface,
+        udp_multicast without msgpack), before anything runs."""
         if self.kind == "socketcan" and not vcan_available(self.channel or ""):
             raise ConfigError(
-                f"--can {self}: network interface {self.channel!r} not found; a virtual one is "
+                f"{where} {self}: network interface {self.channel!r} not found; a virtual one is "
                 f"created with: {VCAN_HELP}"
             )
         if self.kind == "udp_multicast" and not msgpack_available():
             raise ConfigError(
-                f"--can {self}: the udp_multicast interface needs msgpack: pip install 'python-can[multicast]'"
+                f"{where} {self}: the udp_multicast interface needs msgpack: pip install 'python-can[multicast]'"
             )
 
     def open(self, receive_ids=None) -> can.BusABC:

@@ -117,15 +117,28 @@ COUNTER_KEYS = (
 )
 
 
-def format_e2e(crc: int, repeated: int, wrong_sequence: int, stale: int, lost: int, wrong_data_id: int) -> str:
+def format_e2e(
+    crc: int | None,
+    repeated: int | None,
+    wrong_sequence: int | None,
+    stale: int | None,
+    lost: int | None,
+    wrong_data_id: int | None,
+) -> str:
     """The E2E checks' counts in AUTOSAR E2E Profile 1's words, one vocabulary for the ECU's summary
     (`ecas run`) and `ecas can decode`: WRONGCRC (CRC errors; wrong data ID: the CRC of another
     protected message), REPEATED, WRONGSEQUENCE (stale frames, behind the last accepted one,
-    included), and the frames lost in the counter gaps of accepted frames (OKSOMELOST)."""
+    included), and the frames lost in the counter gaps of accepted frames (OKSOMELOST). None: not
+    known (a remote ECU reports only its diagnostic frame)."""
+
+    def n(v: int | None) -> str:
+        return "n/a" if v is None else str(v)
+
+    seq = None if wrong_sequence is None else wrong_sequence + (stale or 0)
     stale_s = f" (stale {stale})" if stale else ""
     return (
-        f"CRC errors {crc}, wrong data ID {wrong_data_id}, repeated {repeated}, "
-        f"wrong sequence {wrong_sequence + stale}{stale_s}, lost {lost}"
+        f"CRC errors {n(crc)}, wrong data ID {n(wrong_data_id)}, repeated {n(repeated)}, "
+        f"wrong sequence {n(seq)}{stale_s}, lost {n(lost)}"
     )
 
 

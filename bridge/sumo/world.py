@@ -200,6 +200,11 @@ class SumoWorld:
         self = cls.__new__(cls)
         self._api = api
         self._owned = False
+        if not cls.api_running(api):
+            raise ConfigError(
+                "sumo: the SUMO simulation is not running: start it first (libsumo.start([...]) or "
+                "traci.start([...])), then create the plugin"
+            )
         with Boundary(" (attaching to a running SUMO simulation)"):
             self.step_length_s = float(api.simulation.getDeltaT())
         # (simulation.getOption is not used: in libsumo 1.28 reading a file option breaks the option
@@ -214,6 +219,24 @@ class SumoWorld:
         return self
 
     # ------------------------------------------------------------------ lifecycle
+    @staticmethod
+    def api_running(api: Any) -> bool:
+        """Whether the SUMO API (libsumo, or a TraCI connection) has a loaded simulation: libsumo answers
+        isLoaded(); a TraCI client without a connection raises on any call."""
+        sim = api.simulation
+        if hasattr(sim, "isLoaded"):
+            return bool(sim.isLoaded())
+        try:
+            sim.getTime()
+        except SUMO_ERRORS:
+            return False
+        return True
+
+    @property
+    def running(self) -> bool:
+        """The simulation is open and SUMO has it loaded (plugin mode: the user may have closed it)."""
+        return not self._closed and self.api_running(self._api)
+
     @staticmethod
     def _safe_libsumo_close() -> None:
         try:
