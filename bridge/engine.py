@@ -34,8 +34,15 @@ from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.torque_vectoring import TorqueVectoring
 from ecas.ego_controller.types import EgoState, Obstacle
 
-from .failures import MRM_AFTER_FAILURES, FailureMonitor, PeriodMode
+from .failures import (
+    MRM_AFTER_FAILURES,
+    FailureMonitor,
+    PeriodMode,
+    straight_line_brake,
+    straight_line_steer,
+)
 from .guard import CommandGuard
+from .loss_of_control import LocEvent, LossOfControlMonitor
 from .probes import Probes
 from .summary import RunSummary
 
@@ -197,7 +204,8 @@ class EgoEngine:
         # the stack and its settings
         self.ref, self.planner, self.tv, self.plant = ref, planner, tv, plant
         self.vehicle = vehicle or VehicleParams()
-        self.guard = CommandGuard(plant_params or PlantParams())
+        self.plant_params = plant_params or PlantParams()
+        self.guard = CommandGuard(self.plant_params)
         self.channel = channel
         self.mu_override = friction_override
         self.ts = planner.p.ts_s
@@ -207,6 +215,9 @@ class EgoEngine:
         self.path_every = max(int(path_every), 1)  # obstacle paths (plots): every n-th perception
         self.failures = FailureMonitor(ref, self.vehicle, self.ts, mrm_after_failures)
         self._centre_offset = self.failures.centre_offset_m  # geometric centre ahead of CG
+        self.monitor = LossOfControlMonitor(
+            ref, self.vehicle
+        )  # loss of control, road departures (lane_at: set by the caller)
         self._on_plant_input = probes.on_plant_input if probes is not None else None
         # the clock
         self.t0_s = t0_s
@@ -348,21 +359,34 @@ class EgoEngine:
     # ------------------------------------------------------------------ the engine's own commands
     def _mrm_brake(self) -> float:
         """a_x [m/s^2] of the MRM: the road's braking limit under the ego, zero once at standstill."""
-        return -self._mu(self.s_hint)[0] * G_MPS2 if self.meas.vx > MRM_STANDSTILL_MPS else 0.0
+        m, mrm = self.meas, self.failures.mrm
+        # a sliding car (straight-line MRM): its speed over ground, not only along its axis
+        moving = (
+            math.hypot(m.vx, m.vy) > MRM_STANDSTILL_MPS
+            if mrm is not None and mrm.straight
+            else m.vx > MRM_STANDSTILL_MPS
+        )
+        return -self._mu(self.s_hint)[0] * G_MPS2 if moving else 0.0
 
     def _mrm_states(self) -> np.ndarray:
-        """(N+1, 4) the MRM's predicted states: braking at the road's limit along the lane centre."""
-        N, ts, ref = self.planner.horizon, self.ts, self.ref
+        """(N+1, 4) the MRM's predicted states: braking at the road's limit along the lane centre, or (after
+        a loss of control) along the ego's present heading, in a straight line."""
+        N, ts, ref, m = self.planner.horizon, self.ts, self.ref, self.meas
         a = self._mrm_brake()
-        v0 = max(self.meas.vx, 0.0)
+        v0 = max(m.vx, 0.0)
         tk = ts * np.arange(N + 1)
         t_stop = v0 / -a if a < 0.0 else 0.0
         tc = np.minimum(tk, t_stop)
         vk = np.maximum(v0 + a * tc, 0.0)
-        sk = np.minimum(self.s_hint + v0 * tc + 0.5 * a * tc * tc, float(ref.s[-1]))
-        d = ref.sample(sk)
-        states = np.column_stack([d["x"], d["y"], vk, d["psi"]])
-        states[0] = (self.meas.X, self.meas.Y, v0, self.meas.psi)
+        dist = v0 * tc + 0.5 * a * tc * tc
+        mrm = self.failures.mrm
+        if mrm is not None and mrm.straight:
+            c, sn = math.cos(m.psi), math.sin(m.psi)
+            states = np.column_stack([m.X + c * dist, m.Y + sn * dist, vk, np.full(N + 1, m.psi)])
+        else:
+            d = ref.sample(np.minimum(self.s_hint + dist, float(ref.s[-1])))
+            states = np.column_stack([d["x"], d["y"], vk, d["psi"]])
+        states[0] = (m.X, m.Y, v0, m.psi)
         return states
 
     def _mrm_plan(self, t_plan: float, count: bool = True) -> None:
@@ -372,7 +396,14 @@ class EgoEngine:
         N, a = states.shape[0] - 1, self._mrm_brake()
         self._track.p0, self._track.p1 = states[0].tolist(), states[1].tolist()
         u = np.column_stack([np.full(N, self._cmd.delta_rad), np.full(N, a)])
-        self._plan = Plan("mrm", u, states, "brake", s0=self.s_hint, info={"engaged": False, "mrm": True})
+        mrm = self.failures.mrm
+        info = {
+            "engaged": False,
+            "mrm": True,  # the hazard lights and the MRM state of the CAN status frame
+            "mrm_cause": mrm.cause if mrm is not None else "planner_failures",
+            "standstill": mrm is not None and mrm.standstill_t_s is not None,
+        }
+        self._plan = Plan("mrm", u, states, "brake", s0=self.s_hint, info=info)
         self._dt_plan = 0.0
         if count:
             self.statuses["mrm"] = self.statuses.get("mrm", 0) + 1
@@ -395,11 +426,21 @@ class EgoEngine:
         cmd.delta_rad = limit_steer(lane_keeping_steer(kap, pr.e_y, pr.e_psi, L), prev, step, d_max)
 
     def _mrm_tick(self, t: float) -> float:
-        """This tick's MRM command (sets the held steering and a_x commands); returns v_cmd [m/s]."""
-        vx = self.meas.vx
-        self._lane_keep()
-        a = self._mrm_brake()
+        """This tick's MRM command (sets the held steering and a_x commands); returns v_cmd [m/s]. After a
+        loss of control, braking in a straight line (failures.straight_line_steer, within the actuator's
+        steering bound and rate: the planner's bound is a highway comfort bound, too small to catch a
+        skid; the wheel torques come from failures.straight_line_brake in _tick)."""
+        m = self.meas
+        vx = m.vx
         mrm = self.failures.mrm
+        if mrm is not None and mrm.straight:
+            cmd, pp = self._cmd, self.plant_params
+            prev = cmd.delta_rad if math.isfinite(cmd.delta_rad) else self.guard.last_steer
+            target = straight_line_steer(m, self.vehicle) if math.hypot(m.vx, m.vy) > MRM_STANDSTILL_MPS else 0.0
+            cmd.delta_rad = limit_steer(target, prev, pp.max_steer_rate_radps * TV_PERIOD_S, pp.max_steer_rad)
+        else:
+            self._lane_keep()
+        a = self._mrm_brake()
         if a == 0.0 and mrm is not None and mrm.standstill_t_s is None:
             mrm.standstill_t_s = t - TV_PERIOD_S
         self._cmd.ax_mps2 = a
@@ -420,7 +461,12 @@ class EgoEngine:
         mu = self._mu(self.s_hint)  # friction under the ego (last tick's s)
         t0 = time.perf_counter()
         tv_cmd = self.tv.step(cmd.delta_rad, v_cmd, cmd.ax_mps2, self._meas_c, mu)
-        steer, torques = self.guard(cmd.delta_rad, tv_cmd.torques_nm)
+        tq_cmd, mz = tv_cmd.torques_nm, tv_cmd.mz_nm
+        mrm = self.failures.mrm
+        if mrm is not None and mrm.straight and self._mode is PeriodMode.MRM:  # the straight-line MRM's brakes
+            sb = straight_line_brake(self._meas_c, mu, self.vehicle)
+            tq_cmd, mz = sb.torques_nm, sb.mz_nm
+        steer, torques = self.guard(cmd.delta_rad, tq_cmd)
         t1 = time.perf_counter()
         if ch is not None:  # over CAN to the target ECU: the plant gets what the ECU accepted
             steer, torques = ch.tick(t - TV_PERIOD_S, tick, steer, torques, plan, self._dt_plan)
@@ -456,6 +502,9 @@ class EgoEngine:
         pr = self.ref.project(meas.X, meas.Y, meas.psi, s_hint=self.s_hint, window_m=PROJECT_WINDOW_M)
         self.s_hint = pr.s
         self._pr = pr
+        loc = self.monitor.tick(t, meas, pr, mu[0])
+        if loc is not None:
+            self._lose_control(t, loc)
         w = self._window
         if w.active and not plan.info.get("engaged", False) and abs(pr.e_y) < RETURNED_EY_M:
             w.returned = True
@@ -467,7 +516,7 @@ class EgoEngine:
             ox, oy = ob.at(dt_ob)
             ahead = (ox - meas.X) * math.cos(meas.psi) + (oy - meas.Y) * math.sin(meas.psi) > 0.0
             self.impact = Impact(t, meas.vx * 3.6, oid, ahead, pr.e_y)
-        self.kpi.update(t, steer, cmd.ax_mps2, tv_cmd.mz_nm, pr.e_y, pr.e_psi, meas.beta, gaps, w.active)
+        self.kpi.update(t, steer, cmd.ax_mps2, mz, pr.e_y, pr.e_psi, meas.beta, gaps, w.active)
         self.ticks += 1
         if self.ticks % self.trace_every == 0:
             self._trace.append(
@@ -484,7 +533,7 @@ class EgoEngine:
                     pr.e_y,
                     pr.e_psi,
                     meas.beta,
-                    tv_cmd.mz_nm,
+                    mz,
                     *torques,
                     g if math.isfinite(g) else np.nan,
                     cmd.delta_rad,
@@ -496,6 +545,11 @@ class EgoEngine:
         self.timings.tv_s += t1 - t0
         self.timings.plant_s += t2 - t1
         self.timings.kpi_s += time.perf_counter() - t2
+
+    def _lose_control(self, t: float, ev: LocEvent) -> None:
+        """The monitor's first detection: the MRM, straight-line braking, from the next tick on."""
+        self.failures.loss_of_control(t, ev.kind, ev.reason())
+        self._mode = PeriodMode.MRM
 
     def _check_end(self) -> None:
         m = self.meas
@@ -519,24 +573,16 @@ class EgoEngine:
         ego's own run ended first."""
         from .loop import LoopResult
 
-        ref, planner, tv, v, ch = self.ref, self.planner, self.tv, self.vehicle, self.channel
+        planner, tv, ch = self.planner, self.tv, self.channel
         timings = self.timings.as_dict()
         for k, val in (extra_timings or {}).items():
             timings[k] = timings.get(k, 0.0) + val
         end_reason = self.end_reason or end_reason
         wall = time.perf_counter() - self.wall0
         trace = self.trace()
-        row = trace.shape[0]
         sim_time = self.ticks * TV_PERIOD_S
         k = self.kpi.summary()
-        e_y = trace[:, TRACE_COLUMNS.index("ey")] if row else np.zeros(1)
-        road_departure = False
-        if row:
-            s = trace[:, TRACE_COLUMNS.index("s")]
-            lw = np.interp(s, ref.s, ref.left_width)
-            rw = np.interp(s, ref.s, ref.right_width)
-            half = 0.5 * v.width_m
-            road_departure = bool(np.any(e_y + half > lw) or np.any(e_y - half < -rw))
+        loc = self.monitor.summary()
         pm = np.asarray(self.planner_ms) if self.planner_ms else np.zeros(1)
         counters = getattr(planner, "counters", {})
         can = rt = None
@@ -553,7 +599,7 @@ class EgoEngine:
             world_collisions=world_collisions,
             min_gap_m=k["min_gap_m"],
             min_gap_by_obstacle=k.get("min_gap_by_obstacle", {}),
-            road_departure=road_departure,
+            road_departure=loc["loss_of_control_counts"]["road_departure"] > 0,
             max_abs_ey_m=k["max_abs_ey_m"],
             max_abs_epsi_rad=k["max_abs_epsi_rad"],
             max_abs_beta_rad=k["max_abs_beta_rad"],
@@ -588,6 +634,7 @@ class EgoEngine:
             lane_hold_periods=fm.lane_hold_periods,
             mrm=mrm is not None,
             mrm_reason=mrm.reason if mrm else None,
+            mrm_cause=mrm.cause if mrm else None,
             mrm_t_s=mrm.t_s if mrm else None,
             mrm_standstill_t_s=mrm.standstill_t_s if mrm else None,
             mrm_after_failures=fm.mrm_after,
@@ -596,6 +643,7 @@ class EgoEngine:
             impact_obstacle=imp.obstacle if imp else None,
             impact_obstacle_ahead=imp.ahead if imp else None,
             impact_ey_m=imp.ey_m if imp else None,
+            **loc,
             timing_s=timings,
             world_events=world_events,
             can=can,

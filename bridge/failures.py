@@ -58,12 +58,28 @@ class PeriodMode(enum.Enum):
     MRM = "mrm"  # the minimal-risk manoeuvre, latched: the planner is no longer asked
 
 
+MRM_CAUSES = ("planner_failures", "sideslip", "heading", "road_departure", "weaving")  # mrm_cause
+# Straight-line braking after a loss of control, with an anti-lock limit: a wheel whose brake slip
+# (omega R - v) / v goes below -ABS_SLIP_MAX is released for that 10 ms cycle. A locked wheel has no
+# lateral force left, and a locked rear axle spins the car (it is what spun it at mu = 0.4 here); an ABS
+# holds the slip near the peak of the friction-slip curve, which for passenger-car tyres lies at a
+# brake slip of about 0.1-0.2 (Burckhardt 1993, "Fahrwerktechnik: Radschlupf-Regelsysteme", Vogel:
+# ~0.17 on dry asphalt, ~0.13 on wet asphalt).
+ABS_SLIP_MAX = 0.15
+ABS_MIN_SPEED_MPS = 1.0  # m/s, below this wheel speed over ground the slip is not judged (the car is stopping)
+
+
 @dataclass
 class MrmLatch:
-    """The minimal-risk manoeuvre, once engaged (never left)."""
+    """The minimal-risk manoeuvre, once engaged (never left). After planner failures it brakes in the
+    lane (the planner lost the situation, the vehicle is under control); after a loss of control
+    (bridge/loss_of_control.py) it brakes in a straight line (steering back to zero: the lane-keeping
+    law assumes a car that follows its wheels)."""
 
-    t_s: float  # s, the planner period that engaged it
+    t_s: float  # s, the planner period (or, for a loss of control, the tick) that engaged it
     reason: str  # e.g. "7 consecutive planner failures (qp x7; last status 'max_iter')"
+    cause: str = "planner_failures"  # MRM_CAUSES
+    straight: bool = False  # straight-line braking (a loss of control), else braking in the lane
     standstill_t_s: float | None = None  # s, when the ego came to a stop (the minimal-risk condition)
 
 
@@ -73,6 +89,55 @@ class Verdict:
 
     mode: PeriodMode
     lane_hold_states: np.ndarray | None = None  # (N+1, 4) what LANE_HOLD follows (set for collision_predicted)
+
+
+@dataclass(frozen=True)
+class StraightBrake:
+    """One 10 ms command of the straight-line MRM: four wheel torques [N m] (FL, FR, RL, RR), the direct
+    yaw moment of their left/right difference [N m] and the deceleration of the car they give [m/s^2]."""
+
+    torques_nm: tuple[float, float, float, float]
+    mz_nm: float
+    ax_mps2: float
+
+
+def straight_line_steer(meas: VehicleMeasurement, vehicle: VehicleParams, v_min_mps: float = 1.0) -> float:
+    """The steering [rad] of a driver who catches a skid: the front wheels along the front axle's
+    velocity (no front lateral force: delta = beta + l_f r / v, the front slip angle of the single-track
+    model at zero, Rajamani 2012, "Vehicle Dynamics and Control", sec. 2.3) minus the kinematic steering
+    of the present yaw rate (L r / v, Rajamani eq. 3.21), so that the yaw stops: delta = beta - l_r r / v."""
+    v = max(math.hypot(meas.vx, meas.vy), v_min_mps)
+    return meas.beta - vehicle.lr_m * meas.r / v
+
+
+def straight_line_brake(
+    meas: VehicleMeasurement, mu: tuple[float, float, float, float], vehicle: VehicleParams
+) -> StraightBrake:
+    """Every wheel braked at its friction limit mu_i F_z,i (the measured loads: the tyre-force estimator the
+    torque vectoring reads too; the ideal brake-force distribution is proportional to the dynamic wheel
+    loads, Wong 2008, "Theory of Ground Vehicles", 4th ed., sec. 3.2), released for this cycle while its
+    brake slip is beyond ABS_SLIP_MAX; torque = force x the wheel's rolling radius. At standstill the
+    same torques hold the car (the plant's friction brake never reverses a wheel)."""
+    r = vehicle.wheel_radius_m
+    fx = [-max(m_i, 0.0) * max(fz_i, 0.0) for m_i, fz_i in zip(mu, meas.fz, strict=True)]
+    # each wheel centre's speed along its own heading (body velocities with the yaw-rate lever arms; the
+    # front wheels turned by the road-wheel angle)
+    c, sn = math.cos(meas.delta), math.sin(meas.delta)
+    htf, htr = 0.5 * vehicle.track_front_m, 0.5 * vehicle.track_rear_m
+    vyf = meas.vy + vehicle.lf_m * meas.r
+    v_long = (
+        (meas.vx - htf * meas.r) * c + vyf * sn,
+        (meas.vx + htf * meas.r) * c + vyf * sn,
+        meas.vx - htr * meas.r,
+        meas.vx + htr * meas.r,
+    )
+    for i in range(4):
+        v = v_long[i]
+        if v > ABS_MIN_SPEED_MPS and (meas.omega[i] * r - v) / v < -ABS_SLIP_MAX:
+            fx[i] = 0.0  # the anti-lock release
+    tq = (fx[0] * r, fx[1] * r, fx[2] * r, fx[3] * r)
+    mz = 0.5 * vehicle.track_front_m * c * (fx[1] - fx[0]) + 0.5 * vehicle.track_rear_m * (fx[3] - fx[2])
+    return StraightBrake(tq, mz, sum(fx) / vehicle.mass_kg)
 
 
 def ahead(ob: Obstacle, x: float, y: float, psi: float) -> bool:
@@ -157,6 +222,16 @@ class FailureMonitor:
         self.ebrake_periods = 0
         self.lane_hold_periods = 0
         self.mrm: MrmLatch | None = None
+
+    def loss_of_control(self, t_s: float, cause: str, reason: str) -> MrmLatch:
+        """Latch the MRM for a loss of control (straight-line braking), or turn the MRM already engaged
+        for planner failures into it (its reason gets this one appended)."""
+        if self.mrm is None:
+            self.mrm = MrmLatch(t_s, reason, cause, straight=True)
+        elif not self.mrm.straight:
+            self.mrm.reason += f"; then {reason}"
+            self.mrm.straight = True
+        return self.mrm
 
     def collides(self, st: np.ndarray, obstacles: list[Obstacle]) -> Obstacle | None:
         return first_collision(st, obstacles, self.vehicle, self.centre_offset_m, self.ts)

@@ -33,7 +33,7 @@ class RunSummary:
     world_collisions: int = _f("-", "collisions with the ego the world reported (SUMO's own per-lane check)")
     min_gap_m: float | None = _f("m", "smallest footprint gap to any obstacle; null when none was ever in range")
     min_gap_by_obstacle: dict[str, float] = _f("m", "smallest footprint gap per obstacle id")
-    road_departure: bool = _f("-", "the ego's footprint crossed the road's left or right edge (trace rows)")
+    road_departure: bool = _f("-", "a corner of the ego's footprint crossed the road's left or right edge")
     # tracking
     max_abs_ey_m: float = _f("m", "peak |lateral error| to the reference (lane centre) over the run")
     max_abs_epsi_rad: float = _f("rad", "peak |heading error| to the reference over the run")
@@ -81,6 +81,11 @@ class RunSummary:
     lane_hold_periods: int = _f("-", "periods holding the lane instead of the plan's colliding swerve")
     mrm: bool = _f("-", "the minimal-risk manoeuvre was engaged (latched)")
     mrm_reason: str | None = _f("-", "why it was engaged (the failure kinds of the run that started it)")
+    mrm_cause: str | None = _f(
+        "-",
+        "planner_failures (braking in the lane), or the loss of control: sideslip, heading, road_departure, "
+        "weaving (straight-line braking)",
+    )
     mrm_t_s: float | None = _f("s", "when it was engaged")
     mrm_standstill_t_s: float | None = _f("s", "when it brought the ego to a stop")
     mrm_after_failures: int = _f("-", "K: consecutive failed periods that engage it")
@@ -89,6 +94,28 @@ class RunSummary:
     impact_obstacle: str | None = _f("-", "the obstacle of the first footprint overlap")
     impact_obstacle_ahead: bool | None = _f("-", "that obstacle's centre was ahead of the ego (false: hit from behind)")
     impact_ey_m: float | None = _f("m", "the ego's lateral offset from its lane centre then")
+    # loss of control and road departures (bridge/loss_of_control.py)
+    loss_of_control: dict | None = _f(
+        "-",
+        "the first detection (it starts the MRM): kind, t_s, value, bound, unit, speed_kmh, x_m, y_m, s_m, "
+        "ey_m, edge, lane; null without one",
+    )
+    loss_of_control_counts: dict[str, int] = _f(
+        "-", "detections by kind: sideslip, heading, weaving (onsets), road_departure (departures)"
+    )
+    loss_of_control_events: list[dict] = _f(
+        "-", "the onsets of sideslip, heading and weaving, one by one (the first 50)"
+    )
+    road_departures: list[dict] = _f(
+        "-",
+        "every road departure (the first 50): t_s, t_end_s (null: still off at the end), side, speed_kmh, "
+        "max_over_m, x_m, y_m, s_m, ey_m, edge, lane",
+    )
+    max_road_overshoot_m: float = _f("m", "the farthest a footprint corner got beyond a road edge (0: never off)")
+    weaving_episodes: int = _f(
+        "-", "sustained lateral oscillations: 4 consecutive swings of e_y >= 1 m, each <= 4 s long"
+    )
+    max_weaving_swings: int = _f("-", "the longest run of such swings")
     timing_s: dict[str, float] = _f(
         "s", "wall-clock time by part: world_s, planner_s, tv_s, plant_s, kpi_s (+ can_s, realtime_wait_s with CAN)"
     )

@@ -22,9 +22,8 @@ from the plant directly.
 
 `RemoteCanChannel` + `RemotePlant`: the target ECU and the plant run in another process
 (`ecas ecu`); the loop drives them in lock-step with the SIM_* co-simulation frames, and every
-input of the controller comes back over the bus.
-
-`DirectChannel`: `--can none` with `--realtime` (pacing only, no bus).
+input of the controller comes back over the bus. `DirectChannel`: `--can none` with `--realtime`
+(pacing only, no bus).
 
 Log files (`--can-log`, python-can's writers by extension) hold what was on the wire (after fault
 injection) as the controller side sees it (commands Tx, feedback Rx), stamped with simulation time.
@@ -176,6 +175,7 @@ class CommandSender:
         return out
 
     def status_frame(self, plan, plan_time_s: float) -> tuple[int, bytearray] | None:
+        info = plan.info  # mrm: the engine's minimal-risk manoeuvre (hazard lights, its cause)
         try:
             data = self._protected(
                 self.status_c,
@@ -183,9 +183,11 @@ class CommandSender:
                 self.planner_name,
                 plan.status,
                 plan.fallback,
-                bool(plan.info.get("engaged", False)),
+                bool(info.get("engaged", False)),
                 plan_time_s * 1e3,
                 plan.iterations,
+                info.get("mrm_cause", "planner_failures") if info.get("mrm", False) else None,
+                bool(info.get("standstill", False)),
             )
         except EncodeRefused:
             self.status_refused += 1
@@ -472,6 +474,7 @@ class CanChannel:
             "wrong_data_id": e.get("wrong_data_id"),
             "late_frames": e.get("late_frames"),
             "safe_state_latency_cycles": lat,
+            "mrm": ecu.mrm_summary() if isinstance(ecu, TargetEcu) else None,  # the hazard lights on the ECU side
         }
 
     def finish(self, sim_time_s: float) -> tuple[dict, dict | None]:

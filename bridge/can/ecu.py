@@ -176,6 +176,10 @@ class TargetEcu:
         self._valid_streak = 0
         self._e2e_error = False
         self.last_planner_status: dict | None = None
+        # the minimal-risk manoeuvre as the planner status frames report it (the vehicle side's hazard lights)
+        self.hazard_lights = False
+        self.mrm_seen: dict = {"hazard_first_cycle": None, "cause": None, "standstill_first_cycle": None}
+        self.hazard_cycles = 0
         self._ids = tuple(self._codecs)
         self.protected_ids = frozenset(self._ids)  # the controller's E2E-protected frames this ECU checks
         self.cycles = 0  # ECU cycles run; frames received before cycle() belong to cycle number `cycles`
@@ -235,6 +239,23 @@ class TargetEcu:
             self._e2e_error = True
         return st
 
+    def _status_frame(self, ps: dict) -> None:
+        """The hazard lights follow the planner status frame (on while the MRM is engaged); the first cycle
+        they came on, the MRM's cause and the first cycle at standstill are kept (summary["can"]["mrm"])."""
+        self.hazard_lights = ps.get("PlannerSt_Hazard", 0) >= 0.5
+        seen = self.mrm_seen
+        if self.hazard_lights and seen["hazard_first_cycle"] is None:
+            seen["hazard_first_cycle"] = self.cycles
+            code = int(ps.get("PlannerSt_MrmCause", 0))
+            seen["cause"] = next((k for k, v in M.MRM_CAUSE_CODES.items() if v == code), "other")
+        if ps.get("PlannerSt_Standstill", 0) >= 0.5 and seen["standstill_first_cycle"] is None:
+            seen["standstill_first_cycle"] = self.cycles
+
+    def mrm_summary(self) -> dict:
+        """What the vehicle side saw of the minimal-risk manoeuvre: hazard_first_cycle (None: the lights
+        never came on), cause, standstill_first_cycle, hazard_cycles (10 ms cycles with the lights on)."""
+        return {**self.mrm_seen, "hazard_cycles": self.hazard_cycles}
+
     def _timing(self, fid: int, data, st: E2EStatus) -> E2EStatus:
         """The time-slot check of a frame that passed CRC and counter (module docstring)."""
         n = self._period[fid]
@@ -259,6 +280,8 @@ class TargetEcu:
         ps = fresh.get(self._planner_id)
         if ps is not None:
             self.last_planner_status = ps
+            self._status_frame(ps)
+        self.hazard_cycles += self.hazard_lights
         all_fresh = True
         newly_timed_out = 0
         for fid in self._command_ids:

@@ -54,6 +54,8 @@ QP_STATUS_CODES = {
     "mrm": 8,
 }  # mrm: the engine's minimal-risk manoeuvre (bridge/failures.py), no planner step
 FALLBACK_CODES = {None: 0, "shifted": 1, "brake": 2}
+# the minimal-risk manoeuvre's cause (bridge/failures.py MRM_CAUSES) on the planner status frame
+MRM_CAUSE_CODES = {None: 0, "planner_failures": 1, "sideslip": 2, "heading": 3, "road_departure": 4, "weaving": 5}
 WHEELS = ("FL", "FR", "RL", "RR")
 
 
@@ -101,8 +103,18 @@ def torque_cmd(torques_nm, counter: int) -> dict:
 
 
 def planner_status(
-    planner: str, status: str, fallback: str | None, engaged: bool, solve_time_ms: float, iterations: int, counter: int
+    planner: str,
+    status: str,
+    fallback: str | None,
+    engaged: bool,
+    solve_time_ms: float,
+    iterations: int,
+    mrm_cause: str | None,
+    standstill: bool,
+    counter: int,
 ) -> dict:
+    """The planner status frame's signals; with the minimal-risk manoeuvre (mrm_cause not None) the hazard
+    lights are on."""
     return {
         "PlannerSt_CRC": 0,
         "PlannerSt_Counter": counter,
@@ -112,6 +124,9 @@ def planner_status(
         "PlannerSt_Engaged": int(bool(engaged)),
         "PlannerSt_SolveTime": min(max(solve_time_ms, 0.0), 655.35),
         "PlannerSt_Iterations": min(max(int(iterations), 0), 65535),
+        "PlannerSt_Hazard": int(mrm_cause is not None),
+        "PlannerSt_MrmCause": MRM_CAUSE_CODES.get(mrm_cause, 15),
+        "PlannerSt_Standstill": int(bool(standstill)),
     }
 
 
