@@ -90,7 +90,15 @@ class CoSim:
     def guard(self) -> CommandGuard:
         return self.engine.guard
 
-    def run(self, duration_s: float, progress: Callable[[float], None] | None = None) -> LoopResult:
+    def run(
+        self,
+        duration_s: float,
+        progress: Callable[[float], None] | None = None,
+        stop: Callable[[], bool] | None = None,
+    ) -> LoopResult:
+        """The run up to duration_s (or its end). stop: asked before every planner period (e.g. a
+        bridge.interrupt.StopRequest); True ends the run there with end_reason "interrupted", and the
+        result holds everything simulated until then."""
         eng, world = self.engine, self.world
         n_periods = int(math.floor(duration_s / self.ts + 1e-9))
         end_reason = "duration"
@@ -99,6 +107,9 @@ class CoSim:
         counts: dict[str, int] = {}  # the world's event counters (e.g. SumoAdapter: vanished, appeared_nearby)
         log: list[dict] = []  # the first events, with the time they were detected
         for period in range(n_periods):
+            if stop is not None and stop():
+                end_reason = "interrupted"
+                break
             t = period * self.ts
             tw = time.perf_counter()
             x, y, _, _ = eng.pose()

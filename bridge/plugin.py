@@ -30,6 +30,7 @@ CAN channel; each sees the others as road users.
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,6 +41,7 @@ from ecas.ego_controller.params import FRICTION, KMH, MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
 
 from .engine import EgoEngine
+from .interrupt import Interrupted
 from .loop import LoopResult
 from .stack import StackConfig, build_stack
 from .sumo import SumoWorld, psi_from_sumo_angle
@@ -124,9 +126,18 @@ class EgoPlugin:
         return self.engine is not None and self.end_reason is None
 
     def step(self) -> None:
-        """Call once after each of the user's SUMO steps."""
+        """Call once after each of the user's SUMO steps. A KeyboardInterrupt inside it ends the ego's run
+        there: finish() then gives end_reason "interrupted"."""
         if self._result is not None or self.end_reason is not None:
             return
+        try:
+            self._step()
+        except BaseException as exc:
+            if isinstance(exc, (KeyboardInterrupt, Interrupted)):
+                self.end_reason = "interrupted"
+            raise
+
+    def _step(self) -> None:
         if not self.world.running:
             raise ConfigError(
                 f"EgoPlugin({self.ego_id!r}).step: the SUMO simulation is not running (closed?); "
@@ -208,12 +219,22 @@ class EgoPlugin:
             self.api.gui.setZoom("View #0", 2500.0)
 
     # ------------------------------------------------------------------ the end
-    def finish(self) -> PluginResult:
+    def finish(self, interrupted: bool | None = None) -> PluginResult:
         """The run's result: its summary (as `ecas run` writes it), trace, obstacle paths and reference.
         Nothing is written (ecas.tools.output.write_run writes the files). A vehicle that never appeared
-        is a ConfigError, not an empty run."""
+        is a ConfigError, not an empty run.
+
+        interrupted: the user's loop was stopped (end_reason "interrupted": the summary holds what was
+        simulated until then). None: detected, when finish() is called while a KeyboardInterrupt (or
+        bridge.interrupt.Interrupted) is being handled (in an `except` or `finally` block of the loop) or
+        when one ended step(); a SIGTERM reaches Python code only through a handler, e.g. a
+        bridge.interrupt.StopRequest around the loop: `finish(interrupted=bool(stop))`."""
         if self._result is not None:
             return self._result
+        if interrupted is None:
+            interrupted = isinstance(sys.exc_info()[1], (KeyboardInterrupt, Interrupted))
+        if interrupted:
+            self.end_reason = "interrupted"
         if self.engine is None:
             raise ConfigError(
                 f"ego.id: vehicle {self.ego_id!r} never departed (the simulation ran to t = {self._t_last:g} s)"

@@ -27,7 +27,8 @@ class RunSummary:
     completed: bool = _f("-", "the run reached its duration or the end of the ego's route")
     end_reason: str = _f(
         "-",
-        "why the run ended: duration, route_end, plant_nonfinite, ego_removed, world_ended, simulation_end (plugin)",
+        "why the run ended: duration, route_end, plant_nonfinite, ego_removed, world_ended, simulation_end (plugin), "
+        "interrupted (SIGINT or SIGTERM: the summary holds what was simulated until then, sim_time_s)",
     )
     collision: bool = _f("-", "the ego's footprint overlapped an obstacle's (the project's primary check)")
     world_collisions: int = _f("-", "collisions with the ego the world reported (SUMO's own per-lane check)")

@@ -20,6 +20,7 @@ import sys
 from pathlib import Path
 
 from ecas.bridge.failures import overlapping
+from ecas.bridge.interrupt import StopRequest
 from ecas.bridge.loop import CoSim
 from ecas.bridge.probes import Probes
 from ecas.bridge.stack import StackConfig, build_stack
@@ -75,10 +76,14 @@ def run_scenario(
     screenshot: Path | None = None,
     screenshot_at_s: float = 10.0,
     probes: Probes | None = None,
+    stop: StopRequest | None = None,
 ) -> dict:
     """One scenario. `can`: None or "none" -> the plant is called directly (bit-identical to the loop
     without CAN); else a bus spec (bridge/can/bus.py) and the command goes through the ECU emulator.
-    probes: hooks into the stack, the loop and the CAN channel (one ego inserted by ECAS only)."""
+    probes: hooks into the stack, the loop and the CAN channel (one ego inserted by ECAS only).
+    stop: a bridge.interrupt.StopRequest (SIGINT / SIGTERM): the run ends after the planner period it is
+    in, with end_reason "interrupted", and everything simulated until then is written (summary, trace,
+    plots; the CAN log closed)."""
     cfg = stack_config(sc)
     check_out_dir(out)
     if screenshot is not None and not gui:
@@ -98,7 +103,7 @@ def run_scenario(
                 f"{sc.source}: appear_at_s / remove_at_s (fault injection) work with one ego inserted "
                 f"by ECAS; this scenario uses sumo.config, ego.id take-over, [[ego]] or --gui"
             )
-        return _run_plugins(sc, cfg, out, plots, progress, quiet, can, gui, screenshot, screenshot_at_s)
+        return _run_plugins(sc, cfg, out, plots, progress, quiet, can, gui, screenshot, screenshot_at_s, stop)
     v = cfg.vehicle
     channel = None
     if can is not None or realtime or can_log or can_fault or ecu != "local":
@@ -191,7 +196,7 @@ def run_scenario(
             world, ref, planner, tv, plant, v, cfg.plant, friction_override=sc.friction, channel=channel, probes=probes
         )
         bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
-        result = sim.run(sc.duration_s, progress=bar)
+        result = sim.run(sc.duration_s, progress=bar, stop=stop)
         bar.close()
     finally:
         if channel is not None:
@@ -201,6 +206,8 @@ def run_scenario(
     s["scenario"] = str(sc.path)
     s["sumo_collisions"] = s.pop("world_collisions")
     s["friction_override"] = sc.friction
+    if s["end_reason"] == "interrupted" and stop:
+        s["interrupted_by"] = stop.name
     tv_word = "on" if sc.torque_vectoring else "off"
     write_run(out, result, ref, f"{sc.path.stem}: {sc.planner}/{sc.solver}, TV {tv_word}", plots=plots)
     return s
@@ -217,6 +224,7 @@ def _run_plugins(
     gui: bool = False,
     screenshot: Path | None = None,
     screenshot_at_s: float = 10.0,
+    stop: StopRequest | None = None,
 ) -> dict:
     """A user's study (sumo.config), egos taken over by id, or several egos: ECAS steps SUMO itself and
     each ego runs as an EgoPlugin (the same path as a user's own loop). One ego: DIR/summary.json etc.;
@@ -282,6 +290,8 @@ def _run_plugins(
         shot_pending = screenshot is not None
         started: set[str] = set()  # egos checked for a clear start (at their take-over)
         while sw.time_s - t0 < sc.duration_s - 1e-9:
+            if stop is not None and stop():
+                break
             sw.step()
             for p in plugins:
                 p.step()
@@ -303,11 +313,13 @@ def _run_plugins(
         summaries = []
         for p in plugins:
             try:
-                r = p.finish()
+                r = p.finish(interrupted=bool(stop))
             except ConfigError as exc:
                 raise sc.error(exc) from None
-            write_run((out / p.ego_id) if multi else out, r.loop, r.reference, r.title, plots=plots)
             s = r.summary
+            if s["end_reason"] == "interrupted" and stop:
+                s["interrupted_by"] = stop.name
+            write_run((out / p.ego_id) if multi else out, r.loop, r.reference, r.title, plots=plots)
             s["scenario"] = str(sc.path)  # after writing: an ego's summary.json has no "scenario" key
             summaries.append(s)
     finally:
@@ -389,20 +401,28 @@ def main(argv=None) -> int:
         overrides["run.duration"] = args.duration
     sc = load_scenario(path, overrides)
     out = check_out_dir(args.out or Path("runs") / sc.path.stem)
-    s = run_scenario(
-        sc,
-        out,
-        plots=not args.no_plots,
-        can=args.can,
-        can_log=args.can_log,
-        can_fault=args.can_fault,
-        realtime=args.realtime,
-        ecu=args.ecu,
-        gui=args.gui,
-        screenshot=args.screenshot,
-        screenshot_at_s=args.screenshot_at,
-    )
+    with StopRequest() as stop:  # SIGINT / SIGTERM: the run stops, what was simulated is written
+        s = run_scenario(
+            sc,
+            out,
+            plots=not args.no_plots,
+            can=args.can,
+            can_log=args.can_log,
+            can_fault=args.can_fault,
+            realtime=args.realtime,
+            ecu=args.ecu,
+            gui=args.gui,
+            screenshot=args.screenshot,
+            screenshot_at_s=args.screenshot_at,
+            stop=stop,
+        )
     print(f"ecas run: {sc.path.name} -> {out}/summary.json ({s['end_reason']})")
+    if stop:
+        print(
+            f"ecas run: interrupted by {stop.name} at t = {s.get('sim_time_s', 0.0):.2f} s simulated; "
+            f"the results until then are in {out}",
+            file=sys.stderr,
+        )
     if "egos" in s:
         for ego_id, es in s["egos"].items():
             print(f"  ego {ego_id}:")
@@ -435,4 +455,4 @@ def main(argv=None) -> int:
         )
     if s.get("sumo_collisions"):
         print(f"  SUMO reported {s['sumo_collisions']} collision(s)", file=sys.stderr)
-    return 0
+    return stop.exit_code if stop else 0

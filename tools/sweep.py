@@ -18,6 +18,12 @@ row per case: the case id, a column per axis key, every summary.json KPI (nested
 flattened with dots, e.g. planner_ms.median), status and error; DIR/cases/<id>/ holds each case's
 own run. A failing case is recorded and the sweep goes on; rerunning into the same DIR skips the
 cases that finished.
+
+Signals: every worker runs in its own process group and dies with its parent (Linux: a parent-death
+signal, SIGKILL, set by prctl; elsewhere a watchdog thread on the parent's pid), so a sweep whose
+parent is killed, even with SIGKILL, leaves no worker running. SIGTERM or SIGINT to the parent is
+forwarded to every worker's process group (SIGTERM, then SIGKILL after WORKER_GRACE_S); the parent then
+exits with 143 / 130, results.csv holding the cases that finished (a rerun resumes with the rest).
 """
 
 from __future__ import annotations
@@ -30,8 +36,10 @@ import json
 import math
 import multiprocessing as mp
 import os
+import signal
 import subprocess
 import sys
+import threading
 import time
 import tomllib
 import traceback
@@ -47,6 +55,108 @@ from ecas.tools.progress import Progress
 
 SWEEP_KEYS = ("base", "axes", "case", "timeout_s", "plots", "can")
 RESULT_FILE = "results.csv"
+WORKER_GRACE_S = 2.0  # s, after SIGTERM a worker's process group gets SIGKILL when still alive
+WATCHDOG_PERIOD_S = 0.5  # s, the watchdog's look at the parent's pid (where prctl is not available)
+PR_SET_PDEATHSIG = 1  # linux/prctl.h
+
+_workers: set[int] = set()  # pids (= process-group ids) of the running workers
+_workers_lock = threading.Lock()
+_stopping = threading.Event()  # set by terminate_workers: no new worker starts
+
+
+# ------------------------------------------------------------------------------ workers and signals
+def _die_with_parent(parent_pid: int) -> None:
+    """In a worker: its own process group (a signal to the sweep's terminal group does not reach it
+    twice; the parent ends the group), default signal handlers (a forked child inherits the parent's),
+    and death when the parent dies: PR_SET_PDEATHSIG on Linux, else a watchdog thread."""
+    try:
+        os.setpgid(0, 0)
+    except OSError:
+        pass
+    for sig in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(sig, signal.SIG_DFL)
+    armed = False
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            libc = ctypes.CDLL(None, use_errno=True)
+            armed = libc.prctl(PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0) == 0
+        except (OSError, AttributeError):
+            armed = False
+    if os.getppid() != parent_pid:  # the parent died before the signal was armed
+        os._exit(1)
+    if not armed:
+
+        def watch() -> None:
+            while os.getppid() == parent_pid:
+                time.sleep(WATCHDOG_PERIOD_S)
+            os._exit(1)
+
+        threading.Thread(target=watch, daemon=True, name="ecas-parent-watchdog").start()
+
+
+def _register(pid: int, alive: bool) -> None:
+    with _workers_lock:
+        (_workers.add if alive else _workers.discard)(pid)
+
+
+def terminate_workers(grace_s: float = WORKER_GRACE_S) -> int:
+    """SIGTERM to every running worker's process group, SIGKILL to those still there after grace_s;
+    returns how many groups were signalled."""
+    _stopping.set()
+    with _workers_lock:
+        groups = list(_workers)
+    for pg in groups:
+        try:
+            os.killpg(pg, signal.SIGTERM)
+        except OSError:
+            pass
+    t_end = time.monotonic() + grace_s
+    left = groups
+    while left and time.monotonic() < t_end:
+        time.sleep(0.05)
+        left = [pg for pg in left if _group_alive(pg)]
+    for pg in left:
+        try:
+            os.killpg(pg, signal.SIGKILL)
+        except OSError:
+            pass
+    return len(groups)
+
+
+def _group_alive(pg: int) -> bool:
+    try:
+        os.killpg(pg, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+class _ForwardSignals:
+    """While entered (main thread only): SIGTERM / SIGINT end the workers' process groups and raise
+    bridge.interrupt.Interrupted in the parent."""
+
+    def __enter__(self) -> _ForwardSignals:
+        self._prev: dict[int, Any] = {}
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGTERM, signal.SIGINT):
+                self._prev[sig] = signal.signal(sig, self._handler)
+        return self
+
+    def _handler(self, signum: int, frame: Any) -> None:
+        from ecas.bridge.interrupt import Interrupted
+
+        for sig in self._prev:  # once: a second signal during the grace period is ignored
+            signal.signal(sig, signal.SIG_IGN)
+        terminate_workers()
+        raise Interrupted(signum)
+
+    def __exit__(self, *exc: object) -> None:
+        for sig, h in self._prev.items():
+            signal.signal(sig, h)
 
 
 @dataclass(frozen=True)
@@ -153,7 +263,8 @@ def run_case(base: str, overrides: dict, out_dir: str, plots: bool = False) -> d
         return {"status": "error", "error": f"internal {type(exc).__name__}: {exc} ({tb})", "summary": {}}
 
 
-def _forked_target(conn, fn, args) -> None:
+def _forked_target(conn, fn, args, parent_pid: int) -> None:
+    _die_with_parent(parent_pid)
     conn.send(json.loads(json.dumps(fn(*args), default=str)))
     conn.close()
 
@@ -163,10 +274,14 @@ def call_forked(
 ) -> tuple[Any | None, str]:
     """fn(*args) in a forked child process (its own libsumo), killed after timeout_s. Returns (its
     JSON-able result, "") or (None, why: "timeout after ..." / "worker died (exit code ...)")."""
+    if _stopping.is_set():
+        return None, "interrupted before it started"
     ctx = mp.get_context("fork")
     parent, child = ctx.Pipe(duplex=False)
-    proc = ctx.Process(target=_forked_target, args=(child, fn, args), daemon=daemon)
-    proc.start()
+    proc = ctx.Process(target=_forked_target, args=(child, fn, args, os.getpid()), daemon=daemon)
+    with _workers_lock:  # (registered before terminate_workers can look: no worker escapes it)
+        proc.start()
+        _workers.add(proc.pid)
     child.close()
     res = None
     timed_out = not parent.poll(timeout_s)
@@ -179,6 +294,7 @@ def call_forked(
     if proc.is_alive():
         proc.kill()
         proc.join()
+    _register(proc.pid, False)
     parent.close()
     if res is not None:
         return res, ""
@@ -194,16 +310,25 @@ def run_case_forked(base: str, overrides: dict, out_dir: str, plots: bool, timeo
 def run_case_subprocess(base: str, overrides: dict, out_dir: str, plots: bool, timeout_s: float) -> dict:
     """run_case in a fresh Python subprocess (for Dask workers, which may not fork children)."""
     payload = json.dumps({"base": base, "overrides": overrides, "out_dir": out_dir, "plots": plots})
+    parent_pid = os.getpid()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "ecas.tools.sweep", "--worker"],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=lambda: _die_with_parent(parent_pid),
+    )
+    _register(proc.pid, True)
     try:
-        r = subprocess.run(
-            [sys.executable, "-m", "ecas.tools.sweep", "--worker"],
-            input=payload,
-            capture_output=True,
-            text=True,
-            timeout=timeout_s,
-        )
+        out, err = proc.communicate(payload, timeout=timeout_s)
     except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
         return {"status": "error", "error": f"timeout after {timeout_s:g} s", "summary": {}}
+    finally:
+        _register(proc.pid, False)
+    r = subprocess.CompletedProcess(proc.args, proc.returncode, out, err)
     lines = [ln for ln in r.stdout.splitlines() if ln.startswith("{")]
     if r.returncode != 0 or not lines:
         tail = (r.stderr.strip().splitlines() or ["no output"])[-1]
@@ -281,7 +406,7 @@ def _local_executor(workers: int):
             run_case_forked, str(sweep.base), case.overrides, str(out / "cases" / case.id), sweep.plots, sweep.timeout_s
         )
 
-    return submit, pool.shutdown
+    return submit, lambda wait=True: pool.shutdown(wait=wait, cancel_futures=True)
 
 
 def _dask_executor(address: str, workers: int):
@@ -330,6 +455,7 @@ def run_sweep(
     """Run every case not finished yet; returns {"cases", "ran", "skipped", "ok", "failed", "wall_s"}."""
     from concurrent.futures import as_completed
 
+    _stopping.clear()
     out.mkdir(parents=True, exist_ok=True)
     res_path = out / RESULT_FILE
     rows = _read_results(res_path)
@@ -405,7 +531,20 @@ def main(argv=None) -> int:
     if args.workers is not None and args.workers < 1:
         raise ConfigError(f"--workers: {args.workers} must be >= 1")
     sweep = load_sweep(args.sweep)
-    stats = run_sweep(sweep, args.out, args.workers, args.dask)
+    from ecas.bridge.interrupt import Interrupted
+
+    try:
+        with _ForwardSignals():
+            stats = run_sweep(sweep, args.out, args.workers, args.dask)
+    except Interrupted as exc:
+        terminate_workers()  # any worker a pool thread started while the sweep stopped
+        done = sum(r.get("status") == "ok" for r in _read_results(args.out / RESULT_FILE).values())
+        print(
+            f"ecas sweep: {exc}; the workers were ended; {args.out / RESULT_FILE} holds {done} finished "
+            f"case(s) of {len(sweep.cases)}: rerun the same command to resume",
+            file=sys.stderr,
+        )
+        return exc.exit_code
     print(
         f"ecas sweep: {stats['cases']} cases ({stats['skipped']} already done), ran {stats['ran']}: "
         f"{stats['ok']} ok, {stats['failed']} failed, in {stats['wall_s']:.1f} s -> {args.out / RESULT_FILE}"
