@@ -42,7 +42,7 @@ from .failures import (
     straight_line_steer,
 )
 from .guard import CommandGuard
-from .loss_of_control import LocEvent, LossOfControlMonitor
+from .loss_of_control import LocEvent, LossOfControlMonitor, collision_check_note
 from .probes import Probes
 from .summary import RunSummary
 
@@ -502,8 +502,7 @@ class EgoEngine:
         pr = self.ref.project(meas.X, meas.Y, meas.psi, s_hint=self.s_hint, window_m=PROJECT_WINDOW_M)
         self.s_hint = pr.s
         self._pr = pr
-        loc = self.monitor.tick(t, meas, pr, mu[0])
-        if loc is not None:
+        for loc in self.monitor.tick(t, meas, pr, mu[0]):
             self._lose_control(t, loc)
         w = self._window
         if w.active and not plan.info.get("engaged", False) and abs(pr.e_y) < RETURNED_EY_M:
@@ -547,7 +546,7 @@ class EgoEngine:
         self.timings.kpi_s += time.perf_counter() - t2
 
     def _lose_control(self, t: float, ev: LocEvent) -> None:
-        """The monitor's first detection: the MRM, straight-line braking, from the next tick on."""
+        """A detection of the monitor: the MRM from the next tick on (or its straight-line form)."""
         self.failures.loss_of_control(t, ev.kind, ev.reason())
         self._mode = PeriodMode.MRM
 
@@ -568,9 +567,13 @@ class EgoEngine:
         world_collisions: int = 0,
         extra_timings: dict[str, float] | None = None,
         world_events: dict | None = None,
+        world_collision_ids: list[str] | None = None,
+        world_sublane: bool | None = None,
     ) -> LoopResult:
         """The run's LoopResult (summary as `ecas run` writes it). end_reason: the world's, unless the
-        ego's own run ended first."""
+        ego's own run ended first. world_collision_ids: the other vehicle of each collision with the ego
+        the world reported (SUMO's per-lane check; world_sublane: with its sublane model or not, None: not
+        known), compared with the footprint check (summary collision_check_note)."""
         from .loop import LoopResult
 
         planner, tv, ch = self.planner, self.tv, self.channel
@@ -583,6 +586,8 @@ class EgoEngine:
         sim_time = self.ticks * TV_PERIOD_S
         k = self.kpi.summary()
         loc = self.monitor.summary()
+        gaps = k.get("min_gap_by_obstacle", {})
+        unseen = {o: gaps.get(o) for o in (world_collision_ids or ()) if not (gaps.get(o, math.inf) <= 0.0)}
         pm = np.asarray(self.planner_ms) if self.planner_ms else np.zeros(1)
         counters = getattr(planner, "counters", {})
         can = rt = None
@@ -597,6 +602,8 @@ class EgoEngine:
             end_reason=end_reason,
             collision=bool(k["collision"]),
             world_collisions=world_collisions,
+            world_collisions_unseen=len(unseen),
+            collision_check_note=collision_check_note(unseen, world_sublane),
             min_gap_m=k["min_gap_m"],
             min_gap_by_obstacle=k.get("min_gap_by_obstacle", {}),
             road_departure=loc["loss_of_control_counts"]["road_departure"] > 0,

@@ -59,6 +59,9 @@ class PeriodMode(enum.Enum):
 
 
 MRM_CAUSES = ("planner_failures", "sideslip", "heading", "road_departure", "weaving")  # mrm_cause
+# the causes after which the car no longer follows its wheels or the planner's model: straight-line braking;
+# after the others (a footprint over the edge, weaving) it still does, and brakes back into its lane
+STRAIGHT_CAUSES = ("sideslip", "heading")
 # Straight-line braking after a loss of control, with an anti-lock limit: a wheel whose brake slip
 # (omega R - v) / v goes below -ABS_SLIP_MAX is released for that 10 ms cycle. A locked wheel has no
 # lateral force left, and a locked rear axle spins the car (it is what spun it at mu = 0.4 here); an ABS
@@ -71,10 +74,12 @@ ABS_MIN_SPEED_MPS = 1.0  # m/s, below this wheel speed over ground the slip is n
 
 @dataclass
 class MrmLatch:
-    """The minimal-risk manoeuvre, once engaged (never left). After planner failures it brakes in the
-    lane (the planner lost the situation, the vehicle is under control); after a loss of control
-    (bridge/loss_of_control.py) it brakes in a straight line (steering back to zero: the lane-keeping
-    law assumes a car that follows its wheels)."""
+    """The minimal-risk manoeuvre, once engaged (never left). After planner failures, a road departure or
+    weaving (bridge/loss_of_control.py) it brakes in the lane: the vehicle still follows its wheels, and
+    on a curve a straight line leaves the road (at R = 500 m, 4 m in 60 m). After a side slip or a
+    heading error beyond its bound (STRAIGHT_CAUSES: the car no longer follows its wheels, nor the
+    planner's model) it brakes in a straight line, the yaw stopped; an MRM in the lane turns into that
+    one when such a detection follows."""
 
     t_s: float  # s, the planner period (or, for a loss of control, the tick) that engaged it
     reason: str  # e.g. "7 consecutive planner failures (qp x7; last status 'max_iter')"
@@ -224,11 +229,13 @@ class FailureMonitor:
         self.mrm: MrmLatch | None = None
 
     def loss_of_control(self, t_s: float, cause: str, reason: str) -> MrmLatch:
-        """Latch the MRM for a loss of control (straight-line braking), or turn the MRM already engaged
-        for planner failures into it (its reason gets this one appended)."""
+        """Latch the MRM for a loss-of-control detection (straight-line braking for STRAIGHT_CAUSES, else in
+        the lane), or turn an MRM in the lane into straight-line braking (its reason gets this one
+        appended)."""
+        straight = cause in STRAIGHT_CAUSES
         if self.mrm is None:
-            self.mrm = MrmLatch(t_s, reason, cause, straight=True)
-        elif not self.mrm.straight:
+            self.mrm = MrmLatch(t_s, reason, cause, straight=straight)
+        elif straight and not self.mrm.straight:
             self.mrm.reason += f"; then {reason}"
             self.mrm.straight = True
         return self.mrm

@@ -103,6 +103,7 @@ class CoSim:
         n_periods = int(math.floor(duration_s / self.ts + 1e-9))
         end_reason = "duration"
         world_collisions = 0
+        ego_hits: list[str] = []  # the other vehicle of each collision with the ego the world reported
         world_s = 0.0
         counts: dict[str, int] = {}  # the world's event counters (e.g. SumoAdapter: vanished, appeared_nearby)
         log: list[dict] = []  # the first events, with the time they were detected
@@ -128,6 +129,7 @@ class CoSim:
                 end_reason = "world_ended"
                 break
             world_collisions += int(ev.get("collisions", 0))
+            ego_hits += ev.get("ego_collisions_with", [])
             eng.perceive(obstacles, t)
             eng.advance(t + self.ts)
             tw = time.perf_counter()
@@ -143,4 +145,11 @@ class CoSim:
             "log": log,
             "end_detected_t_s": round(eng.time_s, 6) if end_reason in ("ego_removed", "world_ended") else None,
         }
-        return eng.result(end_reason, world_collisions, {"world_s": world_s}, world_events=events)
+        return eng.result(
+            end_reason,
+            world_collisions,
+            {"world_s": world_s},
+            world_events=events,
+            world_collision_ids=ego_hits,
+            world_sublane=getattr(world, "sublane_model", None),
+        )

@@ -122,6 +122,31 @@ class Departure:
         return d
 
 
+def collision_check_note(unseen: dict[str, float | None], sublane: bool | None) -> str | None:
+    """The summary's note when SUMO reported collisions with the ego that the footprint check did not see
+    (unseen: the other vehicle -> the smallest footprint gap to it [m], None: never within the
+    perception range), or None. SUMO checks collisions per lane: without its sublane model the ego is
+    mapped to one lane at a time, so a car in the lane the ego is leaving or entering can be "hit"
+    metres away; the footprint check is the project's primary one (ARCHITECTURE)."""
+    if not unseen:
+        return None
+    items = ", ".join(
+        f"{vid} (min footprint gap {g:.2f} m)" if g is not None else f"{vid} (never in perception range)"
+        for vid, g in unseen.items()
+    )
+    n = len(unseen)
+    head = (
+        f"SUMO reported {n} collision{'s' if n > 1 else ''} with the ego that the footprint check did not see: {items}"
+    )
+    if sublane:
+        return f"{head}; SUMO's sublane model was on (its lateral resolution may be coarser than the footprints)"
+    return (
+        f"{head}; SUMO's collision check is per lane without its sublane model: run with "
+        f'[sumo] options = ["--lateral-resolution", "0.8"] (or sumo --lateral-resolution in a .sumocfg) '
+        f"for SUMO to check the lateral overlap"
+    )
+
+
 class LanePlaces:
     """Station -> SUMO lane id along the reference (`lane_at` of the monitor): the lane of the last
     reference point at or before s."""
@@ -278,9 +303,10 @@ class LossOfControlMonitor:
             "weaving", t, float(self._streak), WEAVE_SWING_M, "swings", meas.vx * 3.6, self._place(meas, pr)
         )
 
-    def tick(self, t: float, meas: VehicleMeasurement, pr: Projection, mu: float) -> LocEvent | None:
+    def tick(self, t: float, meas: VehicleMeasurement, pr: Projection, mu: float) -> list[LocEvent]:
         """Feed one tick (time t [s], the plant's measurement, its projection on the reference, the road's
-        friction under the ego). Returns the run's first detection, once (the MRM's trigger), else None."""
+        friction under the ego). Returns this tick's new detections (the first of the run starts the MRM,
+        bridge/failures.py)."""
         found: list[LocEvent] = []
         if abs(meas.vx) >= LOC_MIN_SPEED_MPS:
             ev = self._dwell(self._beta, "sideslip", abs(meas.beta), sideslip_bound_rad(mu), "rad", t, meas, pr)
@@ -304,8 +330,7 @@ class LossOfControlMonitor:
                     self.events.append(ev)
         if found and self.first is None:
             self.first = found[0]
-            return found[0]
-        return None
+        return found
 
     # ------------------------------------------------------------------ results
     def summary(self) -> dict:

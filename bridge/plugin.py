@@ -240,12 +240,16 @@ class EgoPlugin:
                 f"ego.id: vehicle {self.ego_id!r} never departed (the simulation ran to t = {self._t_last:g} s)"
             )
         try:
-            result = self.engine.result(self.end_reason or "simulation_end", len(self._collision_pairs))
+            others = [b if a == self.ego_id else a for a, b in sorted(self._collision_pairs)]
+            result = self.engine.result(
+                self.end_reason or "simulation_end", len(self._collision_pairs), world_collision_ids=others
+            )
         finally:
             if self.channel is not None:
                 self.channel.close()
         s = result.summary
         s["sumo_collisions"] = s.pop("world_collisions")
+        s["sumo_collisions_unseen"] = s.pop("world_collisions_unseen")
         s["ego_id"] = self.ego_id
         s["takeover_time_s"] = self.takeover_time_s
         s["sumo_step_length_s"] = self.world.step_length_s

@@ -32,6 +32,12 @@ class RunSummary:
     )
     collision: bool = _f("-", "the ego's footprint overlapped an obstacle's (the project's primary check)")
     world_collisions: int = _f("-", "collisions with the ego the world reported (SUMO's own per-lane check)")
+    world_collisions_unseen: int = _f(
+        "-", "of those, the ones the footprint check did not see (the footprints never overlapped that vehicle)"
+    )
+    collision_check_note: str | None = _f(
+        "-", "when the world reported a collision the footprint check did not see: which, and what to do about it"
+    )
     min_gap_m: float | None = _f("m", "smallest footprint gap to any obstacle; null when none was ever in range")
     min_gap_by_obstacle: dict[str, float] = _f("m", "smallest footprint gap per obstacle id")
     road_departure: bool = _f("-", "a corner of the ego's footprint crossed the road's left or right edge")

@@ -213,11 +213,14 @@ class SumoAdapter:
         t = sw.time_s
         counts: dict[str, int] = {}
         log: list[dict] = []
+        ego_hits: list[str] = []  # the other vehicle of each new SUMO collision with the ego
         for c in sw.collisions():
             pair = (c["collider"], c["victim"])
             if pair not in self._pairs_seen:  # SUMO repeats a collision every step the cars overlap
                 self._pairs_seen.add(pair)
                 new += 1
+                if self.ego_id in pair:
+                    ego_hits.append(pair[1] if pair[0] == self.ego_id else pair[0])
                 kind = "sumo_collision_ego" if self.ego_id in pair else "sumo_collision_others"
                 counts[kind] = counts.get(kind, 0) + 1
                 log.append({"sumo_t_s": round(t, 6), "event": kind, "id": f"{pair[0]} -> {pair[1]}"})
@@ -260,7 +263,19 @@ class SumoAdapter:
         ended = end is not None and t >= end - 1e-9
         if ended:
             note("world_ended", "")
-        return {"collisions": new, "ego_removed": ego_removed, "ended": ended, "counts": counts, "log": log}
+        return {
+            "collisions": new,
+            "ego_collisions_with": ego_hits,
+            "ego_removed": ego_removed,
+            "ended": ended,
+            "counts": counts,
+            "log": log,
+        }
+
+    @property
+    def sublane_model(self) -> bool:
+        """SUMO runs its sublane model (--lateral-resolution): its collision check sees lateral overlap."""
+        return "--lateral-resolution" in self.sw.command
 
     def close(self):
         self.sw.close()

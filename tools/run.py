@@ -205,6 +205,7 @@ def run_scenario(
     s = result.summary
     s["scenario"] = str(sc.path)
     s["sumo_collisions"] = s.pop("world_collisions")
+    s["sumo_collisions_unseen"] = s.pop("world_collisions_unseen")
     s["friction_override"] = sc.friction
     if s["end_reason"] == "interrupted" and stop:
         s["interrupted_by"] = stop.name
