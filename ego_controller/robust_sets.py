@@ -209,6 +209,16 @@ class MRPI:
         """h_Z(a) from Z's vertices (same values as `support`, cheaper: one max over the vertices)."""
         return support(self.vertices, directions)
 
+    def onto(self, e: npt.ArrayLike) -> np.ndarray:
+        """e scaled onto Z: e / max(1, gauge_Z(e)) (the gauge max_i f_i.e / g_i of Z's H-representation in
+        span(W); the component of e outside span(W) is dropped: Z is {0} there)."""
+        e = np.asarray(e, float)
+        if self.basis.shape[1] == 0:
+            return np.zeros_like(e)
+        er = self.basis.T @ e
+        gauge = float(np.max(self.F @ er / self.g))
+        return self.basis @ (er / max(gauge, 1.0))
+
     def contains(self, e: npt.ArrayLike, tol: float = 1e-9) -> bool:
         """e in Z (e: (n,)); tol is absolute, in state units."""
         e = np.asarray(e, float)

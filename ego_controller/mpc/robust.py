@@ -10,8 +10,12 @@ Per step:
 2. Nominal state xi_bar (label RMPC-model_nom), carried between steps: the previous step's nominal
    successor A_bar xi_bar_0 + B_bar u_bar_0 (the exact model step, not the solver's value), moved
    into this step's local frame. Reset rules: xi_bar_0 = xi (e = 0) at the first step, after a
-   fallback, after a band change, and whenever e = xi - xi_bar has left Z (the real plant's mismatch
-   is not bounded by the LPV set W; counted as `tube_resets`). The longitudinal part (x, v_x) is
+   fallback and after a band change. When e = xi - xi_bar has left Z (the real plant's mismatch is
+   not bounded by the LPV set W, e.g. the tyre slip at mu = 0.4; counted as `tube_resets`), e is
+   scaled back onto Z's boundary, xi_bar_0 = xi - e / gauge_Z(e) (a start the tube formulation of
+   Mayne et al. 2005 allows: xi - xi_bar_0 in Z), so the nominal plan goes on and the ancillary
+   feedback acts on the largest error Z holds (docs/hardening.md: resetting to e = 0 instead let the
+   return after a pass at mu = 0.4 overshoot the road edge). The longitudinal part (x, v_x) is
    always the measured one: W has no component there (only the (y, psi) rows of A_d(v), B_d(v) depend
    on v), Z is {0} in those directions, so e_x = e_v = 0 is the only error the tube allows.
 3. The QP (labels cost_Robust, opt:Robust) on the nominal model (A_bar, B_bar) from xi_bar_0 with
@@ -116,8 +120,12 @@ class RobustMPC(NominalMPC):
         e = xi0 - xbar
         e[3] = float(wrap_angle(e[3]))
         if not ts.Z.contains(e, tol=1e-6):
+            # the plant left the tube (its mismatch is not bounded by W: tyre slip at low friction):
+            # Mayne et al. 2005 take any xi_bar_0 with xi - xi_bar_0 in Z; the nearest one along e (e
+            # scaled onto Z's boundary by its gauge) keeps the nominal plan and the ancillary feedback
+            # K e, where xi_bar_0 = xi (e = 0) would drop the feedback when the error is largest
             self.counters["tube_resets"] += 1
-            return xi0.copy()
+            return xi0 - ts.Z.onto(e)
         return xbar
 
     # ------------------------------------------------------------------ QP hooks
@@ -154,7 +162,14 @@ class RobustMPC(NominalMPC):
         h_all = ts.tighten_xy(
             np.concatenate([hp[..., 0].ravel(), nx, -nx]), np.concatenate([hp[..., 1].ravel(), ny, -ny])
         )
-        hp[..., 2] -= h_all[:nh].reshape(hp.shape[:2])
+        h_rows = h_all[:nh].reshape(hp.shape[:2])
+        # the road rows (0: left, 1: right edge) bound the footprint through its extent across the road,
+        # which grows with the heading: |d across / d psi| <= the longer end of the car (constraints.ego_extent).
+        # So a road row a.p + across(psi) <= b is tightened by the support of Z in (a_x, a_y, 0, +-reach):
+        # the footprint's corners under the heading error the tube allows (+-0.057 rad at 80 km/h: 0.13 m at
+        # the front corners), not by the support of Z's position part alone
+        h_rows[:, :2] = self._road_tightening(ts, hp[:, :2, :2])
+        hp[..., 2] -= h_rows
         qa["hp"] = hp
         hz_n, hz_mn = h_all[nh : nh + N], h_all[nh + N :]
         emax = self.rp.e_y_max_m
@@ -167,6 +182,15 @@ class RobustMPC(NominalMPC):
         rows[:, 3, 2], rows[:, 3, 3] = -sc, -sc * (pmax_lo + rpsi)
         qa["state_rows"] = rows
         self._step = TubeStep(band, ts, xbar0)
+
+    def _road_tightening(self, ts: TubeSets, normals: np.ndarray) -> np.ndarray:
+        """(N, 2) h_Z of the road rows' normals (N, 2, 2) with the footprint's heading sensitivity +-reach
+        [m/rad] on psi: the larger of the two supports (the extent grows with |heading|)."""
+        reach = max(self._front, self._rear)
+        d = np.zeros((*normals.shape[:2], 2, 4))
+        d[..., :2] = normals[:, :, None, :]
+        d[:, :, 0, 3], d[:, :, 1, 3] = reach, -reach
+        return ts.tighten(d).max(axis=-1)
 
     def _finish(self, st: Step, qa: dict[str, Any], u: np.ndarray, xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         band, ts, xbar0 = self._step

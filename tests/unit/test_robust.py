@@ -99,16 +99,27 @@ def test_control_law_is_nominal_input_plus_ancillary_feedback():
 
 def test_half_planes_are_tightened_by_the_support_of_z():
     """The first plan's step-1 half-planes equal the nominal planner's (same front end) with b reduced by
-    h_Z(a) (here |a_y| times Z's y extent: Z is symmetric and lives in the (y, psi) plane)."""
+    h_Z: for the collision rows h_Z(a) of the position part (|a_y| times Z's y extent: Z is symmetric and
+    lives in the (y, psi) plane); for the two road rows the support of Z in (a, +-reach) on psi, the
+    footprint's corners under Z's heading error (reach: the longer end of the car), which is more than the
+    position part by at least reach x 20 % of Z's heading extent (the y-psi correlation of Z takes some
+    of it back; 1e-9: float rounding)."""
     ego = EgoState(100.0, 0.0, 0.0, RP.v_nom_mps)
     obs = [Obstacle(160.0, 0.0, 0.0, 0.0, 4.5, 1.8, "stopped"), Obstacle(95.0, 5.0, 0.0, 18.0, 4.5, 1.8, "left")]
-    nom = make_planner("nominal").plan(ego, STRAIGHT, obs)
-    rob = make_planner("robust").plan(ego, STRAIGHT, obs)
+    nom_pl, rob_pl = make_planner("nominal"), make_planner("robust")
+    nom = nom_pl.plan(ego, STRAIGHT, obs)
+    rob = rob_pl.plan(ego, STRAIGHT, obs)
+    reach = max(rob_pl._front, rob_pl._rear)
     assert len(nom.constraints) == len(rob.constraints) >= 3
-    for a, b in zip(nom.constraints, rob.constraints, strict=True):
+    for i, (a, b) in enumerate(zip(nom.constraints, rob.constraints, strict=True)):
         assert (a.ax, a.ay) == pytest.approx((b.ax, b.ay), abs=1e-12)
-        h = float(TS.tighten(np.array([a.ax, a.ay, 0.0, 0.0])))
-        assert h == pytest.approx(abs(a.ay) * TS.z_hi[1], rel=1e-9)
+        h_xy = float(TS.tighten(np.array([a.ax, a.ay, 0.0, 0.0])))
+        assert h_xy == pytest.approx(abs(a.ay) * TS.z_hi[1], rel=1e-9)
+        if i < 2:  # the road rows (left, right edge)
+            h = max(float(TS.tighten(np.array([a.ax, a.ay, 0.0, c]))) for c in (reach, -reach))
+            assert h > h_xy + 0.2 * reach * TS.z_hi[3]
+        else:
+            h = h_xy
         assert b.b == pytest.approx(a.b - h, abs=1e-9)
 
 
@@ -122,13 +133,18 @@ def test_input_bounds_are_tightened():
 
 
 def test_reset_rules():
-    """The tube restarts from the measured state (e = 0) when the error has left Z (an ego moved by 1 m),
-    after a band change (speed outside the band's LPV range) and after a fallback."""
+    """An error that has left Z (an ego moved by 1 m) is scaled back onto Z's boundary: the nominal start is
+    xi - e / gauge_Z(e), the tube error on the boundary of Z and along the 1 m offset (so the ancillary
+    feedback acts on it); the tube restarts from the measured state (e = 0) after a band change (speed
+    outside the band's LPV range) and after a fallback."""
     pl = make_planner("robust")
     plan = pl.plan(EgoState(100.0, 0.5, 0.0, RP.v_nom_mps), STRAIGHT, [])
     x, y, v, psi = plan.states[1]
     plan = pl.plan(EgoState(float(x), float(y) + 1.0, float(psi), float(v)), STRAIGHT, [])
-    assert pl.counters["tube_resets"] == 1 and np.allclose(plan.info["tube_error"], 0.0)
+    e = np.array(plan.info["tube_error"])
+    assert pl.counters["tube_resets"] == 1
+    assert TS.Z.contains(e, tol=1e-9) and not TS.Z.contains(1.01 * e, tol=1e-9)  # on the boundary
+    assert 0.0 < e[1] <= TS.z_hi[1] + 1e-9
     x, y, v, psi = plan.states[1]
     plan = pl.plan(EgoState(float(x), float(y), float(psi), 12.0), STRAIGHT, [])
     assert pl.counters["band_changes"] == 1 and plan.info["band_mps"] < 15.0

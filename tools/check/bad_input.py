@@ -1,5 +1,8 @@
-"""Case `bad_input`: each malformed scenario, network, route file or sweep gives exit code 2 and one
-`error:` line naming the file (and the key), no traceback."""
+"""Case `bad_input`: each malformed scenario, network, route file, sweep, command-line value or CAN log
+gives exit code 2 and one `error:` line naming the file (and the key) as the user gave it, no traceback;
+every input is tried twice, its paths once as given and once in the other form (relative to the working
+directory / absolute). The plugin API's bad uses (before SUMO runs, after it closed, a bus that cannot
+open) raise a ConfigError with a clear message instead."""
 
 from __future__ import annotations
 
@@ -7,6 +10,7 @@ import os
 from pathlib import Path
 from typing import Any, NamedTuple
 
+from ecas.ego_controller.errors import ConfigError
 from ecas.sumo_nets import data_path
 
 from .common import DEFAULT, CaseResult, cli
@@ -28,6 +32,8 @@ class BadInput(NamedTuple):
     path: Path  # the file the error line must name
     args: list[str]  # ecas arguments
     expect: str  # text the error line must contain
+    prefix: str | None = None  # what the error line starts with (after "error: "); default: the path
+    whole: bool = False  # the error line is exactly "error: " + prefix (nothing after it, e.g. no unit dash)
 
 
 def bad_inputs(tmp: Path) -> list[BadInput]:
@@ -89,6 +95,37 @@ def bad_inputs(tmp: Path) -> list[BadInput]:
         BASE_SCENARIO.replace("speed_kmh = 80.0", "speed_kmh = 80.0\nremove_at_s = -1.0"),
         "ego.remove_at_s: -1.0 s is out of range",
     )
+    add(
+        "obstacle_on_the_ego",
+        BASE_SCENARIO + '[[obstacle]]\nedge = "e0"\nlane = 0\npos = 21.0\n',
+        "obstacle[0]: overlaps the footprint of ego 'ego' at the start",
+    )
+    a_file = tmp / "out_is_a_file"
+    a_file.write_text("")
+    cases.append(
+        BadInput(
+            "out_names_a_file",
+            a_file,
+            ["run", str(scen("out_file", BASE_SCENARIO)), "--out", str(a_file), "--can", "none"],
+            "exists and is not a directory",
+            prefix=f"--out {a_file}",
+        )
+    )
+    for name, text in (("garbage.asc", "garbage garbage\nmore garbage\n"), ("empty.asc", "")):
+        log = tmp / "can" / name
+        log.parent.mkdir(parents=True, exist_ok=True)
+        log.write_text(text)
+        cases.append(BadInput(f"can_log_{name.split('.')[0]}", log, ["can", "decode", str(log)], "not"))
+    cases.append(
+        BadInput(
+            "can_fault_out_of_range",
+            tmp,
+            ["run", str(scen("can_fault", BASE_SCENARIO)), "--out", str(tmp / "cf"), "--can-fault", "drop=1.5"],
+            "",
+            prefix="--can-fault: drop: 1.5 is outside the allowed range [0.0, 1.0]",
+            whole=True,
+        )
+    )
     sweep = tmp / "sweep" / "sweep.toml"
     sweep.parent.mkdir(parents=True, exist_ok=True)
     sweep.write_text(f'base = "{DEFAULT}"\n[axes]\n"ego.sped_kmh" = [60.0]\n')
@@ -103,28 +140,87 @@ def bad_inputs(tmp: Path) -> list[BadInput]:
     return cases
 
 
+def _other_form(tmp: Path) -> Path:
+    """tmp as a path relative to the working directory if it is absolute, else absolute."""
+    return Path(os.path.relpath(tmp)) if tmp.is_absolute() else tmp.resolve()
+
+
+def _moved(b: BadInput, old: str, new: str) -> BadInput:
+    """The same input with the directory `old` written as `new` in every path."""
+
+    def mv(x: str) -> str:
+        return new + x[len(old) :] if x.startswith(old) else x
+
+    return b._replace(
+        path=Path(mv(str(b.path))),
+        args=[mv(a) for a in b.args],
+        prefix=None if b.prefix is None else b.prefix.replace(old, new),
+    )
+
+
+def api_misuses(tmp: Path) -> list[dict[str, Any]]:
+    """The plugin API's bad uses, each must raise ConfigError with the expected text (run last: they start
+    and close libsumo in this process, moving no vehicle)."""
+    import libsumo
+
+    from ecas.bridge import EgoPlugin
+
+    rows = []
+
+    def expect(case: str, fn, text: str) -> None:
+        try:
+            fn()
+            got, good = "no error", False
+        except ConfigError as exc:
+            got, good = str(exc), text in str(exc)
+        except Exception as exc:  # the wrong kind of error
+            got, good = f"{type(exc).__name__}: {exc}", False
+        rows.append({"case": case, "exit": "ConfigError" if good else "-", "error": got[:200], "holds": good})
+
+    expect("plugin_before_sumo", lambda: EgoPlugin(libsumo, "veh"), "the SUMO simulation is not running")
+    expect(
+        "plugin_can_bus_missing",
+        lambda: EgoPlugin(libsumo, "veh", can="socketcan:ecasnone0"),
+        "can: socketcan:ecasnone0: network interface 'ecasnone0' not found",
+    )
+    libsumo.start(["sumo", "-n", str(data_path("curve_r750.net.xml")), "--no-step-log", "true"])
+    plugin = EgoPlugin(libsumo, "veh")
+    plugin.step()
+    libsumo.close()
+    expect("plugin_step_after_close", plugin.step, "the SUMO simulation is not running (closed?)")
+    return rows
+
+
 def case_bad_input(out: str) -> CaseResult:
     tmp = Path(out)
     rows: list[dict[str, Any]] = []
     ok = 0
-    for name, path, args, expect in bad_inputs(tmp):
-        rc, _, err = cli(args)
-        lines = [ln for ln in err.splitlines() if ln.strip()]
-        good = (
-            rc == 2
-            and len(lines) == 1
-            and lines[0].startswith(f"error: {path}")
-            and expect in lines[0]
-            and "Traceback" not in err
-        )
-        ok += good
-        rows.append({"case": name, "exit": rc, "error": lines[0] if lines else "", "holds": good})
+    inputs = bad_inputs(tmp)
+    other = str(_other_form(tmp))
+    for form, items in (("as given", inputs), ("other form", [_moved(b, str(tmp), other) for b in inputs])):
+        for name, path, args, expect, prefix, whole in items:
+            rc, _, err = cli(args)
+            lines = [ln for ln in err.splitlines() if ln.strip()]
+            head = f"error: {prefix if prefix is not None else path}"
+            good = (
+                rc == 2
+                and len(lines) == 1
+                and lines[0].startswith(head)
+                and (lines[0] == head if whole else expect in lines[0])
+                and "Traceback" not in err
+            )
+            ok += good
+            rows.append({"case": f"{name} ({form})", "exit": rc, "error": lines[0] if lines else "", "holds": good})
+    api = api_misuses(tmp)
+    ok += sum(r["holds"] for r in api)
+    rows += api
     bad = [r["case"] for r in rows if not r["holds"]]
     return {
         "injected": len(rows),
         "detected": ok,
         "holds": not bad,
-        "outcome": "exit 2 and one error line naming the file and key, each"
+        "outcome": "exit 2 and one error line naming the file and key as given (both path forms), each; the "
+        "plugin's misuses a ConfigError"
         if not bad
         else f"wrong answer for: {', '.join(bad)}",
         "details": {"cases": rows},

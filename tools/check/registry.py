@@ -10,6 +10,8 @@ from .bad_input import case_bad_input
 from .can_faults import CAN_FAULTS, case_can
 from .determinism import case_pool_vs_dask, case_two_processes
 from .limits import case_limits
+from .loss_of_control import case_loc, case_robust_low_friction, case_sumo_only_collision, case_weaving
+from .signals import case_interrupt, case_sweep_signal
 from .soak import case_soak
 from .solver_faults import case_infeasible, case_solver
 from .standard_manoeuvres import case_fmvss, case_iso
@@ -60,9 +62,9 @@ def campaign(quick: bool = False, soak_minutes: float = 2.0) -> list[Case]:
         Case(
             "bad_input",
             "bad input",
-            "malformed scenarios, networks, route files, a sweep (one run each)",
+            "malformed scenarios, networks, route files, a sweep, options, CAN logs; the plugin API's misuses",
             case_bad_input,
-            timeout_s=120.0,
+            timeout_s=240.0,
         ),
         Case(
             "solver.infeasible_all_lanes_blocked", "solver", "every lane blocked 20 m ahead at 80 km/h", case_infeasible
@@ -76,6 +78,23 @@ def campaign(quick: bool = False, soak_minutes: float = 2.0) -> list[Case]:
     for name, can_fault in CAN_FAULTS.items():
         what = f"{can_fault.spec} over {can_dur:g} s (virtual bus)"
         cases.append(Case(f"can.{name}", "CAN", what, case_can, {"fault": name, "duration_s": can_dur}))
+    for name, scenario, what in (
+        ("loss_of_control.ice_patch", "loc_ice_patch", "60 m of ice (mu 0.05) in a R = 250 m arc at 60 km/h, TV off"),
+        ("loss_of_control.paper_r600_tv_off", "loc_r600_mu04_tv_off", "the paper's R = 600 m, mu = 0.4 pass, TV off"),
+    ):
+        cases.append(Case(name, "loss of control", what, case_loc, {"scenario": scenario}))
+    what = "a planner whose steering weaves (0.04 rad, 5 s) on the free R = 750 m road, TV off"
+    cases.append(Case("loss_of_control.weaving", "loss of control", what, case_weaving))
+    what = "robust MPC's pass on R = 500 m at mu = 0.4, 90 km/h: the return within the road"
+    cases.append(Case("robust.low_friction", "robust", what, case_robust_low_friction))
+    what = "SUMO without its sublane model reports a collision the footprint check does not see"
+    cases.append(Case("collision_check.sumo_only", "collision check", what, case_sumo_only_collision))
+    for sig in ("SIGINT", "SIGTERM"):
+        what = f"{sig} during a 60 s ecas run --realtime --can virtual --can-log"
+        cases.append(Case(f"interrupt.{sig.lower()}", "signals", what, case_interrupt, {"signame": sig}, 180.0))
+    for sig in ("SIGTERM", "SIGKILL"):
+        what = f"{sig} to a sweep's parent while its two workers run"
+        cases.append(Case(f"sweep.{sig.lower()}_parent", "signals", what, case_sweep_signal, {"signame": sig}, 180.0))
     n = 500 if quick else 10_000
     what = f"seeded adversarial planner outputs, {n} sequences"
     cases.append(Case("limits.command_path", "limits", what, case_limits, {"sequences": n}))
