@@ -578,8 +578,8 @@ class EgoEngine:
 
         planner, tv, ch = self.planner, self.tv, self.channel
         timings = self.timings.as_dict()
-        for k, val in (extra_timings or {}).items():
-            timings[k] = timings.get(k, 0.0) + val
+        for name, val in (extra_timings or {}).items():
+            timings[name] = timings.get(name, 0.0) + val
         end_reason = self.end_reason or end_reason
         wall = time.perf_counter() - self.wall0
         trace = self.trace()

@@ -142,7 +142,7 @@ def collision_check_note(unseen: dict[str, float | None], sublane: bool | None) 
         return f"{head}; SUMO's sublane model was on (its lateral resolution may be coarser than the footprints)"
     return (
         f"{head}; SUMO's collision check is per lane without its sublane model: run with "
-        f'[sumo] options = ["--lateral-resolution", "0.8"] (or sumo --lateral-resolution in a .sumocfg) '
+        f'[sumo] options = ["--lateral-resolution", "0.8"] (a .sumocfg: <lateral-resolution value="0.8"/>) '
         f"for SUMO to check the lateral overlap"
     )
 

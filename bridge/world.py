@@ -274,8 +274,14 @@ class SumoAdapter:
 
     @property
     def sublane_model(self) -> bool:
-        """SUMO runs its sublane model (--lateral-resolution): its collision check sees lateral overlap."""
-        return "--lateral-resolution" in self.sw.command
+        """SUMO runs its sublane model (--lateral-resolution > 0): its collision check sees lateral overlap."""
+        cmd = list(self.sw.command)
+        values = [cmd[i + 1] for i, t in enumerate(cmd[:-1]) if t == "--lateral-resolution"]
+        values += [t.split("=", 1)[1] for t in cmd if t.startswith("--lateral-resolution=")]
+        try:
+            return bool(values) and float(values[-1]) > 0.0
+        except ValueError:
+            return False
 
     def close(self):
         self.sw.close()

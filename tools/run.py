@@ -454,6 +454,8 @@ def main(argv=None) -> int:
             f"  {'real time':<22} {r['cycles']} cycles, {r['deadline_misses']} deadline misses, "
             f"jitter p99 {r['jitter_ms_p99']:.3f} ms"
         )
-    if s.get("sumo_collisions"):
+    if s.get("collision_check_note"):
+        print(f"  note: {s['collision_check_note']}", file=sys.stderr)
+    elif s.get("sumo_collisions"):
         print(f"  SUMO reported {s['sumo_collisions']} collision(s)", file=sys.stderr)
     return stop.exit_code if stop else 0

@@ -40,6 +40,9 @@ DEFAULT_OPTIONS: tuple[tuple[str, str], ...] = (
     # A stopped obstacle (setSpeed 0) otherwise teleports away after 300 s as "jam", and so does a
     # follower queued behind it; scenarios want them to stay.
     ("--time-to-teleport", "-1"),
+    # SUMO's sublane model: its collision check and its drivers see the ego's lateral position, not only
+    # the one lane SUMO maps it to (docs/hardening.md: the measured cost and what it changes)
+    ("--lateral-resolution", "0.8"),
 )
 
 

@@ -48,8 +48,9 @@ class SumoWorld:
     step_length_s: SUMO step (s). seed: SUMO's random seed (runs are deterministic).
     collision_action: SUMO's --collision.action (none, warn, teleport, remove). SUMO's collision check is
       per lane; the project's own footprint-overlap check stays the primary one.
-    extra_options: further sumo command-line options, e.g. ("--lateral-resolution", "0.8"); they replace
-      ECAS's defaults for the same option (--time-to-teleport -1, --collision.check-junctions true, ...).
+    extra_options: further sumo command-line options, e.g. ("--lateral-resolution", "-1"); they replace
+      ECAS's defaults for the same option (--time-to-teleport -1, --collision.check-junctions true,
+      --lateral-resolution 0.8: SUMO's sublane model, ...).
     gui: run sumo-gui, through TraCI (needs a display: without one sumo-gui cannot start).
     config_file: a user's .sumocfg instead of net_file/route_files: every file and option of it is
       honoured (no ECAS defaults are added; extra_options still are); net_file may then be None.

@@ -68,7 +68,7 @@ def test_plugin_finish_after_keyboard_interrupt(tmp_path):
     would): finish() in the `finally` block gives end_reason "interrupted" with the time from the take-over
     to 3 s simulated and the trace up to it (to the 10 ms tick); without the interrupt the same loop ends
     at the end of its route."""
-    code = f"""
+    code = """
 import json, sys
 import libsumo
 from ecas.bridge import EgoPlugin
@@ -86,7 +86,7 @@ try:
                 raise KeyboardInterrupt
     finally:
         res = plugin.finish()
-        print(json.dumps({{k: res.summary[k] for k in ("end_reason", "sim_time_s", "completed", "takeover_time_s")}}))
+        print(json.dumps({k: res.summary[k] for k in ("end_reason", "sim_time_s", "completed", "takeover_time_s")}))
         print(res.loop.trace.shape[0])
 except KeyboardInterrupt:
     pass

@@ -38,6 +38,7 @@ EXPECTED = {
     "curve_r750",
     "s_curve_3lane",
     "junction_net",
+    "ice_curve_r250",
     "long_loop",
 }
 

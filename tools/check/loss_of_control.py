@@ -5,9 +5,10 @@ loss_of_control.*: scenarios with torque vectoring off in which the ego loses co
 summary.json, record the event (time, place, speed), bring the ego to a stop within LOC_ROAD_DISTANCE_M
 of the road, with the hazard lights and the MRM's cause on the bus (the ECU side decodes the planner
 status frame: summary can.mrm), and the command trace finite and within the actuator limits:
-  ice_patch         a 60 m ice patch (mu 0.05) in a R = 250 m arc at 60 km/h (shipped loc_ice_patch)
+  ice_patch         a 60 m ice patch (mu 0.05) in a R = 250 m arc at 60 km/h
   paper_r600_tv_off the paper's R = 600 m, mu = 0.4, 75 km/h pass without torque vectoring (claim C7:
-                    without it the vehicle loses stability; shipped loc_r600_mu04_tv_off)
+                    without it the vehicle loses stability)
+  (both in sumo_nets/scenarios/loss_of_control/)
   weaving           a planner that weaves: its steering gets a 0.04 rad, 5 s sine from 3 s on (injected
                     through the probes' wrap_planner), on the free R = 750 m road at 80 km/h
 robust.low_friction: the robust planner's pass on R = 500 m at mu = 0.4 (shipped robust_r500_mu04):
@@ -109,7 +110,7 @@ def _loc_result(rc: int, s: dict, err: str, out: Path, causes: tuple[str, ...]) 
 
 def case_loc(out: str, scenario: str) -> CaseResult:
     o = Path(out)
-    rc, s, err = run_cli(SCENARIOS / f"{scenario}.toml", o, "--can", "virtual")
+    rc, s, err = run_cli(SCENARIOS / "loss_of_control" / f"{scenario}.toml", o, "--can", "virtual")
     return _loc_result(rc, s, err, o, LOC_CAUSES)
 
 

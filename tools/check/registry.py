@@ -79,8 +79,8 @@ def campaign(quick: bool = False, soak_minutes: float = 2.0) -> list[Case]:
         what = f"{can_fault.spec} over {can_dur:g} s (virtual bus)"
         cases.append(Case(f"can.{name}", "CAN", what, case_can, {"fault": name, "duration_s": can_dur}))
     for name, scenario, what in (
-        ("loss_of_control.ice_patch", "loc_ice_patch", "60 m of ice (mu 0.05) in a R = 250 m arc at 60 km/h, TV off"),
-        ("loss_of_control.paper_r600_tv_off", "loc_r600_mu04_tv_off", "the paper's R = 600 m, mu = 0.4 pass, TV off"),
+        ("loss_of_control.ice_patch", "ice_patch", "60 m of ice (mu 0.05) in a R = 250 m arc at 60 km/h, TV off"),
+        ("loss_of_control.paper_r600_tv_off", "r600_mu04_tv_off", "the paper's R = 600 m, mu = 0.4 pass, TV off"),
     ):
         cases.append(Case(name, "loss of control", what, case_loc, {"scenario": scenario}))
     what = "a planner whose steering weaves (0.04 rad, 5 s) on the free R = 750 m road, TV off"

@@ -67,6 +67,23 @@ def judging(k: int) -> list[str]:
         f"listed with the footprint gap to the other car (they count only with contact). The full length: "
         f"`ecas check --soak-minutes 30 --only soak` (or ECAS_SOAK_MINUTES=30).",
         "- **Determinism**: the stable part of summary.json (timings aside) and trace.csv's SHA-256.",
+        "- **Loss of control** (torque vectoring off): the monitor (bridge/loss_of_control.py: |beta| above "
+        "atan(0.02 mu g) for 0.2 s, |e_psi| above arccos(0.95) = 0.318 rad for 0.2 s, a footprint corner off "
+        "the road, 4 swings of e_y of >= 1 m within 4 s each) must start the MRM with a loss-of-control cause "
+        "and reason, record the event (time, station, lateral offset, speed) in summary.json, stop the ego "
+        "with its footprint at most 15 m beyond the road edge, and the ECU must decode the hazard lights and "
+        "the cause from the planner status frame; the trace finite and within the actuator limits. "
+        "**Robust low friction**: the robust planner's pass at mu = 0.4 without collision, departure or MRM. "
+        "**Collision check**: a SUMO collision the footprint check does not see is counted "
+        "(`sumo_collisions_unseen`) and `collision_check_note` suggests `--lateral-resolution`.",
+        "- **Signals**: SIGINT / SIGTERM during a real-time `ecas run` with a CAN log: exit 130 / 143, "
+        "summary.json with end_reason `interrupted` and the simulated time, a trace row per 10 ms up to it, "
+        "the plots, the CAN log closed. SIGTERM / SIGKILL to a sweep's parent while two workers run: no "
+        "worker alive 5 s later (SIGTERM: the parent exits 143).",
+        "- **Bad input** also covers an obstacle on the ego, `--out` naming a file, unreadable or empty CAN "
+        "logs for `ecas can decode`, a `--can-fault` value out of range (the line exact: no unit dash), every "
+        "input once with its paths as given and once in the other form (relative / absolute), and the "
+        "plugin's misuses (before SUMO runs, after it closed, a SocketCAN interface that does not exist).",
         "- **Manoeuvres**: FMVSS 126 with torque vectoring must pass (S5.2.1-S5.2.3 at k = 1.5..6.5); without "
         "it is reported. ISO 3888-2 at 80 km/h with torque vectoring must pass (no cone touched, entry speed "
         "within 2 km/h, the course finished); without it is reported. The automated driver brakes from the "
