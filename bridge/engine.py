@@ -38,7 +38,7 @@ from .failures import (
     MRM_AFTER_FAILURES,
     FailureMonitor,
     PeriodMode,
-    straight_line_brake,
+    anti_lock_brake,
     straight_line_steer,
 )
 from .guard import CommandGuard
@@ -429,7 +429,7 @@ class EgoEngine:
         """This tick's MRM command (sets the held steering and a_x commands); returns v_cmd [m/s]. After a
         loss of control, braking in a straight line (failures.straight_line_steer, within the actuator's
         steering bound and rate: the planner's bound is a highway comfort bound, too small to catch a
-        skid; the wheel torques come from failures.straight_line_brake in _tick)."""
+        skid; after any loss of control the wheel torques come from failures.anti_lock_brake in _tick)."""
         m = self.meas
         vx = m.vx
         mrm = self.failures.mrm
@@ -463,8 +463,8 @@ class EgoEngine:
         tv_cmd = self.tv.step(cmd.delta_rad, v_cmd, cmd.ax_mps2, self._meas_c, mu)
         tq_cmd, mz = tv_cmd.torques_nm, tv_cmd.mz_nm
         mrm = self.failures.mrm
-        if mrm is not None and mrm.straight and self._mode is PeriodMode.MRM:  # the straight-line MRM's brakes
-            sb = straight_line_brake(self._meas_c, mu, self.vehicle)
+        if mrm is not None and mrm.cause != "planner_failures" and self._mode is PeriodMode.MRM:
+            sb = anti_lock_brake(self._meas_c, mu, self.vehicle)  # the loss-of-control MRM's brakes
             tq_cmd, mz = sb.torques_nm, sb.mz_nm
         steer, torques = self.guard(cmd.delta_rad, tq_cmd)
         t1 = time.perf_counter()

@@ -62,7 +62,9 @@ MRM_CAUSES = ("planner_failures", "sideslip", "heading", "road_departure", "weav
 # the causes after which the car no longer follows its wheels or the planner's model: straight-line braking;
 # after the others (a footprint over the edge, weaving) it still does, and brakes back into its lane
 STRAIGHT_CAUSES = ("sideslip", "heading")
-# Straight-line braking after a loss of control, with an anti-lock limit: a wheel whose brake slip
+# The MRM's brakes after a loss of control (in the lane or in a straight line), with an anti-lock limit
+# of their own (the plant has no ABS; with torque vectoring off nothing else keeps a wheel from locking;
+# the planner-failure MRM keeps the torque vectoring's braking): a wheel whose brake slip
 # (omega R - v) / v goes below -ABS_SLIP_MAX is released for that 10 ms cycle. A locked wheel has no
 # lateral force left, and a locked rear axle spins the car (it is what spun it at mu = 0.4 here); an ABS
 # holds the slip near the peak of the friction-slip curve, which for passenger-car tyres lies at a
@@ -97,8 +99,8 @@ class Verdict:
 
 
 @dataclass(frozen=True)
-class StraightBrake:
-    """One 10 ms command of the straight-line MRM: four wheel torques [N m] (FL, FR, RL, RR), the direct
+class AntiLockBrake:
+    """One 10 ms command of the MRM after a loss of control: four wheel torques [N m] (FL, FR, RL, RR), the direct
     yaw moment of their left/right difference [N m] and the deceleration of the car they give [m/s^2]."""
 
     torques_nm: tuple[float, float, float, float]
@@ -115,9 +117,9 @@ def straight_line_steer(meas: VehicleMeasurement, vehicle: VehicleParams, v_min_
     return meas.beta - vehicle.lr_m * meas.r / v
 
 
-def straight_line_brake(
+def anti_lock_brake(
     meas: VehicleMeasurement, mu: tuple[float, float, float, float], vehicle: VehicleParams
-) -> StraightBrake:
+) -> AntiLockBrake:
     """Every wheel braked at its friction limit mu_i F_z,i (the measured loads: the tyre-force estimator the
     torque vectoring reads too; the ideal brake-force distribution is proportional to the dynamic wheel
     loads, Wong 2008, "Theory of Ground Vehicles", 4th ed., sec. 3.2), released for this cycle while its
@@ -142,7 +144,7 @@ def straight_line_brake(
             fx[i] = 0.0  # the anti-lock release
     tq = (fx[0] * r, fx[1] * r, fx[2] * r, fx[3] * r)
     mz = 0.5 * vehicle.track_front_m * c * (fx[1] - fx[0]) + 0.5 * vehicle.track_rear_m * (fx[3] - fx[2])
-    return StraightBrake(tq, mz, sum(fx) / vehicle.mass_kg)
+    return AntiLockBrake(tq, mz, sum(fx) / vehicle.mass_kg)
 
 
 def ahead(ob: Obstacle, x: float, y: float, psi: float) -> bool:

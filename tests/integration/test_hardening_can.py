@@ -65,7 +65,9 @@ def stream(spec: str, cycles: int = CYCLES, window: str = WINDOW):
             frames.append(
                 (
                     M.frame_id(M.PLANNER_STATUS),
-                    sender._protected(sender.status_c, M.planner_status, "nominal", "solved", None, False, 1.0, 10),
+                    sender._protected(
+                        sender.status_c, M.planner_status, "nominal", "solved", None, False, 1.0, 10, None, False
+                    ),
                 )
             )
         produced.update((fid, bytes(d)) for fid, d in frames)

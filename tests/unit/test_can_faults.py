@@ -20,7 +20,7 @@ def test_fault_spec_parses_the_issue_example():
     "text,msg",
     [
         ("dorp=0.1", 'dorp: unknown key (did you mean "drop"?)'),
-        ("drop=2", "drop: 2.0 - is outside the allowed range [0.0, 1.0]"),
+        ("drop=2", "drop: 2.0 is outside the allowed range [0.0, 1.0]"),
         ("drop", "expected key=value"),
         ("corrupt=x", "corrupt: expected a number"),
         ("delay_ms=-1", "delay_ms: -1.0 ms is outside"),

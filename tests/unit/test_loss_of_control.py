@@ -12,7 +12,7 @@ import pytest
 from ecas.bridge.failures import (
     ABS_SLIP_MAX,
     FailureMonitor,
-    straight_line_brake,
+    anti_lock_brake,
     straight_line_steer,
 )
 from ecas.bridge.loss_of_control import (
@@ -141,13 +141,13 @@ def test_collision_check_note():
     assert "sublane model was on" in collision_check_note({"x": 0.4}, True)
 
 
-def test_straight_line_brake_per_wheel_load_with_anti_lock():
+def test_mrm_brake_per_wheel_load_with_anti_lock():
     """Each wheel is braked at mu F_z (its torque through the rolling radius); a wheel whose brake slip is
     beyond ABS_SLIP_MAX (the front left here, 0.3) is released, the others not (slip 0.05)."""
     mu = (0.4, 0.4, 0.4, 0.4)
     rr = V.wheel_radius_m
     w = (20.0 * 0.7 / rr, 20.0 * 0.95 / rr, 20.0 * 0.95 / rr, 20.0 * 0.95 / rr)
-    sb = straight_line_brake(_meas(omega=w), mu, V)
+    sb = anti_lock_brake(_meas(omega=w), mu, V)
     fz = (3500.0, 3500.0, 3200.0, 3200.0)
     assert sb.torques_nm[0] == 0.0 and 0.3 > ABS_SLIP_MAX > 0.05
     for i in (1, 2, 3):

@@ -227,8 +227,12 @@ def test_heading_continuity_across_joints(path):
     line = centre_line(spec)
     chords = chord_headings(line)
     mid_psi = np.unwrap(np.interp(0.5 * (line.s[1:] + line.s[:-1]), line.s, line.psi))
-    # a chord's direction is the heading at its middle to O(kappa' h^2): no kinks anywhere
-    assert np.max(np.abs(chords - (mid_psi - mid_psi[0] + chords[0]))) < 1e-5
+    # a chord's direction is the heading at its middle to O(kappa' h^2): no kinks anywhere. The bound
+    # kappa' h^2 / 12 is the chord's error where a clothoid starts (1.3e-5 rad for R = 250 m reached over
+    # 100 m with h = 2 m); 1e-5 rad covers the other nets
+    rate = float(np.max(np.abs(np.diff(line.kappa) / np.maximum(np.diff(line.s), 1e-9))))
+    bound = max(1e-5, rate * SHAPE_STEP_M**2 / 12.0 * 1.01)
+    assert np.max(np.abs(chords - (mid_psi - mid_psi[0] + chords[0]))) < bound
     for j in spec.segment_starts()[1:-1]:
         k = int(np.searchsorted(line.s, j))
         assert line.s[k] == pytest.approx(j)

@@ -95,8 +95,10 @@ def test_out_of_range_values_name_field_value_and_range(cls, f):
         msg = str(exc.value)
         assert msg.startswith(f"{cls.__name__}.{f.name}: {v!r}"), msg
         assert expected_range(meta) in msg, msg
-        if meta["unit"]:
+        if meta["unit"] not in ("", "-"):  # "-": dimensionless, no unit in the message
             assert meta["unit"] in msg
+        else:
+            assert not msg.rstrip().endswith(" -"), msg
         with pytest.raises(ConfigError) as exc:
             cls.from_dict({f.name: v}, where="sec")
         assert str(exc.value).startswith(f"sec.{f.name}: {v!r}")

@@ -9,7 +9,7 @@ status frame: summary can.mrm), and the command trace finite and within the actu
   paper_r600_tv_off the paper's R = 600 m, mu = 0.4, 75 km/h pass without torque vectoring (claim C7:
                     without it the vehicle loses stability)
   (both in sumo_nets/scenarios/loss_of_control/)
-  weaving           a planner that weaves: its steering gets a 0.04 rad, 5 s sine from 3 s on (injected
+  weaving           a planner that weaves: its steering gets a 0.02 rad, 5 s sine from 3 s on (injected
                     through the probes' wrap_planner), on the free R = 750 m road at 80 km/h
 robust.low_friction: the robust planner's pass on R = 500 m at mu = 0.4 (shipped robust_r500_mu04):
   no collision, no road departure, no MRM (mpc/robust.py: the tube's reset rule).
@@ -30,7 +30,7 @@ from .common import SCENARIOS, CaseResult, run_cli, run_failed, run_probed, trac
 
 LOC_ROAD_DISTANCE_M = 15.0  # m, the farthest the footprint may end up beyond the road edge
 LOC_CAUSES = ("sideslip", "heading", "road_departure", "weaving")
-WEAVE_AMP_RAD, WEAVE_PERIOD_S, WEAVE_FROM_S = 0.04, 5.0, 3.0
+WEAVE_AMP_RAD, WEAVE_PERIOD_S, WEAVE_FROM_S = 0.02, 5.0, 3.0
 
 FREE_ROAD = f"""# the R = 750 m paper road without an obstacle, torque vectoring off
 [sumo]

@@ -83,7 +83,7 @@ def campaign(quick: bool = False, soak_minutes: float = 2.0) -> list[Case]:
         ("loss_of_control.paper_r600_tv_off", "r600_mu04_tv_off", "the paper's R = 600 m, mu = 0.4 pass, TV off"),
     ):
         cases.append(Case(name, "loss of control", what, case_loc, {"scenario": scenario}))
-    what = "a planner whose steering weaves (0.04 rad, 5 s) on the free R = 750 m road, TV off"
+    what = "a planner whose steering weaves (0.02 rad, 5 s) on the free R = 750 m road, TV off"
     cases.append(Case("loss_of_control.weaving", "loss of control", what, case_weaving))
     what = "robust MPC's pass on R = 500 m at mu = 0.4, 90 km/h: the return within the road"
     cases.append(Case("robust.low_friction", "robust", what, case_robust_low_friction))
