@@ -16,6 +16,7 @@ run in another process (`ecas ecu --can SAME_BUS`). `--can-log FILE` (.asc/.blf/
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 
@@ -27,8 +28,9 @@ from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.sumo import SumoWorld
 from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.params import KMH
+from ecas.ego_controller.params import KMH, VehicleParams
 from ecas.ego_controller.reference import Reference
+from ecas.ego_controller.types import Obstacle
 from ecas.tools.outdir import check_out_dir
 from ecas.tools.output import format_summary, write_run
 from ecas.tools.progress import Progress
@@ -40,19 +42,48 @@ def stack_config(sc: Scenario) -> StackConfig:
     return StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring, mpc=sc.mpc_params())
 
 
-def check_clear_start(sc: Scenario, ego_id: str, x: float, y: float, psi: float, vehicle, sumo_obstacles) -> None:
-    """A road user overlapping the ego's footprint at the start is bad input (the run would begin with a
-    collision): ConfigError naming the scenario key of the obstacle (ECAS's obstacle<i> is
-    obstacle[i]), or the vehicle of the route files / the other ego."""
-    hits = overlapping(x, y, psi, vehicle, sumo_obstacles((x, y), 30.0))
-    if not hits:
-        return
-    vid, dist = hits[0]
-    key = (
-        f"obstacle[{vid[len('obstacle') :]}]"
-        if vid.startswith("obstacle") and vid[8:].isdigit()
-        else f"vehicle {vid!r}"
-    )
+def start_footprints(sc: Scenario, sw: SumoWorld, vehicle: VehicleParams) -> list[tuple[str, Obstacle]]:
+    """(scenario key, footprint) of every road user ECAS puts on the road at the start (the obstacles
+    without appear_at_s, the egos it inserts), from the lane geometry, before SUMO's first step: SUMO
+    positions are front bumpers, the footprints' centres half a length behind."""
+    out = []
+
+    def add(key: str, vid: str, edge: str, lane: int, pos: float, length: float, width: float) -> None:
+        x, y, psi = sw.network.lane_pose(f"{edge}_{lane}", pos)
+        h = 0.5 * length
+        out.append((key, Obstacle(x - h * math.cos(psi), y - h * math.sin(psi), psi, 0.0, length, width, vid)))
+
+    for i, ob in enumerate(sc.obstacles):
+        if ob.appear_at_s is None:
+            add(f"obstacle[{i}]", f"obstacle{i}", ob.edge, ob.lane, ob.pos, ob.length, ob.width)
+    for k, e in enumerate(sc.egos):
+        if not e.take_over:
+            key = f"ego[{k}]" if len(sc.egos) > 1 else "ego"
+            add(key, e.id, e.route[0], e.lane, e.depart_pos, vehicle.length_m, vehicle.width_m)
+    return out
+
+
+def check_clear_start(sc: Scenario, sw: SumoWorld, vehicle: VehicleParams) -> None:
+    """A road user overlapping an ego's footprint at the start is bad input (the run would begin with a
+    collision): ConfigError naming its scenario key, checked from the lane geometry before SUMO steps
+    (so SUMO reports no collision either)."""
+    fps = start_footprints(sc, sw, vehicle)
+    egos = {e.id for e in sc.egos if not e.take_over}
+    for key_a, a in fps:
+        if a.id not in egos:
+            continue
+        ego_id = a.id
+        for key_b, b in fps:
+            if b is a or (b.id in egos and key_b < key_a):
+                continue
+            co = vehicle.cg_to_front_bumper_m - 0.5 * vehicle.length_m  # the centre ahead of the CG
+            cx, cy = a.x - co * math.cos(a.psi), a.y - co * math.sin(a.psi)  # the ego's CG
+            hits = overlapping(cx, cy, a.psi, vehicle, [b])
+            if hits:
+                _report_overlap(sc, key_b, ego_id, hits[0][1])
+
+
+def _report_overlap(sc: Scenario, key: str, ego_id: str, dist: float) -> None:
     raise sc.error(
         ConfigError(
             f"{key}: overlaps the footprint of ego {ego_id!r} at the start (centres {dist:.2f} m apart): move "
@@ -185,9 +216,9 @@ def run_scenario(
                 world.schedule_remove(sc.egos[0].remove_at_s, sc.ego_id)
         except ConfigError as exc:
             raise sc.error(exc) from None
+        check_clear_start(sc, sw, v)
         world.push_ego(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
         world.step()
-        check_clear_start(sc, sc.ego_id, float(d["x"]), float(d["y"]), float(d["psi"]), v, sw.obstacles)
         if ecu == "remote":  # the vehicle side starts its session at the same pose and speed
             plant = RemotePlant(
                 channel, channel.connect(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
@@ -289,19 +320,13 @@ def _run_plugins(
         bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
         t0 = sw.time_s
         shot_pending = screenshot is not None
-        started: set[str] = set()  # egos checked for a clear start (at their take-over)
+        check_clear_start(sc, sw, v)
         while sw.time_s - t0 < sc.duration_s - 1e-9:
             if stop is not None and stop():
                 break
             sw.step()
             for p in plugins:
                 p.step()
-                if p.engine is not None and p.ego_id not in started:
-                    started.add(p.ego_id)
-                    x, y, psi, _ = p.engine.pose()
-                    check_clear_start(
-                        sc, p.ego_id, x, y, psi, v, lambda xy, r, e=p.ego_id: sw.obstacles(xy, r, exclude=[e])
-                    )
             if shot_pending and sw.time_s - t0 >= screenshot_at_s - 1e-9:
                 plugins[0].screenshot(Path(screenshot).resolve())  # SUMO writes it at its next step
                 shot_pending = False

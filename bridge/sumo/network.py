@@ -10,6 +10,7 @@ name the scenario key at fault.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any, NamedTuple
@@ -101,6 +102,19 @@ class SumoNetwork:
             )
             self._lanes[lane_id] = info
         return info
+
+    def lane_pose(self, lane_id: str, pos_m: float) -> tuple[float, float, float]:
+        """(x, y, psi) [m, m, rad] of the point at SUMO lane position pos_m along the lane's shape (the 2-D
+        polyline scaled to SUMO's lane length), heading along the shape's segment there."""
+        info = self.lane(lane_id)
+        pts = np.asarray(info.shape, dtype=float)
+        seg = np.hypot(*np.diff(pts, axis=0).T)
+        cum = np.concatenate([[0.0], np.cumsum(seg)])
+        s = min(max(pos_m * cum[-1] / max(info.length_m, 1e-9), 0.0), cum[-1])
+        i = min(int(np.searchsorted(cum, s, side="right")) - 1, len(seg) - 1)
+        f = (s - cum[i]) / max(seg[i], 1e-12)
+        (x0, y0), (x1, y1) = pts[i], pts[i + 1]
+        return x0 + f * (x1 - x0), y0 + f * (y1 - y0), math.atan2(y1 - y0, x1 - x0)
 
     def n_lanes(self, edge: str) -> int:
         """Number of lanes of an edge."""
