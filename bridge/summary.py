@@ -2,8 +2,9 @@
 
 `EgoEngine.result()` fills a RunSummary; `to_dict()` is what `ecas run` writes as summary.json (in this
 field order; the three optional fields at the end only when present). The writers add a few keys of
-their own after it: `ecas run` renames world_collisions to sumo_collisions and adds scenario and
-friction_override; the plugin adds ego_id, takeover_time_s and sumo_step_length_s. Non-finite numbers
+their own after it: `ecas run` renames world_collisions to sumo_collisions (world_collisions_unseen to
+sumo_collisions_unseen) and adds scenario, friction_override and, when a signal stopped the run,
+interrupted_by (SIGINT, SIGTERM); the plugin adds ego_id, takeover_time_s and sumo_step_length_s. Non-finite numbers
 are written as null (ecas.tools.output.clean_json).
 """
 
