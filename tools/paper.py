@@ -117,6 +117,7 @@ def write_tables(out: Path, planners, speeds, radii, s_speed: dict, s_radius: di
                         "epsi_max_rad": s.get("max_abs_plan_epsi_rad"),
                         "ey_max_whole_run_m": s.get("max_abs_ey_m"),
                         "max_abs_beta_rad": s.get("max_abs_beta_rad"),
+                        "loss_of_control": (s.get("loss_of_control") or {}).get("kind"),
                         "collision": s.get("collision"),
                         "paper_iaca_mz_nm": pp.get("iaca_mz_nm"),
                         "paper_ey_max_m": pp.get("ey_max_m"),
@@ -279,7 +280,10 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
         if r is None or r["collision"] is None:
             return None
         ey, beta = _num(r["ey_max_m"]), _num(r["max_abs_beta_rad"])
-        return bool(r["collision"] or ey is None or ey > 1.0 or (beta is not None and beta > 0.15))
+        # the loss-of-control monitor's side slip or heading detection: the run then ends in the MRM, which
+        # cuts short the spin that the other two signs would show
+        monitor = r.get("loss_of_control") in ("sideslip", "heading")
+        return bool(r["collision"] or ey is None or ey > 1.0 or (beta is not None and beta > 0.15) or monitor)
 
     res = [None if unstable(pl, False) is None else (unstable(pl, False) and not unstable(pl, True)) for pl in planners]
     claims.append(
@@ -292,8 +296,8 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
                 f"{pl}: lost stability without TV {unstable(pl, False)}, with TV {unstable(pl, True)}"
                 for pl in planners
             )
-            + " (lost = collision, lateral error to the plan > 1 m, "
-            "or |beta| > 0.15 rad)",
+            + " (lost = collision, lateral error to the plan > 1 m, |beta| > 0.15 rad, or the loss-of-control "
+            "monitor's side-slip / heading detection)",
             ok_all(res),
         )
     )
