@@ -28,7 +28,7 @@ from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.sumo import SumoWorld
 from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.params import KMH, VehicleParams
+from ecas.ego_controller.params import KMH, EstimationParams, VehicleParams
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.types import Obstacle
 from ecas.tools.outdir import check_out_dir
@@ -39,7 +39,13 @@ from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
 
 def stack_config(sc: Scenario) -> StackConfig:
     """The ego stack's settings of a scenario."""
-    return StackConfig(planner=sc.planner, solver=sc.solver, torque_vectoring=sc.torque_vectoring, mpc=sc.mpc_params())
+    return StackConfig(
+        planner=sc.planner,
+        solver=sc.solver,
+        torque_vectoring=sc.torque_vectoring,
+        mpc=sc.mpc_params(),
+        est=sc.estimation or EstimationParams(),
+    )
 
 
 def start_footprints(sc: Scenario, sw: SumoWorld, vehicle: VehicleParams) -> list[tuple[str, Obstacle]]:

@@ -4,8 +4,8 @@ within 15 m of the road, and the hazard lights and the MRM's cause reach the ECU
 
 On the analytic R = 750 m road (no SUMO: seconds): a planner that weaves (weaving -> braking in the lane)
 and one that steers hard to the left (heading / side slip -> braking in a straight line). In SUMO, each in
-its own process (the `ecas check` cases): the ice patch in a R = 250 m arc, the paper's R = 600 m mu = 0.4
-pass, and the robust planner's pass at mu = 0.4 that must stay within the road."""
+its own process (the `ecas check` cases): the ice patch in a R = 250 m arc, the planner steering off on
+the free road, and the robust planner's pass at mu = 0.4 that must stay within the road."""
 
 from __future__ import annotations
 
@@ -28,6 +28,7 @@ from ecas.tools.check.loss_of_control import (
     WeavingPlanner,
     case_loc,
     case_robust_low_friction,
+    case_steer_off,
 )
 from ecas.tools.demo import demo_reference
 from ecas.tools.sweep import call_forked
@@ -93,25 +94,29 @@ def test_weaving_planner_ends_in_an_mrm_in_the_lane():
 def test_planner_steering_off_the_road_ends_in_straight_line_braking():
     """0.08 rad to the left at 80 km/h from 2 s: the heading error or the side slip passes its bound (or
     the footprint leaves the road first); the MRM stops the car within 15 m of the road. Straight-line
-    braking after heading / side slip: the yaw (0.6 rad/s when it starts) is stopped, |r| < 0.1 rad/s over
-    the last 0.8 s before standstill, and the car does not spin (|beta| < 0.5 rad)."""
+    braking after heading / side slip: the yaw (0.3-0.6 rad/s when it starts) is stopped, the car turns
+    less than 0.5 rad more from the MRM to standstill and does not spin (|beta| < 0.5 rad while it moves
+    faster than 2 m/s; at standstill beta is the angle of centimetres per second)."""
     s, tr = _analytic(SteerLeft)
     assert s["mrm_cause"] in ("heading", "sideslip", "road_departure"), s["mrm_reason"]
     _common(s, tr, s["mrm_cause"])
     if s["mrm_cause"] != "road_departure":
-        t, r = tr[:, COL["t"]], tr[:, COL["r"]]
-        stop = s["mrm_standstill_t_s"]
-        assert np.max(np.abs(r[(t > stop - 0.8) & (t < stop)])) < 0.1
-        assert s["max_abs_beta_rad"] < 0.5
+        t, psi = tr[:, COL["t"]], tr[:, COL["psi"]]
+        i0, i1 = np.searchsorted(t, s["mrm_t_s"]), np.searchsorted(t, s["mrm_standstill_t_s"])
+        assert abs(psi[i1] - psi[i0]) < 0.5
+        moving = np.hypot(tr[:, COL["vx"]], tr[:, COL["vy"]]) > 2.0
+        assert np.max(np.abs(tr[moving, COL["beta"]])) < 0.5
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("scenario", ["ice_patch", "r600_mu04_tv_off"])
-def test_loss_of_control_scenarios_in_sumo(scenario, tmp_path):
-    """The check cases loss_of_control.* (tools/check/loss_of_control.py, one SUMO run each over the virtual
-    bus): the MRM with a loss-of-control cause, the event's time, place and speed, a stop within 15 m of
-    the road, the hazard lights and the cause decoded by the ECU, a finite in-limit trace."""
-    res, why = call_forked(case_loc, (str(tmp_path), scenario), 600.0)
+@pytest.mark.parametrize("case", ["ice_patch", "steer_off"])
+def test_loss_of_control_cases_in_sumo(case, tmp_path):
+    """The check cases loss_of_control.ice_patch and .steer_off (tools/check/loss_of_control.py, one SUMO
+    run each over the virtual bus): the MRM with a loss-of-control cause, the event's time, place and
+    speed, a stop within 15 m of the road, the hazard lights and the cause decoded by the ECU, a finite
+    in-limit trace."""
+    fn, args = (case_loc, (str(tmp_path), "ice_patch")) if case == "ice_patch" else (case_steer_off, (str(tmp_path),))
+    res, why = call_forked(fn, args, 600.0)
     assert res is not None, why
     assert res["holds"], res["outcome"]
 

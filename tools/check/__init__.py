@@ -24,9 +24,9 @@ what the system detected, and says whether the case holds. Exit code 0 only when
                  from 1/6 of the run (minute 5 of 30) to its end
   determinism.*  the same inputs give the same outputs: two processes (with seeded CAN faults), the
                  local pool against Dask (when `distributed` is installed)
-  loss_of_control.*  torque vectoring off: an ice patch in a curve, the paper's mu = 0.4 pass, a weaving
-                 planner: the minimal-risk manoeuvre with its cause, the event in summary.json, a stop
-                 within 15 m of the road, the hazard lights on the bus
+  loss_of_control.*  torque vectoring off: an ice patch in a curve, a planner steering off the road, a
+                 weaving planner: the minimal-risk manoeuvre with its cause, the event in summary.json,
+                 a stop within 15 m of the road, the hazard lights on the bus
   robust.low_friction  the robust planner's pass at mu = 0.4 returns within the road
   collision_check.sumo_only  SUMO's per-lane collision that the footprint check does not see: said so
   interrupt.*    SIGINT / SIGTERM during a real-time `ecas run`: exit 130 / 143 with the summary

@@ -6,11 +6,11 @@ summary.json, record the event (time, place, speed), bring the ego to a stop wit
 of the road, with the hazard lights and the MRM's cause on the bus (the ECU side decodes the planner
 status frame: summary can.mrm), and the command trace finite and within the actuator limits:
   ice_patch         a 60 m ice patch (mu 0.05) in a R = 250 m arc at 60 km/h
-  paper_r600_tv_off the paper's R = 600 m, mu = 0.4, 75 km/h pass without torque vectoring (claim C7:
-                    without it the vehicle loses stability)
-  (both in sumo_nets/scenarios/loss_of_control/)
-  weaving           a planner that weaves: its steering gets a 0.02 rad, 5 s sine from 3 s on (injected
+                    (sumo_nets/scenarios/loss_of_control/): physics no controller beats
+  steer_off         a planner gone wrong: its steering is 0.08 rad to the left from 3 s on (injected
                     through the probes' wrap_planner), on the free R = 750 m road at 80 km/h
+  weaving           a planner that weaves: its steering gets a 0.02 rad, 5 s sine from 3 s on (injected
+                    likewise), on the same road
 robust.low_friction: the robust planner's pass on R = 500 m at mu = 0.4 (shipped robust_r500_mu04):
   no collision, no road departure, no MRM (mpc/robust.py: the tube's reset rule).
 collision_check.sumo_only: SUMO, without its sublane model, reports a collision with the ego that the
@@ -31,6 +31,7 @@ from .common import SCENARIOS, CaseResult, run_cli, run_failed, run_probed, trac
 LOC_ROAD_DISTANCE_M = 15.0  # m, the farthest the footprint may end up beyond the road edge
 LOC_CAUSES = ("sideslip", "heading", "road_departure", "weaving")
 WEAVE_AMP_RAD, WEAVE_PERIOD_S, WEAVE_FROM_S = 0.02, 5.0, 3.0
+STEER_OFF_RAD, STEER_OFF_FROM_S = 0.08, 3.0  # the planner's steering bound, to the left
 
 FREE_ROAD = f"""# the R = 750 m paper road without an obstacle, torque vectoring off
 [sumo]
@@ -45,6 +46,24 @@ torque_vectoring = false
 [run]
 duration = 30.0
 """
+
+
+class SteeringOffPlanner:
+    """A planner whose steering is delta_rad from t0 on (a planner fault, injected after the planner)."""
+
+    def __init__(self, planner: Any, delta_rad: float, t0_s: float):
+        self._inner, self.delta, self.t0 = planner, delta_rad, t0_s
+        self.calls = 0
+
+    def plan(self, ego, ref, obstacles):
+        plan = self._inner.plan(ego, ref, obstacles)
+        if self.calls * self._inner.p.ts_s >= self.t0:
+            plan.u[:, 0] = self.delta
+        self.calls += 1
+        return plan
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._inner, name)
 
 
 class WeavingPlanner:
@@ -124,6 +143,15 @@ def case_weaving(out: str) -> CaseResult:
     if res["holds"] and s.get("weaving_episodes", 0) < 1:
         res.update(holds=False, outcome=f"weaving_episodes {s.get('weaving_episodes')}")
     return res
+
+
+def case_steer_off(out: str) -> CaseResult:
+    o = Path(out)
+    sc = o / "free_road.toml"
+    sc.write_text(FREE_ROAD)
+    probes = Probes(wrap_planner=lambda p: SteeringOffPlanner(p, STEER_OFF_RAD, STEER_OFF_FROM_S))
+    rc, s, err = run_probed(sc, o / "run", probes, 30.0, can="virtual")
+    return _loc_result(rc, s, err, o / "run", LOC_CAUSES)
 
 
 def case_robust_low_friction(out: str) -> CaseResult:

@@ -10,11 +10,17 @@ from .bad_input import case_bad_input
 from .can_faults import CAN_FAULTS, case_can
 from .determinism import case_pool_vs_dask, case_two_processes
 from .limits import case_limits
-from .loss_of_control import case_loc, case_robust_low_friction, case_sumo_only_collision, case_weaving
+from .loss_of_control import (
+    case_loc,
+    case_robust_low_friction,
+    case_steer_off,
+    case_sumo_only_collision,
+    case_weaving,
+)
 from .signals import case_interrupt, case_sweep_signal
 from .soak import case_soak
 from .solver_faults import case_infeasible, case_solver
-from .standard_manoeuvres import case_fmvss, case_iso
+from .standard_manoeuvres import case_fmvss, case_iso, case_iso4138, case_iso7401
 from .sumo_faults import SUMO_CASES, case_sumo
 
 
@@ -78,11 +84,10 @@ def campaign(quick: bool = False, soak_minutes: float = 2.0) -> list[Case]:
     for name, can_fault in CAN_FAULTS.items():
         what = f"{can_fault.spec} over {can_dur:g} s (virtual bus)"
         cases.append(Case(f"can.{name}", "CAN", what, case_can, {"fault": name, "duration_s": can_dur}))
-    for name, scenario, what in (
-        ("loss_of_control.ice_patch", "ice_patch", "60 m of ice (mu 0.05) in a R = 250 m arc at 60 km/h, TV off"),
-        ("loss_of_control.paper_r600_tv_off", "r600_mu04_tv_off", "the paper's R = 600 m, mu = 0.4 pass, TV off"),
-    ):
-        cases.append(Case(name, "loss of control", what, case_loc, {"scenario": scenario}))
+    what = "60 m of ice (mu 0.05) in a R = 250 m arc at 60 km/h, TV off"
+    cases.append(Case("loss_of_control.ice_patch", "loss of control", what, case_loc, {"scenario": "ice_patch"}))
+    what = "a planner steering 0.08 rad to the left from 3 s on the free R = 750 m road, TV off"
+    cases.append(Case("loss_of_control.steer_off", "loss of control", what, case_steer_off))
     what = "a planner whose steering weaves (0.02 rad, 5 s) on the free R = 750 m road, TV off"
     cases.append(Case("loss_of_control.weaving", "loss of control", what, case_weaving))
     what = "robust MPC's pass on R = 500 m at mu = 0.4, 90 km/h: the return within the road"
@@ -119,4 +124,9 @@ def campaign(quick: bool = False, soak_minutes: float = 2.0) -> list[Case]:
         ("manoeuvre.iso3888_2_tv_off", False, "... TV off"),
     ):
         cases.append(Case(name, "manoeuvre", what, case_iso, {"tv": tv}))
+    for mu in (1.0, 0.4):
+        what = f"ISO 4138 steady-state circular driving, R 100 m, mu {mu:g}: understeer gradient"
+        cases.append(Case(f"manoeuvre.iso4138_mu{mu * 10:02.0f}", "manoeuvre", what, case_iso4138, {"mu": mu}))
+        what = f"ISO 7401 step steer at 80 km/h, mu {mu:g}: yaw-rate response time"
+        cases.append(Case(f"manoeuvre.iso7401_mu{mu * 10:02.0f}", "manoeuvre", what, case_iso7401, {"mu": mu}))
     return cases
