@@ -179,15 +179,13 @@ class LossOfControlMonitor:
     def __init__(
         self, ref: Reference, vehicle: VehicleParams, lane_at: Callable[[float], str | None] | None = None
     ) -> None:
-        self.ref = ref
         self.lane_at = lane_at
         v = vehicle
         front = v.cg_to_front_bumper_m
         rear = v.length_m - front
         hw = 0.5 * v.width_m
         self._corners = ((front, hw), (front, -hw), (-rear, hw), (-rear, -hw))  # body frame, from the CG
-        self._s0, self._ds, self._n = float(ref.s[0]), float(ref.s[1] - ref.s[0]), int(ref.s.size)
-        self._lw, self._rw = ref.left_width.tolist(), ref.right_width.tolist()
+        self.set_reference(ref)
         self._beta, self._psi = _Dwell(), _Dwell()
         self.events: list[LocEvent] = []  # onsets of sideslip, heading, weaving (the first EVENT_LOG_MAX)
         self.counts = dict.fromkeys(KINDS, 0)
@@ -204,6 +202,12 @@ class LossOfControlMonitor:
         self.max_swings = 0
         self.weaving_episodes = 0
         self._weaving = False
+
+    def set_reference(self, ref: Reference) -> None:
+        """The reference (its drivable widths) from now on: the road model rebuilds it for a lane change."""
+        self.ref = ref
+        self._s0, self._ds, self._n = float(ref.s[0]), float(ref.s[1] - ref.s[0]), int(ref.s.size)
+        self._lw, self._rw = ref.left_width.tolist(), ref.right_width.tolist()
 
     # ------------------------------------------------------------------ per tick
     def _place(self, meas: VehicleMeasurement, pr: Projection) -> Place:

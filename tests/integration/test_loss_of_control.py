@@ -42,8 +42,8 @@ class SteerLeft:
     def __init__(self, planner):
         self._inner, self.calls = planner, 0
 
-    def plan(self, ego, ref, obstacles):
-        plan = self._inner.plan(ego, ref, obstacles)
+    def plan(self, ego, ref, obstacles, **kw):
+        plan = self._inner.plan(ego, ref, obstacles, **kw)
         if self.calls * 0.1 >= 2.0:
             plan.u[:, 0] = 0.08
         self.calls += 1
@@ -73,7 +73,8 @@ def _common(s, tr, cause):
     assert s["max_road_overshoot_m"] <= LOC_ROAD_DISTANCE_M
     assert s["can"]["mrm"]["cause"] == cause and s["can"]["mrm"]["hazard_first_cycle"] is not None
     assert s["can"]["mrm"]["hazard_cycles"] > 0
-    assert np.all(np.isfinite(np.delete(tr, COL["min_gap_m"], axis=1)))
+    nan_ok = [COL[c] for c in ("min_gap_m", "stop_m") if c in COL]  # NaN: no obstacle / no stop line
+    assert np.all(np.isfinite(np.delete(tr, nan_ok, axis=1)))
     assert s["commands_nonfinite"] == 0
     t, vx = tr[:, COL["t"]], tr[:, COL["vx"]]
     assert np.all(np.abs(vx[t > s["mrm_standstill_t_s"] + 0.2]) < 0.1)  # held at standstill

@@ -15,6 +15,7 @@ import inspect
 import math
 import time
 import warnings
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -23,7 +24,7 @@ from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.mpc.base import Plan, Planner
 from ecas.ego_controller.params import KMH, MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
-from ecas.ego_controller.types import EgoState, Obstacle
+from ecas.ego_controller.types import EgoState, Obstacle, StopLine
 from ecas.tools.bench.cvxpy_baseline import CVXPY_HINT, CvxpyMPC, have_cvxpy
 from ecas.tools.bench.samples import Series
 
@@ -61,9 +62,9 @@ class _Recorder:
     def __getattr__(self, name: str) -> Any:
         return getattr(self._planner, name)
 
-    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle]) -> Plan:
+    def plan(self, ego: EgoState, ref: Reference, obstacles: list[Obstacle], stops: Sequence[StopLine] = ()) -> Plan:
         self.steps.append((ego, list(obstacles)))
-        return self._planner.plan(ego, ref, obstacles)
+        return self._planner.plan(ego, ref, obstacles, stops=stops)
 
 
 def record_scene(
@@ -205,8 +206,10 @@ def _bench_planner(
     others: bool,
 ) -> dict:
     # the paper's kinematic model: the cvxpy baseline and the exact-optimum replica build its 4-state QP
-    # (the nominal planner's default, slip_model "auto", predicts with the dynamic single-track model)
-    mpc = MPCParams(slip_model="kinematic")
+    # (the nominal planner's default, slip_model "auto", predicts with the dynamic single-track model) with
+    # one (A_d, B_d) pair: no per-step (turning) matrices either (the bench's road does not turn by
+    # ltv_turn_rad within a horizon anyway)
+    mpc = MPCParams(slip_model="kinematic", ltv_turn_rad=0.0)
     if max_obstacles is not None:
         mpc = mpc.with_(max_obstacles=max_obstacles)
     vehicle = VehicleParams()

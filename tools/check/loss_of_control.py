@@ -55,8 +55,8 @@ class SteeringOffPlanner:
         self._inner, self.delta, self.t0 = planner, delta_rad, t0_s
         self.calls = 0
 
-    def plan(self, ego, ref, obstacles):
-        plan = self._inner.plan(ego, ref, obstacles)
+    def plan(self, ego, ref, obstacles, **kw):
+        plan = self._inner.plan(ego, ref, obstacles, **kw)
         if self.calls * self._inner.p.ts_s >= self.t0:
             plan.u[:, 0] = self.delta
         self.calls += 1
@@ -74,8 +74,8 @@ class WeavingPlanner:
         self._inner, self.amp, self.period, self.t0 = planner, amp_rad, period_s, t0_s
         self.calls = 0
 
-    def plan(self, ego, ref, obstacles):
-        plan = self._inner.plan(ego, ref, obstacles)
+    def plan(self, ego, ref, obstacles, **kw):
+        plan = self._inner.plan(ego, ref, obstacles, **kw)
         t = self.calls * self._inner.p.ts_s
         self.calls += 1
         if t >= self.t0:
