@@ -161,9 +161,8 @@ def _moved(b: BadInput, old: str, new: str) -> BadInput:
 def api_misuses(tmp: Path) -> list[dict[str, Any]]:
     """The plugin API's bad uses, each must raise ConfigError with the expected text (run last: they start
     and close libsumo in this process, moving no vehicle)."""
-    import libsumo
-
     from ecas.bridge import EgoPlugin
+    from ecas.bridge.sumo import SumoWorld
 
     rows = []
 
@@ -177,16 +176,19 @@ def api_misuses(tmp: Path) -> list[dict[str, Any]]:
             got, good = f"{type(exc).__name__}: {exc}", False
         rows.append({"case": case, "exit": "ConfigError" if good else "-", "error": got[:200], "holds": good})
 
-    expect("plugin_before_sumo", lambda: EgoPlugin(libsumo, "veh"), "the SUMO simulation is not running")
+    net = str(data_path("curve_r750.net.xml"))
+    with SumoWorld(net) as sw:  # the SUMO API module as a plugin's user holds it (libsumo), then no simulation
+        api = sw.api
+    expect("plugin_before_sumo", lambda: EgoPlugin(api, "veh"), "the SUMO simulation is not running")
     expect(
         "plugin_can_bus_missing",
-        lambda: EgoPlugin(libsumo, "veh", can="socketcan:ecasnone0"),
+        lambda: EgoPlugin(api, "veh", can="socketcan:ecasnone0"),
         "can: socketcan:ecasnone0: network interface 'ecasnone0' not found",
     )
-    libsumo.start(["sumo", "-n", str(data_path("curve_r750.net.xml")), "--no-step-log", "true"])
-    plugin = EgoPlugin(libsumo, "veh")
+    api.start(["sumo", "-n", net, "--no-step-log", "true"])
+    plugin = EgoPlugin(api, "veh")
     plugin.step()
-    libsumo.close()
+    api.close()
     expect("plugin_step_after_close", plugin.step, "the SUMO simulation is not running (closed?)")
     return rows
 
