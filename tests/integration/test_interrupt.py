@@ -14,8 +14,9 @@ import sys
 import time
 
 import can
-import numpy as np
 import pytest
+
+from ecas.tools.output import read_trace
 
 pytestmark = pytest.mark.slow
 
@@ -53,8 +54,7 @@ def test_interrupted_run_writes_what_it_simulated(tmp_path, sig, code):
     assert s["end_reason"] == "interrupted" and s["interrupted_by"] == sig.name and not s["completed"]
     t_sim = s["sim_time_s"]
     assert 0.5 < t_sim < 60.0
-    lines = (out / "trace.csv").read_text().splitlines()
-    tr = np.loadtxt(lines[1:], delimiter=",", ndmin=2)
+    _, tr = read_trace(out / "trace.csv")  # the numeric columns (t first)
     assert tr.shape[0] == round(t_sim / 0.01) and tr[-1, 0] == pytest.approx(t_sim, abs=1e-6)
     assert sorted(p.name for p in (out / "plots").glob("*.png")), "no plots written"
     assert log.read_text().rstrip().endswith("End TriggerBlock")  # the writer was closed

@@ -19,7 +19,7 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
+from ecas.tools.output import read_trace
 
 from .common import DEFAULT, CaseResult
 
@@ -67,8 +67,7 @@ def case_interrupt(out: str, signame: str) -> CaseResult:
         problems.append(f"summary end_reason {s.get('end_reason')!r}, interrupted_by {s.get('interrupted_by')!r}")
     rows = 0
     if (run / "trace.csv").exists():
-        lines = (run / "trace.csv").read_text().splitlines()
-        rows = np.loadtxt(lines[1:], delimiter=",", ndmin=2).shape[0] if len(lines) > 1 else 0
+        rows = read_trace(run / "trace.csv")[1].shape[0]
     if t_sim is None or rows != round(t_sim / 0.01) or not t_sim > 0.5:
         problems.append(f"trace rows {rows} for sim_time_s {t_sim}")
     plots = sorted(p.name for p in (run / "plots").glob("*.png")) if (run / "plots").exists() else []
