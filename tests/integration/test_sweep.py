@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -124,3 +125,23 @@ def test_pool_and_dask_local_cluster_give_identical_kpis(tmp_path):
         assert a[cid]["status"] == b[cid]["status"] == "ok"
         for k in KPIS:
             assert a[cid][k] == b[cid][k], (cid, k)
+
+
+@pytest.mark.slow
+def test_results_record_a_loss_of_control(tmp_path):
+    """A study keeps the loss-of-control event: a sweep on the ice-patch scenario (torque vectoring off, the
+    ego slides off the arc) has the MRM's cause and the first detection's kind, time, place and speed as
+    columns of results.csv, equal to the case's own summary.json (exact: csv writes a float's repr, which
+    reads back to the same number)."""
+    base = ROOT / "sumo_nets" / "scenarios" / "loss_of_control" / "ice_patch.toml"
+    p = tmp_path / "sweep.toml"
+    p.write_text(f'base = "{base}"\n[axes]\n"controller.torque_vectoring" = [false]\n')
+    run_sweep(load_sweep(p), tmp_path / "out", workers=1, progress=False)
+    (cid, row), *_ = _rows(tmp_path / "out").items()
+    s = json.loads((tmp_path / "out" / "cases" / cid / "summary.json").read_text())
+    assert row["status"] == "ok" and row["mrm"] == "True" and row["mrm_cause"] == s["mrm_cause"] != ""
+    loc = s["loss_of_control"]
+    assert loc is not None and row["loss_of_control.kind"] == loc["kind"]
+    for key in ("t_s", "x_m", "y_m", "s_m", "speed_kmh"):
+        assert float(row[f"loss_of_control.{key}"]) == loc[key], key
+    assert row["loss_of_control.lane"] == loc["lane"] != ""
