@@ -65,12 +65,35 @@ class PeriodMode(enum.Enum):
     MRM = "mrm"  # the minimal-risk manoeuvre, latched: the planner is no longer asked
 
 
+MRM_CAUSES = ("planner_failures", "sideslip", "heading", "road_departure", "weaving")  # mrm_cause
+# the causes after which the car no longer follows its wheels or the planner's model: straight-line braking;
+# after the others (a footprint over the edge, weaving) it still does, and brakes back into its lane
+STRAIGHT_CAUSES = ("sideslip", "heading")
+# The MRM's brakes after a loss of control (in the lane or in a straight line), with an anti-lock limit
+# of their own (the plant has no ABS; with torque vectoring off nothing else keeps a wheel from locking;
+# the planner-failure MRM keeps the torque vectoring's braking): a wheel whose brake slip
+# (omega R - v) / v goes below -ABS_SLIP_MAX is released for that 10 ms cycle. A locked wheel has no
+# lateral force left, and a locked rear axle spins the car (it is what spun it at mu = 0.4 here); an ABS
+# holds the slip near the peak of the friction-slip curve, which for passenger-car tyres lies at a
+# brake slip of about 0.1-0.2 (Burckhardt 1993, "Fahrwerktechnik: Radschlupf-Regelsysteme", Vogel:
+# ~0.17 on dry asphalt, ~0.13 on wet asphalt).
+ABS_SLIP_MAX = 0.15
+ABS_MIN_SPEED_MPS = 1.0  # m/s, below this wheel speed over ground the slip is not judged (the car is stopping)
+
+
 @dataclass
 class MrmLatch:
-    """The minimal-risk manoeuvre, once engaged (never left)."""
+    """The minimal-risk manoeuvre, once engaged (never left). After planner failures, a road departure or
+    weaving (bridge/loss_of_control.py) it brakes in the lane: the vehicle still follows its wheels, and
+    on a curve a straight line leaves the road (at R = 500 m, 4 m in 60 m). After a side slip or a
+    heading error beyond its bound (STRAIGHT_CAUSES: the car no longer follows its wheels, nor the
+    planner's model) it brakes in a straight line, the yaw stopped; an MRM in the lane turns into that
+    one when such a detection follows."""
 
-    t_s: float  # s, the planner period that engaged it
+    t_s: float  # s, the planner period (or, for a loss of control, the tick) that engaged it
     reason: str  # e.g. "7 consecutive planner failures (qp x7; last status 'max_iter')"
+    cause: str = "planner_failures"  # MRM_CAUSES
+    straight: bool = False  # straight-line braking (a loss of control), else braking in the lane
     standstill_t_s: float | None = None  # s, when the ego came to a stop (the minimal-risk condition)
 
 
@@ -80,6 +103,55 @@ class Verdict:
 
     mode: PeriodMode
     lane_hold_states: np.ndarray | None = None  # (N+1, 4) what LANE_HOLD follows (set for collision_predicted)
+
+
+@dataclass(frozen=True)
+class AntiLockBrake:
+    """One 10 ms command of the MRM after a loss of control: four wheel torques [N m] (FL, FR, RL, RR), the direct
+    yaw moment of their left/right difference [N m] and the deceleration of the car they give [m/s^2]."""
+
+    torques_nm: tuple[float, float, float, float]
+    mz_nm: float
+    ax_mps2: float
+
+
+def straight_line_steer(meas: VehicleMeasurement, vehicle: VehicleParams, v_min_mps: float = 1.0) -> float:
+    """The steering [rad] of a driver who catches a skid: the front wheels along the front axle's
+    velocity (no front lateral force: delta = beta + l_f r / v, the front slip angle of the single-track
+    model at zero, Rajamani 2012, "Vehicle Dynamics and Control", sec. 2.3) minus the kinematic steering
+    of the present yaw rate (L r / v, Rajamani eq. 3.21), so that the yaw stops: delta = beta - l_r r / v."""
+    v = max(math.hypot(meas.vx, meas.vy), v_min_mps)
+    return meas.beta - vehicle.lr_m * meas.r / v
+
+
+def anti_lock_brake(
+    meas: VehicleMeasurement, mu: tuple[float, float, float, float], vehicle: VehicleParams
+) -> AntiLockBrake:
+    """Every wheel braked at its friction limit mu_i F_z,i (the measured loads: the tyre-force estimator the
+    torque vectoring reads too; the ideal brake-force distribution is proportional to the dynamic wheel
+    loads, Wong 2008, "Theory of Ground Vehicles", 4th ed., sec. 3.2), released for this cycle while its
+    brake slip is beyond ABS_SLIP_MAX; torque = force x the wheel's rolling radius. At standstill the
+    same torques hold the car (the plant's friction brake never reverses a wheel)."""
+    r = vehicle.wheel_radius_m
+    fx = [-max(m_i, 0.0) * max(fz_i, 0.0) for m_i, fz_i in zip(mu, meas.fz, strict=True)]
+    # each wheel centre's speed along its own heading (body velocities with the yaw-rate lever arms; the
+    # front wheels turned by the road-wheel angle)
+    c, sn = math.cos(meas.delta), math.sin(meas.delta)
+    htf, htr = 0.5 * vehicle.track_front_m, 0.5 * vehicle.track_rear_m
+    vyf = meas.vy + vehicle.lf_m * meas.r
+    v_long = (
+        (meas.vx - htf * meas.r) * c + vyf * sn,
+        (meas.vx + htf * meas.r) * c + vyf * sn,
+        meas.vx - htr * meas.r,
+        meas.vx + htr * meas.r,
+    )
+    for i in range(4):
+        v = v_long[i]
+        if v > ABS_MIN_SPEED_MPS and (meas.omega[i] * r - v) / v < -ABS_SLIP_MAX:
+            fx[i] = 0.0  # the anti-lock release
+    tq = (fx[0] * r, fx[1] * r, fx[2] * r, fx[3] * r)
+    mz = 0.5 * vehicle.track_front_m * c * (fx[1] - fx[0]) + 0.5 * vehicle.track_rear_m * (fx[3] - fx[2])
+    return AntiLockBrake(tq, mz, sum(fx) / vehicle.mass_kg)
 
 
 def ahead(ob: Obstacle, x: float, y: float, psi: float) -> bool:
@@ -150,6 +222,20 @@ def _along_lane(ref: Reference, ob: Obstacle, n: int, ts: float) -> tuple[list[f
     xs = d["x"] - pr.e_y * np.sin(psi)
     ys = d["y"] + pr.e_y * np.cos(psi)
     return xs.tolist(), ys.tolist(), (psi + pr.e_psi).tolist()
+def overlapping(
+    x: float, y: float, psi: float, vehicle: VehicleParams, obstacles: list[Obstacle]
+) -> list[tuple[str, float]]:
+    """(id, distance [m] between the two footprints' centres) of every obstacle whose footprint overlaps or
+    touches the ego's at its CG pose (x, y, psi): at the start of a run such an obstacle is bad input,
+    not a collision to report."""
+    co = vehicle.cg_to_front_bumper_m - 0.5 * vehicle.length_m
+    fp = footprint(x, y, psi, vehicle.length_m, vehicle.width_m, co)
+    cx, cy = x + co * math.cos(psi), y + co * math.sin(psi)
+    out = []
+    for ob in obstacles:
+        if rect_gap(fp, footprint(ob.x, ob.y, ob.psi, ob.length, ob.width)) <= 0.0:
+            out.append((ob.id, math.hypot(ob.x - cx, ob.y - cy)))
+    return out
 
 
 class FailureMonitor:
@@ -171,6 +257,18 @@ class FailureMonitor:
         self.ebrake_periods = 0
         self.lane_hold_periods = 0
         self.mrm: MrmLatch | None = None
+
+    def loss_of_control(self, t_s: float, cause: str, reason: str) -> MrmLatch:
+        """Latch the MRM for a loss-of-control detection (straight-line braking for STRAIGHT_CAUSES, else in
+        the lane), or turn an MRM in the lane into straight-line braking (its reason gets this one
+        appended)."""
+        straight = cause in STRAIGHT_CAUSES
+        if self.mrm is None:
+            self.mrm = MrmLatch(t_s, reason, cause, straight=straight)
+        elif straight and not self.mrm.straight:
+            self.mrm.reason += f"; then {reason}"
+            self.mrm.straight = True
+        return self.mrm
 
     def collides(self, st: np.ndarray, obstacles: list[Obstacle]) -> Obstacle | None:
         return first_collision(st, obstacles, self.vehicle, self.centre_offset_m, self.ts, self.ref)

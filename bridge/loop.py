@@ -94,15 +94,27 @@ class CoSim:
     def guard(self) -> CommandGuard:
         return self.engine.guard
 
-    def run(self, duration_s: float, progress: Callable[[float], None] | None = None) -> LoopResult:
+    def run(
+        self,
+        duration_s: float,
+        progress: Callable[[float], None] | None = None,
+        stop: Callable[[], bool] | None = None,
+    ) -> LoopResult:
+        """The run up to duration_s (or its end). stop: asked before every planner period (e.g. a
+        bridge.interrupt.StopRequest); True ends the run there with end_reason "interrupted", and the
+        result holds everything simulated until then."""
         eng, world = self.engine, self.world
         n_periods = int(math.floor(duration_s / self.ts + 1e-9))
         end_reason = "duration"
         world_collisions = 0
+        ego_hits: list[str] = []  # the other vehicle of each collision with the ego the world reported
         world_s = 0.0
         counts: dict[str, int] = {}  # the world's event counters (e.g. SumoAdapter: vanished, appeared_nearby)
         log: list[dict] = []  # the first events, with the time they were detected
         for period in range(n_periods):
+            if stop is not None and stop():
+                end_reason = "interrupted"
+                break
             t = period * self.ts
             tw = time.perf_counter()
             x, y, _, _ = eng.pose()
@@ -121,6 +133,7 @@ class CoSim:
                 end_reason = "world_ended"
                 break
             world_collisions += int(ev.get("collisions", 0))
+            ego_hits += ev.get("ego_collisions_with", [])
             eng.perceive(obstacles, t)
             eng.advance(t + self.ts)
             tw = time.perf_counter()
@@ -136,4 +149,11 @@ class CoSim:
             "log": log,
             "end_detected_t_s": round(eng.time_s, 6) if end_reason in ("ego_removed", "world_ended") else None,
         }
-        return eng.result(end_reason, world_collisions, {"world_s": world_s}, world_events=events)
+        return eng.result(
+            end_reason,
+            world_collisions,
+            {"world_s": world_s},
+            world_events=events,
+            world_collision_ids=ego_hits,
+            world_sublane=getattr(world, "sublane_model", None),
+        )

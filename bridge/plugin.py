@@ -30,6 +30,7 @@ CAN channel; each sees the others as road users.
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -41,6 +42,7 @@ from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.room import RoomMargins
 
 from .engine import EgoEngine
+from .interrupt import Interrupted
 from .loop import LoopResult
 from .road.driver import RoadDriver
 from .stack import StackConfig, build_stack
@@ -90,6 +92,12 @@ class EgoPlugin:
             raise ConfigError(f"solver: unknown solver {solver!r}; allowed: {', '.join(SOLVERS)}")
         if planner not in PLANNERS:
             raise ConfigError(f"planner: unknown planner {planner!r}; allowed: {', '.join(PLANNERS)}")
+        if not isinstance(can, str):
+            raise ConfigError(f"can: expected a bus spec such as 'none', 'virtual' or 'socketcan:vcan0', got {can!r}")
+        if can != "none":  # the bus fails here, not at take-over inside step()
+            from .can.bus import BusSpec  # python-can only when a bus is used
+
+            BusSpec.parse(can, where="can").check_available(where="can:")
         self.api = sumo
         self.ego_id = ego_id
         self.cfg = StackConfig(
@@ -121,9 +129,23 @@ class EgoPlugin:
         return self.engine is not None and self.end_reason is None
 
     def step(self) -> None:
-        """Call once after each of the user's SUMO steps."""
+        """Call once after each of the user's SUMO steps. A KeyboardInterrupt inside it ends the ego's run
+        there: finish() then gives end_reason "interrupted"."""
         if self._result is not None or self.end_reason is not None:
             return
+        try:
+            self._step()
+        except BaseException as exc:
+            if isinstance(exc, (KeyboardInterrupt, Interrupted)):
+                self.end_reason = "interrupted"
+            raise
+
+    def _step(self) -> None:
+        if not self.world.running:
+            raise ConfigError(
+                f"EgoPlugin({self.ego_id!r}).step: the SUMO simulation is not running (closed?); "
+                f"finish() gives the result up to t = {self._t_last:g} s"
+            )
         t = float(self.world.time_s)
         self._t_last = t
         if self.engine is None:
@@ -215,23 +237,37 @@ class EgoPlugin:
             self.api.gui.setZoom("View #0", 2500.0)
 
     # ------------------------------------------------------------------ the end
-    def finish(self) -> PluginResult:
+    def finish(self, interrupted: bool | None = None) -> PluginResult:
         """The run's result: its summary (as `ecas run` writes it), trace, obstacle paths and reference.
         Nothing is written (ecas.tools.output.write_run writes the files). A vehicle that never appeared
-        is a ConfigError, not an empty run."""
+        is a ConfigError, not an empty run.
+
+        interrupted: the user's loop was stopped (end_reason "interrupted": the summary holds what was
+        simulated until then). None: detected, when finish() is called while a KeyboardInterrupt (or
+        bridge.interrupt.Interrupted) is being handled (in an `except` or `finally` block of the loop) or
+        when one ended step(); a SIGTERM reaches Python code only through a handler, e.g. a
+        bridge.interrupt.StopRequest around the loop: `finish(interrupted=bool(stop))`."""
         if self._result is not None:
             return self._result
+        if interrupted is None:
+            interrupted = isinstance(sys.exc_info()[1], (KeyboardInterrupt, Interrupted))
+        if interrupted:
+            self.end_reason = "interrupted"
         if self.engine is None:
             raise ConfigError(
                 f"ego.id: vehicle {self.ego_id!r} never departed (the simulation ran to t = {self._t_last:g} s)"
             )
         try:
-            result = self.engine.result(self.end_reason or "simulation_end", len(self._collision_pairs))
+            others = [b if a == self.ego_id else a for a, b in sorted(self._collision_pairs)]
+            result = self.engine.result(
+                self.end_reason or "simulation_end", len(self._collision_pairs), world_collision_ids=others
+            )
         finally:
             if self.channel is not None:
                 self.channel.close()
         s = result.summary
         s["sumo_collisions"] = s.pop("world_collisions")
+        s["sumo_collisions_unseen"] = s.pop("world_collisions_unseen")
         s["ego_id"] = self.ego_id
         s["takeover_time_s"] = self.takeover_time_s
         s["sumo_step_length_s"] = self.world.step_length_s

@@ -2,8 +2,9 @@
 
 `EgoEngine.result()` fills a RunSummary; `to_dict()` is what `ecas run` writes as summary.json (in this
 field order; the three optional fields at the end only when present). The writers add a few keys of
-their own after it: `ecas run` renames world_collisions to sumo_collisions and adds scenario and
-friction_override; the plugin adds ego_id, takeover_time_s and sumo_step_length_s. Non-finite numbers
+their own after it: `ecas run` renames world_collisions to sumo_collisions (world_collisions_unseen to
+sumo_collisions_unseen) and adds scenario, friction_override and, when a signal stopped the run,
+interrupted_by (SIGINT, SIGTERM); the plugin adds ego_id, takeover_time_s and sumo_step_length_s. Non-finite numbers
 are written as null (ecas.tools.output.clean_json).
 """
 
@@ -28,13 +29,20 @@ class RunSummary:
     end_reason: str = _f(
         "-",
         "why the run ended: duration, route_end, stuck (standing with nothing ahead that explains it),"
-        " plant_nonfinite, ego_removed, world_ended, simulation_end (plugin)",
+        " plant_nonfinite, ego_removed, world_ended, simulation_end (plugin), interrupted (SIGINT or SIGTERM:"
+        " the summary holds what was simulated until then, sim_time_s)",
     )
     collision: bool = _f("-", "the ego's footprint overlapped an obstacle's (the project's primary check)")
     world_collisions: int = _f("-", "collisions with the ego the world reported (SUMO's own per-lane check)")
+    world_collisions_unseen: int = _f(
+        "-", "of those, the ones the footprint check did not see (the footprints never overlapped that vehicle)"
+    )
+    collision_check_note: str | None = _f(
+        "-", "when the world reported a collision the footprint check did not see: which, and what to do about it"
+    )
     min_gap_m: float | None = _f("m", "smallest footprint gap to any obstacle; null when none was ever in range")
     min_gap_by_obstacle: dict[str, float] = _f("m", "smallest footprint gap per obstacle id")
-    road_departure: bool = _f("-", "the ego's footprint crossed the road's left or right edge (trace rows)")
+    road_departure: bool = _f("-", "a corner of the ego's footprint crossed the road's left or right edge")
     # tracking
     max_abs_ey_m: float = _f("m", "peak |lateral error| to the reference (lane centre) over the run")
     max_abs_epsi_rad: float = _f("rad", "peak |heading error| to the reference over the run")
@@ -93,6 +101,11 @@ class RunSummary:
     lane_hold_periods: int = _f("-", "periods holding the lane instead of the plan's colliding swerve")
     mrm: bool = _f("-", "the minimal-risk manoeuvre was engaged (latched)")
     mrm_reason: str | None = _f("-", "why it was engaged (the failure kinds of the run that started it)")
+    mrm_cause: str | None = _f(
+        "-",
+        "planner_failures (braking in the lane), or the loss of control: sideslip, heading, road_departure, "
+        "weaving (straight-line braking)",
+    )
     mrm_t_s: float | None = _f("s", "when it was engaged")
     mrm_standstill_t_s: float | None = _f("s", "when it brought the ego to a stop")
     mrm_after_failures: int = _f("-", "K: consecutive failed periods that engage it")
@@ -107,6 +120,28 @@ class RunSummary:
         "rejected_periods per candidate and reason, least_harm_periods, log (the changes of choice: t_s, obstacle, "
         "chosen, why, least_harm, rejected)",
     )
+    # loss of control and road departures (bridge/loss_of_control.py)
+    loss_of_control: dict | None = _f(
+        "-",
+        "the first detection (it starts the MRM): kind, t_s, value, bound, unit, speed_kmh, x_m, y_m, s_m, "
+        "ey_m, edge, lane; null without one",
+    )
+    loss_of_control_counts: dict[str, int] = _f(
+        "-", "detections by kind: sideslip, heading, weaving (onsets), road_departure (departures)"
+    )
+    loss_of_control_events: list[dict] = _f(
+        "-", "the onsets of sideslip, heading and weaving, one by one (the first 50)"
+    )
+    road_departures: list[dict] = _f(
+        "-",
+        "every road departure (the first 50): t_s, t_end_s (null: still off at the end), side, speed_kmh, "
+        "max_over_m, x_m, y_m, s_m, ey_m, edge, lane",
+    )
+    max_road_overshoot_m: float = _f("m", "the farthest a footprint corner got beyond a road edge (0: never off)")
+    weaving_episodes: int = _f(
+        "-", "sustained lateral oscillations: 4 consecutive swings of e_y >= 1 m, each <= 4 s long"
+    )
+    max_weaving_swings: int = _f("-", "the longest run of such swings")
     timing_s: dict[str, float] = _f(
         "s", "wall-clock time by part: world_s, planner_s, tv_s, plant_s, kpi_s (+ can_s, realtime_wait_s with CAN)"
     )

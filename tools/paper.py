@@ -30,6 +30,7 @@ import numpy as np
 
 from ecas.ego_controller.mpc.registry import available_planners
 from ecas.sumo_nets import data_path
+from ecas.tools.outdir import check_out_dir
 from ecas.tools.sweep import Case, Sweep, run_sweep
 
 SCENARIOS = data_path("scenarios")
@@ -126,6 +127,7 @@ def write_tables(out: Path, planners, speeds, radii, s_speed: dict, s_radius: di
                         "epsi_after_rad": s.get("max_abs_epsi_after_rad"),
                         "ey_max_whole_run_m": s.get("max_abs_ey_m"),
                         "max_abs_beta_rad": s.get("max_abs_beta_rad"),
+                        "loss_of_control": (s.get("loss_of_control") or {}).get("kind"),
                         "collision": s.get("collision"),
                         "paper_iaca_mz_nm": pp.get("iaca_mz_nm"),
                         "paper_ey_max_m": pp.get("ey_max_m"),
@@ -288,7 +290,10 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
         if r is None or r["collision"] is None:
             return None
         ey, beta = _num(r["ey_max_m"]), _num(r["max_abs_beta_rad"])
-        return bool(r["collision"] or ey is None or ey > 1.0 or (beta is not None and beta > 0.15))
+        # the loss-of-control monitor's side slip or heading detection: the run then ends in the MRM, which
+        # cuts short the spin that the other two signs would show
+        monitor = r.get("loss_of_control") in ("sideslip", "heading")
+        return bool(r["collision"] or ey is None or ey > 1.0 or (beta is not None and beta > 0.15) or monitor)
 
     res = [None if unstable(pl, False) is None else (unstable(pl, False) and not unstable(pl, True)) for pl in planners]
     claims.append(
@@ -301,8 +306,8 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
                 f"{pl}: lost stability without TV {unstable(pl, False)}, with TV {unstable(pl, True)}"
                 for pl in planners
             )
-            + " (lost = collision, lateral error to the plan > 1 m, "
-            "or |beta| > 0.15 rad)",
+            + " (lost = collision, lateral error to the plan > 1 m, |beta| > 0.15 rad, or the loss-of-control "
+            "monitor's side-slip / heading detection)",
             ok_all(res),
         )
     )
@@ -506,6 +511,7 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="reduced grid (60/80 km/h; R = 500/750 m)")
     ap.add_argument("--workers", type=int, default=None)
     args = ap.parse_args(argv)
+    check_out_dir(args.out)
     res = run_paper(args.out, args.quick, args.workers)
     print(
         f"ecas paper: {res['runs']} runs ({res['failed']} failed) with planners {', '.join(res['planners'])} in "

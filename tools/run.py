@@ -16,9 +16,12 @@ run in another process (`ecas ecu --can SAME_BUS`). `--can-log FILE` (.asc/.blf/
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from pathlib import Path
 
+from ecas.bridge.failures import overlapping
+from ecas.bridge.interrupt import StopRequest
 from ecas.bridge.loop import CoSim
 from ecas.bridge.probes import Probes
 from ecas.bridge.road.driver import RoadDriver
@@ -27,19 +30,16 @@ from ecas.bridge.sumo import SumoWorld
 from ecas.bridge.sumo.junctions import JunctionQueries
 from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.params import KMH, EstimationParams
+from ecas.ego_controller.params import KMH, EstimationParams, VehicleParams
 from ecas.ego_controller.room import RoomMargins
+from ecas.ego_controller.types import Obstacle
+from ecas.tools.outdir import check_out_dir
 from ecas.tools.output import format_summary, write_run
 from ecas.tools.progress import Progress
 from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
 
 PLUGIN_OPEN_END_S = 86400.0  # s, a study with neither [run] duration nor a sumocfg end runs until every
 #                             ego's route ends (or SUMO has no vehicles left), at most this long
-
-
-def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
-    msg = str(exc)
-    return ConfigError(msg if msg.startswith(str(src)) else f"{src}: {msg}")
 
 
 def stack_config(sc: Scenario) -> StackConfig:
@@ -50,6 +50,56 @@ def stack_config(sc: Scenario) -> StackConfig:
         torque_vectoring=sc.torque_vectoring,
         mpc=sc.mpc_params(),
         est=sc.estimation or EstimationParams(),
+    )
+
+
+def start_footprints(sc: Scenario, sw: SumoWorld, vehicle: VehicleParams) -> list[tuple[str, Obstacle]]:
+    """(scenario key, footprint) of every road user ECAS puts on the road at the start (the obstacles
+    without appear_at_s, the egos it inserts), from the lane geometry, before SUMO's first step: SUMO
+    positions are front bumpers, the footprints' centres half a length behind."""
+    out = []
+
+    def add(key: str, vid: str, edge: str, lane: int, pos: float, length: float, width: float) -> None:
+        x, y, psi = sw.network.lane_pose(f"{edge}_{lane}", pos)
+        h = 0.5 * length
+        out.append((key, Obstacle(x - h * math.cos(psi), y - h * math.sin(psi), psi, 0.0, length, width, vid)))
+
+    for i, ob in enumerate(sc.obstacles):
+        if ob.appear_at_s is None:
+            add(f"obstacle[{i}]", f"obstacle{i}", ob.edge, ob.lane, ob.pos, ob.length, ob.width)
+    for k, e in enumerate(sc.egos):
+        if not e.take_over:
+            key = f"ego[{k}]" if len(sc.egos) > 1 else "ego"
+            add(key, e.id, e.route[0], e.lane, e.depart_pos, vehicle.length_m, vehicle.width_m)
+    return out
+
+
+def check_clear_start(sc: Scenario, sw: SumoWorld, vehicle: VehicleParams) -> None:
+    """A road user overlapping an ego's footprint at the start is bad input (the run would begin with a
+    collision): ConfigError naming its scenario key, checked from the lane geometry before SUMO steps
+    (so SUMO reports no collision either)."""
+    fps = start_footprints(sc, sw, vehicle)
+    egos = {e.id for e in sc.egos if not e.take_over}
+    for key_a, a in fps:
+        if a.id not in egos:
+            continue
+        ego_id = a.id
+        for key_b, b in fps:
+            if b is a or (b.id in egos and key_b < key_a):
+                continue
+            co = vehicle.cg_to_front_bumper_m - 0.5 * vehicle.length_m  # the centre ahead of the CG
+            cx, cy = a.x - co * math.cos(a.psi), a.y - co * math.sin(a.psi)  # the ego's CG
+            hits = overlapping(cx, cy, a.psi, vehicle, [b])
+            if hits:
+                _report_overlap(sc, key_b, ego_id, hits[0][1])
+
+
+def _report_overlap(sc: Scenario, key: str, ego_id: str, dist: float) -> None:
+    raise sc.error(
+        ConfigError(
+            f"{key}: overlaps the footprint of ego {ego_id!r} at the start (centres {dist:.2f} m apart): move "
+            f"it along its lane (pos) or the ego (depart_pos)"
+        )
     )
 
 
@@ -68,29 +118,34 @@ def run_scenario(
     screenshot: Path | None = None,
     screenshot_at_s: float = 10.0,
     probes: Probes | None = None,
+    stop: StopRequest | None = None,
 ) -> dict:
     """One scenario. `can`: None or "none" -> the plant is called directly (bit-identical to the loop
     without CAN); else a bus spec (bridge/can/bus.py) and the command goes through the ECU emulator.
-    probes: hooks into the stack, the loop and the CAN channel (one ego inserted by ECAS only)."""
+    probes: hooks into the stack, the loop and the CAN channel (one ego inserted by ECAS only).
+    stop: a bridge.interrupt.StopRequest (SIGINT / SIGTERM): the run ends after the planner period it is
+    in, with end_reason "interrupted", and everything simulated until then is written (summary, trace,
+    plots; the CAN log closed)."""
     cfg = stack_config(sc)
+    check_out_dir(out)
     if screenshot is not None and not gui:
         raise ConfigError("--screenshot: needs --gui")
     if gui or sc.config is not None or len(sc.egos) > 1 or sc.egos[0].take_over:
         if probes is not None:
-            raise ConfigError(f"{sc.path}: probes work with one ego inserted by ECAS")
+            raise ConfigError(f"{sc.source}: probes work with one ego inserted by ECAS")
         if realtime or can_log or can_fault or ecu != "local":
             raise ConfigError(
-                f"{sc.path}: --realtime, --can-log, --can-fault and --ecu remote work with one "
+                f"{sc.source}: --realtime, --can-log, --can-fault and --ecu remote work with one "
                 f"ego inserted by ECAS; this scenario uses sumo.config, ego.id take-over or [[ego]]"
             )
         if any(e.remove_at_s is not None for e in sc.egos) or any(
             o.appear_at_s is not None or o.remove_at_s is not None for o in sc.obstacles
         ):
             raise ConfigError(
-                f"{sc.path}: appear_at_s / remove_at_s (fault injection) work with one ego inserted "
+                f"{sc.source}: appear_at_s / remove_at_s (fault injection) work with one ego inserted "
                 f"by ECAS; this scenario uses sumo.config, ego.id take-over, [[ego]] or --gui"
             )
-        return _run_plugins(sc, cfg, out, plots, progress, quiet, can, gui, screenshot, screenshot_at_s)
+        return _run_plugins(sc, cfg, out, plots, progress, quiet, can, gui, screenshot, screenshot_at_s, stop)
     v = cfg.vehicle
     channel = None
     if can is not None or realtime or can_log or can_fault or ecu != "local":
@@ -113,7 +168,7 @@ def run_scenario(
     except ConfigError as exc:
         if channel is not None:
             channel.close()
-        raise _prefixed(sc.path, exc) from None
+        raise sc.error(exc) from None
     try:
         try:
             for i, ob in enumerate(sc.obstacles):
@@ -142,7 +197,7 @@ def run_scenario(
             )
             road = sw.ego_road(sc.ego_id, sc.ego_lane, sc.ego_depart_pos, sc.ego_speed_kmh * KMH)
         except ConfigError as exc:
-            raise _prefixed(sc.path, exc) from None
+            raise sc.error(exc) from None
         ref = road.reference()
         # SUMO's depart position is the front bumper's (a lane position, along the lane's 3-D shape); the
         # plant starts with its CG on the reference that far behind it
@@ -175,7 +230,8 @@ def run_scenario(
             if sc.egos[0].remove_at_s is not None:
                 world.schedule_remove(sc.egos[0].remove_at_s, sc.ego_id)
         except ConfigError as exc:
-            raise _prefixed(sc.path, exc) from None
+            raise sc.error(exc) from None
+        check_clear_start(sc, sw, v)
         world.push_ego(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
         world.step()
         if ecu == "remote":  # the vehicle side starts its session at the same pose and speed
@@ -205,7 +261,7 @@ def run_scenario(
             road=driver,
         )
         bar = Progress(sc.duration_s, sc.path.stem, enabled=progress if not quiet else False)
-        result = sim.run(sc.duration_s, progress=bar)
+        result = sim.run(sc.duration_s, progress=bar, stop=stop)
         bar.close()
     finally:
         if channel is not None:
@@ -214,7 +270,10 @@ def run_scenario(
     s = result.summary
     s["scenario"] = str(sc.path)
     s["sumo_collisions"] = s.pop("world_collisions")
+    s["sumo_collisions_unseen"] = s.pop("world_collisions_unseen")
     s["friction_override"] = sc.friction
+    if s["end_reason"] == "interrupted" and stop:
+        s["interrupted_by"] = stop.name
     tv_word = "on" if sc.torque_vectoring else "off"
     write_run(out, result, ref, f"{sc.path.stem}: {sc.planner}/{sc.solver}, TV {tv_word}", plots=plots)
     return s
@@ -231,6 +290,7 @@ def _run_plugins(
     gui: bool = False,
     screenshot: Path | None = None,
     screenshot_at_s: float = 10.0,
+    stop: StopRequest | None = None,
 ) -> dict:
     """A user's study (sumo.config), egos taken over by id, or several egos: ECAS steps SUMO itself and
     each ego runs as an EgoPlugin (the same path as a user's own loop). One ego: DIR/summary.json etc.;
@@ -249,7 +309,7 @@ def _run_plugins(
             gui=gui,
         )
     except ConfigError as exc:
-        raise _prefixed(sc.path, exc) from None
+        raise sc.error(exc) from None
     multi = len(sc.egos) > 1
     plugins = []
     try:
@@ -291,7 +351,7 @@ def _run_plugins(
                     )
                 )
         except ConfigError as exc:
-            raise _prefixed(sc.path, exc) from None
+            raise sc.error(exc) from None
         t0 = sw.time_s
         # without [run] duration: until the sumocfg's end (SUMO's --end) or the end of every ego's route
         end = sw.end_time_s if not sc.duration_given else None
@@ -300,7 +360,10 @@ def _run_plugins(
             limit = PLUGIN_OPEN_END_S
         bar = Progress(limit, sc.path.stem, enabled=progress if not quiet else False)
         shot_pending = screenshot is not None
+        check_clear_start(sc, sw, v)
         while sw.time_s - t0 < limit - 1e-9:
+            if stop is not None and stop():
+                break
             sw.step()
             for p in plugins:
                 p.step()
@@ -319,11 +382,13 @@ def _run_plugins(
             if p.end_reason is None and p.active:
                 p.end_reason = ended_by
             try:
-                r = p.finish()
+                r = p.finish(interrupted=bool(stop))
             except ConfigError as exc:
-                raise _prefixed(sc.path, exc) from None
-            write_run((out / p.ego_id) if multi else out, r.loop, r.reference, r.title, plots=plots)
+                raise sc.error(exc) from None
             s = r.summary
+            if s["end_reason"] == "interrupted" and stop:
+                s["interrupted_by"] = stop.name
+            write_run((out / p.ego_id) if multi else out, r.loop, r.reference, r.title, plots=plots)
             s["scenario"] = str(sc.path)  # after writing: an ego's summary.json has no "scenario" key
             summaries.append(s)
     finally:
@@ -404,21 +469,29 @@ def main(argv=None) -> int:
     if args.duration is not None:
         overrides["run.duration"] = args.duration
     sc = load_scenario(path, overrides)
-    out = args.out or Path("runs") / sc.path.stem
-    s = run_scenario(
-        sc,
-        out,
-        plots=not args.no_plots,
-        can=args.can,
-        can_log=args.can_log,
-        can_fault=args.can_fault,
-        realtime=args.realtime,
-        ecu=args.ecu,
-        gui=args.gui,
-        screenshot=args.screenshot,
-        screenshot_at_s=args.screenshot_at,
-    )
+    out = check_out_dir(args.out or Path("runs") / sc.path.stem)
+    with StopRequest() as stop:  # SIGINT / SIGTERM: the run stops, what was simulated is written
+        s = run_scenario(
+            sc,
+            out,
+            plots=not args.no_plots,
+            can=args.can,
+            can_log=args.can_log,
+            can_fault=args.can_fault,
+            realtime=args.realtime,
+            ecu=args.ecu,
+            gui=args.gui,
+            screenshot=args.screenshot,
+            screenshot_at_s=args.screenshot_at,
+            stop=stop,
+        )
     print(f"ecas run: {sc.path.name} -> {out}/summary.json ({s['end_reason']})")
+    if stop:
+        print(
+            f"ecas run: interrupted by {stop.name} at t = {s.get('sim_time_s', 0.0):.2f} s simulated; "
+            f"the results until then are in {out}",
+            file=sys.stderr,
+        )
     if "egos" in s:
         for ego_id, es in s["egos"].items():
             print(f"  ego {ego_id}:")
@@ -427,12 +500,21 @@ def main(argv=None) -> int:
         print(format_summary(s))
     c = s.get("can")
     if c and c.get("mode") != "none":
-        inj = c["injected"]
+        from ecas.bridge.can.ecu import format_e2e
+
+        inj, k = c["injected"], c.get("counter", {})
+        e2e = format_e2e(
+            c["crc_errors"],
+            k.get("repeated"),
+            k.get("wrong_sequence"),
+            k.get("stale"),
+            k.get("lost"),
+            c.get("wrong_data_id"),
+        )
         print(
-            f"  {'CAN ' + c['interface']:<22} {c['frames_sent']} frames sent, crc/counter errors "
-            f"{c['crc_errors']}/{c['counter_errors']}, timeouts {c['timeouts']}, safe-state entries "
-            f"{c['safe_state_entries']}; injected drop {inj['drop']} corrupt {inj['corrupt']} "
-            f"delay {inj['delay']} repeat {inj['repeat']}"
+            f"  {'CAN ' + c['interface']:<22} {c['frames_sent']} frames sent; E2E at the ECU: {e2e}; timeouts "
+            f"{c['timeouts']}, safe-state entries {c['safe_state_entries']}; injected drop {inj['drop']} corrupt "
+            f"{inj['corrupt']} delay {inj['delay']} repeat {inj['repeat']}"
         )
     if s.get("realtime"):
         r = s["realtime"]
@@ -440,6 +522,8 @@ def main(argv=None) -> int:
             f"  {'real time':<22} {r['cycles']} cycles, {r['deadline_misses']} deadline misses, "
             f"jitter p99 {r['jitter_ms_p99']:.3f} ms"
         )
-    if s.get("sumo_collisions"):
+    if s.get("collision_check_note"):
+        print(f"  note: {s['collision_check_note']}", file=sys.stderr)
+    elif s.get("sumo_collisions"):
         print(f"  SUMO reported {s['sumo_collisions']} collision(s)", file=sys.stderr)
-    return 0
+    return stop.exit_code if stop else 0

@@ -117,6 +117,31 @@ COUNTER_KEYS = (
 )
 
 
+def format_e2e(
+    crc: int | None,
+    repeated: int | None,
+    wrong_sequence: int | None,
+    stale: int | None,
+    lost: int | None,
+    wrong_data_id: int | None,
+) -> str:
+    """The E2E checks' counts in AUTOSAR E2E Profile 1's words, one vocabulary for the ECU's summary
+    (`ecas run`) and `ecas can decode`: WRONGCRC (CRC errors; wrong data ID: the CRC of another
+    protected message), REPEATED, WRONGSEQUENCE (stale frames, behind the last accepted one,
+    included), and the frames lost in the counter gaps of accepted frames (OKSOMELOST). None: not
+    known (a remote ECU reports only its diagnostic frame)."""
+
+    def n(v: int | None) -> str:
+        return "n/a" if v is None else str(v)
+
+    seq = None if wrong_sequence is None else wrong_sequence + (stale or 0)
+    stale_s = f" (stale {stale})" if stale else ""
+    return (
+        f"CRC errors {n(crc)}, wrong data ID {n(wrong_data_id)}, repeated {n(repeated)}, "
+        f"wrong sequence {n(seq)}{stale_s}, lost {n(lost)}"
+    )
+
+
 class TargetEcu:
     """See the module docstring. `receive` every frame of a cycle, then `cycle()` once."""
 
@@ -151,7 +176,12 @@ class TargetEcu:
         self._valid_streak = 0
         self._e2e_error = False
         self.last_planner_status: dict | None = None
+        # the minimal-risk manoeuvre as the planner status frames report it (the vehicle side's hazard lights)
+        self.hazard_lights = False
+        self.mrm_seen: dict = {"hazard_first_cycle": None, "cause": None, "standstill_first_cycle": None}
+        self.hazard_cycles = 0
         self._ids = tuple(self._codecs)
+        self.protected_ids = frozenset(self._ids)  # the controller's E2E-protected frames this ECU checks
         self.cycles = 0  # ECU cycles run; frames received before cycle() belong to cycle number `cycles`
         # time slots: a message sent every n cycles (its DBC cycle time) with counter c belongs to cycle
         # n c + base (mod 15 n); base learned from its first frame
@@ -209,6 +239,23 @@ class TargetEcu:
             self._e2e_error = True
         return st
 
+    def _status_frame(self, ps: dict) -> None:
+        """The hazard lights follow the planner status frame (on while the MRM is engaged); the first cycle
+        they came on, the MRM's cause and the first cycle at standstill are kept (summary["can"]["mrm"])."""
+        self.hazard_lights = ps.get("PlannerSt_Hazard", 0) >= 0.5
+        seen = self.mrm_seen
+        if self.hazard_lights and seen["hazard_first_cycle"] is None:
+            seen["hazard_first_cycle"] = self.cycles
+            code = int(ps.get("PlannerSt_MrmCause", 0))
+            seen["cause"] = next((k for k, v in M.MRM_CAUSE_CODES.items() if v == code), "other")
+        if ps.get("PlannerSt_Standstill", 0) >= 0.5 and seen["standstill_first_cycle"] is None:
+            seen["standstill_first_cycle"] = self.cycles
+
+    def mrm_summary(self) -> dict:
+        """What the vehicle side saw of the minimal-risk manoeuvre: hazard_first_cycle (None: the lights
+        never came on), cause, standstill_first_cycle, hazard_cycles (10 ms cycles with the lights on)."""
+        return {**self.mrm_seen, "hazard_cycles": self.hazard_cycles}
+
     def _timing(self, fid: int, data, st: E2EStatus) -> E2EStatus:
         """The time-slot check of a frame that passed CRC and counter (module docstring)."""
         n = self._period[fid]
@@ -233,6 +280,8 @@ class TargetEcu:
         ps = fresh.get(self._planner_id)
         if ps is not None:
             self.last_planner_status = ps
+            self._status_frame(ps)
+        self.hazard_cycles += self.hazard_lights
         all_fresh = True
         newly_timed_out = 0
         for fid in self._command_ids:
@@ -312,3 +361,15 @@ class TargetEcu:
 
     def summary(self) -> dict:
         return dict(self.counters)
+
+    def e2e_text(self) -> str:
+        """format_e2e of this ECU's counters."""
+        c = self.counters
+        return format_e2e(
+            c["crc_errors"],
+            c["counter_repeated"],
+            c["counter_wrong_sequence"],
+            c["counter_stale"],
+            c["frames_lost"],
+            c["wrong_data_id"],
+        )

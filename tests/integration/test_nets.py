@@ -39,6 +39,7 @@ EXPECTED = {
     "s_curve_3lane",
     "curve_r400_3lane35",
     "junction_net",
+    "ice_curve_r250",
     "long_loop",
 }
 
