@@ -17,7 +17,7 @@ import json
 import sys
 from pathlib import Path
 
-from ecas.bridge.can.bus import BusSpec
+from ecas.bridge.can.bus import IN_PROCESS, BusSpec
 from ecas.bridge.can.channel import open_log
 from ecas.bridge.can.vehicle import VehicleNode
 from ecas.ego_controller.errors import ConfigError
@@ -55,7 +55,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--summary", type=Path, default=None, metavar="FILE", help="also write the summaries as JSON")
     args = ap.parse_args(argv)
     spec = BusSpec.parse(args.can)
-    if spec.kind in ("none", "virtual"):
+    if spec.kind == "none" or spec.kind in IN_PROCESS:
         raise ConfigError(
             f"--can {args.can}: the ECU process needs a bus that reaches other processes "
             f"(socketcan:vcan0 or udp_multicast)"

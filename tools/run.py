@@ -260,8 +260,9 @@ def _run_plugins(
                 if not e.take_over:
                     sw.add_ego(e.id, list(e.route), e.lane, e.depart_pos, e.speed_kmh * KMH, v.length_m, v.width_m)
                 bus = can
-                if bus is not None and bus.startswith("virtual") and multi:
-                    bus = f"virtual:ecas_{sc.path.stem}_{e.id}"  # each ego its own channel
+                kind = bus.partition(":")[0] if bus is not None else None
+                if kind in ("inproc", "virtual") and multi:
+                    bus = f"{kind}:ecas_{sc.path.stem}_{e.id}"  # each ego its own channel
                 plugins.append(
                     EgoPlugin(
                         sw.api,

@@ -1,8 +1,11 @@
 """Which CAN bus a run uses (`--can`), and opening it through python-can.
 
   none                          no bus: the plant gets the command by a direct call (fastest sweeps)
-  virtual[:NAME]                python-can's in-process virtual bus (default); without NAME a channel
-                                name unique to this run, so concurrent runs never share a bus
+  inproc[:NAME]                 ECAS's in-process bus (bridge/can/inproc.py; the default of `ecas run`):
+                                a python-can BusABC without queue locks or frame copies; without NAME
+                                a channel name unique to this run, so concurrent runs never share a bus
+  virtual[:NAME]                python-can's in-process virtual bus (a deep copy of every frame into a
+                                locked queue); without NAME a channel name unique to this run
   socketcan:IFACE               Linux SocketCAN, e.g. vcan0 (docs/can.md: how to create it)
   udp_multicast[:GROUP][,port=N]  python-can's UDP multicast bus: the only built-in interface that
                                 connects separate processes without vcan (python-can docs,
@@ -11,10 +14,10 @@
 Traps handled here (docs/architecture.md, "Dependency traps"): the virtual bus's send() blocks
 forever when a receiver's queue is full, so its queues are bounded, every send has a timeout (a full
 queue is a counted send error, never a hang) and the channel drains every queue every cycle; frames
-are built with Message(check=True), so a malformed frame never reaches the bus. The virtual bus
-deep-copies every frame for every receiver; `Frame` (a can.Message) makes that copy directly (its
-fields are immutable but the data, which is copied) instead of through the slower copy.deepcopy
-(docs/performance.md).
+are checked as Message(check=True) checks them (`Frame.make`), so a malformed frame never reaches the
+bus. The virtual bus deep-copies every frame for every receiver; `Frame` (a can.Message) makes that copy
+directly (its fields are immutable but the data, which is copied) instead of through the slower
+copy.deepcopy (docs/performance.md). The in-process bus hands a Frame over to its receiver without a copy.
 """
 
 from __future__ import annotations
@@ -30,18 +33,49 @@ import can
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import nearest
 
-KINDS = ("none", "virtual", "socketcan", "udp_multicast")
+KINDS = ("none", "inproc", "virtual", "socketcan", "udp_multicast")
+IN_PROCESS = ("inproc", "virtual")  # buses that exist inside one process only
 VIRTUAL_RX_QUEUE = 4096  # frames; ~400 cycles of traffic, far more than one cycle ever leaves
 UDP_DEFAULT_GROUP = "239.74.163.2"  # python-can's UdpMulticastBus.DEFAULT_GROUP_IPv4 (admin-scoped)
 UDP_DEFAULT_PORT = 43113
 VCAN_HELP = "sudo modprobe vcan; sudo ip link add dev vcan0 type vcan; sudo ip link set up vcan0"
+MAX_STANDARD_ID = 0x7FF  # 11-bit identifiers
+MAX_CLASSIC_DLC = 8  # bytes of a classic CAN frame
 _seq = itertools.count()
+_new = object.__new__
 
 
 class Frame(can.Message):
-    """A can.Message whose deep copy skips copy.deepcopy's generic machinery (same result)."""
+    """A can.Message whose deep copy skips copy.deepcopy's generic machinery (same result). The channel
+    never touches a Frame after sending it: the in-process bus hands it to its receiver (HANDED_OVER)."""
 
     __slots__ = ()
+    HANDED_OVER = True
+
+    @classmethod
+    def make(cls, timestamp: float, arbitration_id: int, data: bytes | bytearray) -> Frame:
+        """`Frame(timestamp=, arbitration_id=, data=, is_extended_id=False, check=True)` without the keyword
+        machinery: a classic data frame with a standard ID and its own copy of data; raises ValueError on
+        an ID outside 0..0x7FF or more than 8 data bytes (the checks Message(check=True) makes of it)."""
+        if not 0 <= arbitration_id <= MAX_STANDARD_ID:
+            raise ValueError(f"Standard arbitration IDs must be within 0..0x7FF, got {arbitration_id:#x}")
+        n = len(data)
+        if n > MAX_CLASSIC_DLC:
+            raise ValueError(f"DLC was {n} but it should be <= {MAX_CLASSIC_DLC} for normal frames")
+        f = _new(cls)
+        f.timestamp = timestamp
+        f.arbitration_id = arbitration_id
+        f.is_extended_id = False
+        f.is_remote_frame = False
+        f.is_error_frame = False
+        f.channel = None
+        f.dlc = n
+        f.data = bytearray(data)
+        f.is_fd = False
+        f.is_rx = False
+        f.bitrate_switch = False
+        f.error_state_indicator = False
+        return f
 
     def __deepcopy__(self, memo):
         return can.Message(
@@ -86,7 +120,7 @@ class BusSpec:
         parts = [s for s in ((rest.split(",") if rest else []) + ([opts0] if opts0 else [])) if s]
         if kind not in KINDS:
             raise ConfigError(
-                f"{where}: unknown bus {kind!r}{nearest(kind, KINDS)}; allowed: none, virtual[:NAME], "
+                f"{where}: unknown bus {kind!r}{nearest(kind, KINDS)}; allowed: none, inproc[:NAME], virtual[:NAME], "
                 f"socketcan:IFACE, udp_multicast[:GROUP][,port=N]"
             )
         channel = None
@@ -111,7 +145,7 @@ class BusSpec:
             raise ConfigError(f"{where}: {text}: 'none' takes no channel")
         if kind == "socketcan" and not channel:
             raise ConfigError(f"{where}: socketcan needs an interface, e.g. socketcan:vcan0")
-        if kind == "virtual" and not channel:
+        if kind in IN_PROCESS and not channel:
             channel = f"ecas-{os.getpid()}-{next(_seq)}-{uuid.uuid4().hex[:8]}"
         if kind == "udp_multicast":
             channel = channel or UDP_DEFAULT_GROUP
@@ -128,8 +162,8 @@ class BusSpec:
 
     @property
     def synchronous(self) -> bool:
-        """A frame sent is in the receiver's queue when send() returns (in-process virtual bus)."""
-        return self.kind == "virtual"
+        """A frame sent is in the receiver's queue when send() returns (the in-process buses)."""
+        return self.kind in IN_PROCESS
 
     def check_available(self) -> None:
         if self.kind == "socketcan" and not vcan_available(self.channel or ""):
@@ -153,6 +187,10 @@ class BusSpec:
             else [{"can_id": int(i), "can_mask": 0x7FF, "extended": False} for i in receive_ids]
         )
         try:
+            if self.kind == "inproc":  # one bus per side on a channel unique to the run: no filters needed
+                from .inproc import InProcessBus
+
+                return InProcessBus(channel=self.channel, rx_queue_size=VIRTUAL_RX_QUEUE)
             if self.kind == "virtual":
                 # the in-process channel has exactly one bus per side: filtering would only cost time
                 return can.Bus(

@@ -45,12 +45,13 @@ from ecas.ego_controller.params import PlantParams
 from ecas.ego_controller.types import VehicleMeasurement
 
 from . import messages as M
-from .bus import BusSpec, Frame
+from .bus import IN_PROCESS, BusSpec, Frame
 from .codec import Codec, EncodeRefused, default_codec
 from .e2e import E2ESender, e2e_crc
 from .ecu import EcuOutput, EcuParams, TargetEcu
 from .faults import KEYS as FAULT_KEYS
 from .faults import FaultInjector, FaultSpec
+from .fused_codec import ProtectedEncoder, SaturatedEncoder, TupleDecoder
 from .pacing import Pacer
 
 CYCLE_S = 0.01  # s, command and feedback frames (the torque-vectoring rate)
@@ -108,6 +109,9 @@ class CommandSender:
     ):
         self.steer_c, self.torque_c, self.status_c = codec[M.STEER_CMD], codec[M.TORQUE_CMD], codec[M.PLANNER_STATUS]
         self.e2e = {c.frame_id: E2ESender(c.frame_id) for c in (self.steer_c, self.torque_c, self.status_c)}
+        # the two 10 ms commands: encode + E2E fused (fused_codec.py), the dictionary path where it must decide
+        self._steer_enc = ProtectedEncoder(self.steer_c, M.STEER_SIGNALS)
+        self._torque_enc = ProtectedEncoder(self.torque_c, M.TORQUE_SIGNALS)
         self.planner_name = planner_name
         self.cycle_s = cycle_s
         self.rate_lo, self.rate_hi = self.steer_c.ranges["SteerCmd_Rate"]
@@ -151,6 +155,16 @@ class CommandSender:
         sender.counter = (sender.counter + 1) % 15
         return data
 
+    def _fused(self, enc: ProtectedEncoder, codec, builder, values: tuple, *args) -> bytearray:
+        """_protected(codec, builder, *args) through the fused encoder (the same bytes; values are the
+        signals in enc.signals' order), the dictionary path where the fused one declines."""
+        sender = self.e2e[enc.frame_id]
+        data = enc.encode(sender.counter, values)
+        if data is None:
+            return self._protected(codec, builder, *args)
+        sender.counter = (sender.counter + 1) % 15
+        return data
+
     def command_frames(self, steer: float, torques) -> list[tuple[int, bytearray]]:
         if self.limits is not None:
             steer, torques = self._limit(self.limits, steer, torques)
@@ -161,8 +175,8 @@ class CommandSender:
         s_ctr, t_ctr = self.e2e[sc.frame_id].counter, self.e2e[tc.frame_id].counter
         try:
             out = [
-                (sc.frame_id, self._protected(sc, M.steer_cmd, steer, rate, True)),
-                (tc.frame_id, self._protected(tc, M.torque_cmd, torques)),
+                (sc.frame_id, self._fused(self._steer_enc, sc, M.steer_cmd, (1, steer, rate), steer, rate, True)),
+                (tc.frame_id, self._fused(self._torque_enc, tc, M.torque_cmd, tuple(torques), torques)),
             ]
         except EncodeRefused:
             self.replaced += 1
@@ -199,12 +213,17 @@ class FeedbackSender:
     def __init__(self, codec: Codec, sim: bool = False):
         self.ws, self.vd, self.dg = codec[M.WHEEL_SPEEDS], codec[M.VEHICLE_DYNAMICS], codec[M.DIAG]
         self.sim = [codec[n] for n in M.SIM_FEEDBACK] if sim else []
+        self._ws_enc = SaturatedEncoder(self.ws, M.WHEEL_SPEED_SIGNALS)
+        self._vd_enc = SaturatedEncoder(self.vd, M.VEHICLE_DYNAMICS_SIGNALS)
 
     def frames(self, meas: VehicleMeasurement, out: EcuOutput, diag: dict | None = None) -> list[tuple[int, bytearray]]:
-        fr = [
-            (self.ws.frame_id, self.ws.encode_saturated(M.wheel_speeds(meas.omega))),
-            (self.vd.frame_id, self.vd.encode_saturated(M.vehicle_dynamics(meas, out.state, out.fault, out.e2e_error))),
-        ]
+        ws = self._ws_enc.encode(meas.omega)  # fused (fused_codec.py); None: NaN, the dictionary path refuses it
+        if ws is None:
+            ws = self.ws.encode_saturated(M.wheel_speeds(meas.omega))
+        vd = self._vd_enc.encode((meas.r, meas.ax, meas.ay, meas.delta, out.state, int(out.fault), int(out.e2e_error)))
+        if vd is None:
+            vd = self.vd.encode_saturated(M.vehicle_dynamics(meas, out.state, out.fault, out.e2e_error))
+        fr = [(self.ws.frame_id, ws), (self.vd.frame_id, vd)]
         if diag is not None:
             fr.append(self.diag_frame(diag))
         for codec, values in zip(self.sim, M.sim_feedback(meas) if self.sim else (), strict=False):
@@ -241,9 +260,9 @@ class _BusSide:
         """Send the frames (a full queue or a bus error is a counted send error, never a hang).
         count=False: co-simulation frames, not part of the bus traffic counts."""
         n = 0
-        bus, log = self.bus, self.log
+        bus, log, make = self.bus, self.log, Frame.make
         for fid, data in frames:
-            msg = Frame(timestamp=t, arbitration_id=fid, data=data, is_extended_id=False, check=True)
+            msg = make(t, fid, data)
             try:
                 bus.send(msg, timeout=SEND_TIMEOUT_S)
             except can.CanError:
@@ -324,6 +343,10 @@ class CanChannel:
         self.ctrl_ids = M.ids(M.PROTECTED)
         self.fb_ids = M.ids(M.FEEDBACK + (M.DIAG,))
         self._fb: dict[str, float] = {}
+        self._ws_dec = TupleDecoder(self.codec[M.WHEEL_SPEEDS], M.WHEEL_SPEED_SIGNALS)
+        self._vd_dec = TupleDecoder(self.codec[M.VEHICLE_DYNAMICS], M.VEHICLE_DYNAMICS_SIGNALS)
+        self._ws: tuple[float, ...] | None = None
+        self._vd: tuple[float, ...] | None = None
         self.fault_cycles_seen = 0  # cycles the controller saw the ECU's fault flag
         self.feedback_missing = 0
         self.probes = probes
@@ -377,9 +400,24 @@ class CanChannel:
         return out.steer_rad, out.torques_nm
 
     def _on_feedback(self, msg) -> None:
-        codec = self.codec.by_id.get(msg.arbitration_id)
+        """The two 10 ms feedback frames decoded to value tuples (fused_codec.TupleDecoder), others to _fb."""
+        fid, data = msg.arbitration_id, msg.data
+        if fid == self._ws_dec.frame_id:
+            v = self._ws_dec.decode(data)
+            self._ws = v if v is not None else self._dict_values(fid, data, M.WHEEL_SPEED_SIGNALS)
+            return
+        if fid == self._vd_dec.frame_id:
+            v = self._vd_dec.decode(data)
+            self._vd = v if v is not None else self._dict_values(fid, data, M.VEHICLE_DYNAMICS_SIGNALS)
+            return
+        codec = self.codec.by_id.get(fid)
         if codec is not None:
-            self._fb.update(codec.decode(msg.data))
+            self._fb.update(codec.decode(data))
+
+    def _dict_values(self, fid: int, data, signals: tuple[str, ...]) -> tuple[float, ...]:
+        d = self.codec.by_id[fid].decode(data)
+        self._fb.update(d)
+        return tuple(d[name] for name in signals)
 
     def feedback(self, t1: float, meas: VehicleMeasurement) -> VehicleMeasurement:
         """The vehicle side reports after the plant step; returns the controller's measurement."""
@@ -388,24 +426,24 @@ class CanChannel:
         n = self.veh.transmit(self.fb_sender.frames(meas, self._out, diag), t1)
         got = self.ctrl.drain(n, self._on_feedback, full=self.cycle % M.STATUS_EVERY == 0)
         self.cycle += 1
-        fb = self._fb
-        if got < n or "VehDyn_YawRate" not in fb:
+        vd, ws = self._vd, self._ws  # the last decoded values (VEHICLE_DYNAMICS_SIGNALS, WHEEL_SPEED_SIGNALS)
+        if got < n or vd is None:
             self.feedback_missing += 1
-        self.fault_cycles_seen += int(fb.get("VehDyn_Fault", 0) >= 0.5)
+        self.fault_cycles_seen += int(vd is not None and vd[5] >= 0.5)  # VehDyn_Fault
         out = (
             meas
-            if "VehDyn_YawRate" not in fb
+            if vd is None or ws is None
             else VehicleMeasurement(
                 X=meas.X,
                 Y=meas.Y,
                 psi=meas.psi,
                 vx=meas.vx,
                 vy=meas.vy,
-                r=fb["VehDyn_YawRate"],
-                ax=fb["VehDyn_AccelX"],
-                ay=fb["VehDyn_AccelY"],
-                delta=fb["VehDyn_SteerAngle"],
-                omega=(fb["WheelSpd_FL"], fb["WheelSpd_FR"], fb["WheelSpd_RL"], fb["WheelSpd_RR"]),
+                r=vd[0],
+                ax=vd[1],
+                ay=vd[2],
+                delta=vd[3],
+                omega=(ws[0], ws[1], ws[2], ws[3]),
                 fx=meas.fx,
                 fy=meas.fy,
                 fz=meas.fz,
@@ -689,9 +727,9 @@ def make_channel(
         if remote:
             raise ConfigError("--ecu remote needs a bus that reaches another process (socketcan, udp_multicast)")
         return DirectChannel(realtime) if realtime else None
-    if remote and spec.kind == "virtual":
+    if remote and spec.kind in IN_PROCESS:
         raise ConfigError(
-            f"--ecu remote: the virtual bus ({spec}) exists only inside one process; use "
+            f"--ecu remote: the {spec.kind} bus ({spec}) exists only inside one process; use "
             f"socketcan:vcan0 or udp_multicast"
         )
     cls = RemoteCanChannel if remote else CanChannel

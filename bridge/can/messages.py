@@ -35,6 +35,19 @@ PROTECTED = (STEER_CMD, TORQUE_CMD, PLANNER_STATUS)  # every controller -> ECU f
 FEEDBACK = (WHEEL_SPEEDS, VEHICLE_DYNAMICS)  # every 10 ms
 SIM_FEEDBACK = (SIM_EGO_POS, SIM_EGO_MOTION, SIM_TYRE_FX, SIM_TYRE_FY, SIM_TYRE_FZ)
 SIM_FROM_CONTROLLER = (SIM_SYNC, SIM_INIT_POS, SIM_INIT_MOTION)
+# the hot messages' signals in the order the fused codecs take them (fused_codec.py; the builders below)
+STEER_SIGNALS = ("SteerCmd_Req", "SteerCmd_Angle", "SteerCmd_Rate")
+TORQUE_SIGNALS = ("TorqueCmd_FL", "TorqueCmd_FR", "TorqueCmd_RL", "TorqueCmd_RR")
+WHEEL_SPEED_SIGNALS = ("WheelSpd_FL", "WheelSpd_FR", "WheelSpd_RL", "WheelSpd_RR")
+VEHICLE_DYNAMICS_SIGNALS = (
+    "VehDyn_YawRate",
+    "VehDyn_AccelX",
+    "VehDyn_AccelY",
+    "VehDyn_SteerAngle",
+    "VehDyn_EcuState",
+    "VehDyn_Fault",
+    "VehDyn_E2EError",
+)
 STATUS_EVERY = 10  # planner status and diagnostics: every 10th 10 ms cycle (100 ms)
 
 SYNC_STEP, SYNC_INIT, SYNC_STOP = 0, 1, 2

@@ -71,9 +71,7 @@ class VehicleNode:
     def _send(self, frames, t: float) -> None:
         for fid, data in frames:
             try:
-                self.bus.send(
-                    Frame(timestamp=t, arbitration_id=fid, data=data, is_extended_id=False, check=True), timeout=0.05
-                )
+                self.bus.send(Frame.make(t, fid, data), timeout=0.05)
             except Exception:
                 self.send_errors += 1
                 continue
