@@ -10,7 +10,6 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-from scipy.linalg import expm
 
 from .params import VehicleParams
 
@@ -58,6 +57,8 @@ def zoh(A: np.ndarray, B: np.ndarray, ts_s: float) -> tuple[np.ndarray, np.ndarr
     M = np.zeros((n + m, n + m))
     M[:n, :n] = A
     M[:n, n:] = B
+    from scipy.linalg import expm  # here: scipy.linalg loads when a model is discretised, not on import
+
     E = expm(M * ts_s)
     return E[:n, :n], E[:n, n:]
 

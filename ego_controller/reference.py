@@ -24,7 +24,6 @@ from typing import Any, cast
 
 import numpy as np
 import numpy.typing as npt
-from scipy.linalg import solve_banded
 
 from .angles import wrap_angle
 from .errors import ConfigError
@@ -49,6 +48,8 @@ def _natural_cubic(
         ab[0, 1:] = h[1:-1]  # super-diagonal
         ab[1] = 2.0 * (h[:-1] + h[1:])
         ab[2, :-1] = h[1:-1]  # sub-diagonal
+        from scipy.linalg import solve_banded  # here: scipy.linalg loads only when a spline is fitted
+
         m[1:-1] = solve_banded((1, 1), ab, 6.0 * np.diff(d, axis=0))
     i = np.clip(np.searchsorted(t, tt, side="right") - 1, 0, n - 2)
     hi = h[i][:, None]

@@ -45,7 +45,6 @@ from typing import Any, cast
 
 import numpy as np
 import numpy.typing as npt
-from scipy.linalg import solve_discrete_are
 
 from .errors import InfeasibleError
 from .models import lti_discrete
@@ -168,6 +167,8 @@ def span_basis(points: np.ndarray, tol: float = 1e-12) -> np.ndarray:
 # ------------------------------------------------------------------------------ 3. ancillary gain
 def lqr_gain(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray) -> np.ndarray:
     """K of u = K x minimising sum x'Qx + u'Ru on x+ = A x + B u (DARE). A + B K is Schur (checked)."""
+    from scipy.linalg import solve_discrete_are  # here: scipy.linalg loads only when the tube sets are built
+
     P = solve_discrete_are(A, B, Q, R)
     K = -np.linalg.solve(R + B.T @ P @ B, B.T @ P @ A)
     rho = float(max(abs(np.linalg.eigvals(A + B @ K))))

@@ -28,7 +28,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import solveh_banded
 
 from .errors import ConfigError
 
@@ -135,6 +134,8 @@ def fit_centre_line(
         scale = float(ab0[3].max())
         lam = np.full(n, _LAMBDA0 * scale)
         lam[0] = lam[-1] = _PIN * scale
+        from scipy.linalg import solveh_banded  # here: scipy.linalg loads only when a path is smoothed
+
         for _ in range(_IRLS_MAX_ITER):
             ab = ab0.copy()
             ab[3] += lam

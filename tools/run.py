@@ -18,19 +18,15 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from ecas.bridge.loop import CoSim
-from ecas.bridge.probes import Probes
-from ecas.bridge.road.driver import RoadDriver
-from ecas.bridge.stack import StackConfig, build_stack
-from ecas.bridge.sumo import SumoWorld
-from ecas.bridge.sumo.junctions import JunctionQueries
-from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import KMH, EstimationParams
-from ecas.tools.output import format_summary, write_run
-from ecas.tools.progress import Progress
 from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
+
+if TYPE_CHECKING:  # the stack, SUMO and the output writers load when a run starts, not for --help
+    from ecas.bridge.probes import Probes
+    from ecas.bridge.stack import StackConfig
 
 PLUGIN_OPEN_END_S = 86400.0  # s, a study with neither [run] duration nor a sumocfg end runs until every
 #                             ego's route ends (or SUMO has no vehicles left), at most this long
@@ -43,6 +39,8 @@ def _prefixed(src: Path, exc: ConfigError) -> ConfigError:
 
 def stack_config(sc: Scenario) -> StackConfig:
     """The ego stack's settings of a scenario."""
+    from ecas.bridge.stack import StackConfig
+
     return StackConfig(
         planner=sc.planner,
         solver=sc.solver,
@@ -71,6 +69,15 @@ def run_scenario(
     """One scenario. `can`: None or "none" -> the plant is called directly (bit-identical to the loop
     without CAN); else a bus spec (bridge/can/bus.py) and the command goes through the ECU emulator.
     probes: hooks into the stack, the loop and the CAN channel (one ego inserted by ECAS only)."""
+    from ecas.bridge.loop import CoSim
+    from ecas.bridge.road.driver import RoadDriver
+    from ecas.bridge.stack import build_stack
+    from ecas.bridge.sumo import SumoWorld
+    from ecas.bridge.sumo.junctions import JunctionQueries
+    from ecas.bridge.world import SumoAdapter
+    from ecas.tools.output import write_run
+    from ecas.tools.progress import Progress
+
     cfg = stack_config(sc)
     if screenshot is not None and not gui:
         raise ConfigError("--screenshot: needs --gui")
@@ -92,7 +99,7 @@ def run_scenario(
         return _run_plugins(sc, cfg, out, plots, progress, quiet, can, gui, screenshot, screenshot_at_s)
     v = cfg.vehicle
     channel = None
-    if can is not None or realtime or can_log or can_fault or ecu != "local":
+    if can not in (None, "none") or realtime or can_log or can_fault or ecu != "local":
         from ecas.bridge.can.channel import RemotePlant, make_channel  # python-can only when a bus is used
 
         # before SUMO starts, so that a bad --can/--can-fault/--can-log is refused at once;
@@ -225,6 +232,9 @@ def _run_plugins(
     each ego runs as an EgoPlugin (the same path as a user's own loop). One ego: DIR/summary.json etc.;
     several: DIR/<ego id>/... and DIR/summary.json with every ego's summary under "egos"."""
     from ecas.bridge.plugin import EgoPlugin
+    from ecas.bridge.sumo import SumoWorld
+    from ecas.tools.output import write_run
+    from ecas.tools.progress import Progress
 
     v = cfg.vehicle
     try:
@@ -394,6 +404,8 @@ def main(argv=None) -> int:
         overrides["run.duration"] = args.duration
     sc = load_scenario(path, overrides)
     out = args.out or Path("runs") / sc.path.stem
+    from ecas.tools.output import format_summary
+
     s = run_scenario(
         sc,
         out,

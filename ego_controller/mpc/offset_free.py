@@ -59,7 +59,6 @@ from __future__ import annotations
 from typing import Any, NamedTuple
 
 import numpy as np
-from scipy.linalg import solve_discrete_are
 
 from ..angles import wrap_angle
 from ..params import OffsetFreeParams
@@ -125,6 +124,8 @@ def observer_gain(v_nom_mps: float, ts_s: float, of: OffsetFreeParams) -> np.nda
         q.append(of.sigma_w_dax_mps2**2)
         r = [of.sigma_v_y_m**2, of.sigma_v_v_mps**2, of.sigma_v_psi_rad**2]
     Q, R = np.diag(q), np.diag(r)
+    from scipy.linalg import solve_discrete_are  # here: scipy.linalg loads only for the offset-free planner
+
     P = solve_discrete_are(np.eye(len(q)), C.T, Q, R)  # a-priori covariance (filter DARE: A = I)
     return P @ C.T @ np.linalg.inv(C @ P @ C.T + R)
 

@@ -148,6 +148,7 @@ def test_the_checker_sees_the_imports_of_the_real_tree():
 DYNAMIC_IMPORTS = {
     "tools/cli.py": "the subcommand modules of SUBCOMMANDS (checked below: all inside ecas.tools)",
     "tools/bench/can.py": "__import__('os'), the standard library",
+    "ego_controller/__init__.py": "the package's own submodules, loaded on first use (checked below: relative)",
 }
 
 
@@ -164,6 +165,9 @@ def test_dynamic_imports_are_known_and_stay_in_their_layer():
     }
     assert hits == set(DYNAMIC_IMPORTS)
     assert all(mod.startswith("ecas.tools.") for mod, _ in SUBCOMMANDS.values())
+    import ecas.ego_controller as ec
+
+    assert all(where.startswith(".") for where in ec._WHERE.values())  # inside ecas.ego_controller
 
 
 VIOLATING_TREE = {

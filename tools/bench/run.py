@@ -16,12 +16,13 @@ TARGET_RTF = 50.0
 def bench_run(repeat: int = 3, scenario: Path | None = None) -> dict:
     """run_scenario on the default scenario `repeat` times; the loop's own timing figures plus
     the output writing time (measured around write_run) and the rest of the wall time."""
+    import ecas.tools.output as output_mod
     import ecas.tools.run as run_mod
     from ecas.tools.scenario import DEFAULT_SCENARIO, load_scenario
 
     sc = load_scenario(scenario or DEFAULT_SCENARIO)
     runs = []
-    orig_write = run_mod.write_run
+    orig_write = output_mod.write_run  # run_scenario imports it from ecas.tools.output when it runs
     io = {"s": 0.0}
 
     def timed_write(*args: Any, **kwargs: Any) -> Any:
@@ -31,7 +32,7 @@ def bench_run(repeat: int = 3, scenario: Path | None = None) -> dict:
         finally:
             io["s"] += time.perf_counter() - t0
 
-    run_mod.write_run = timed_write
+    output_mod.write_run = timed_write
     try:
         for _ in range(repeat):
             io["s"] = 0.0
@@ -57,7 +58,7 @@ def bench_run(repeat: int = 3, scenario: Path | None = None) -> dict:
             )
             runs.append(r)
     finally:
-        run_mod.write_run = orig_write
+        output_mod.write_run = orig_write
     med = {k: statistics.median(r[k] for r in runs) for k in runs[0] if isinstance(runs[0][k], float)}
     return {
         "scenario": str(sc.path),
