@@ -88,17 +88,20 @@ def _bench_can(tmp_path, capsys) -> tuple[float, str, dict]:
     out_json = tmp_path / "can.json"
     assert cli.main(["can", "--cycles", "200", "--rounds", "1", "--no-runs", "--json", str(out_json)]) == 0
     out = capsys.readouterr().out
-    m = re.search(r"cycle \(CanChannel.tick \+ feedback\)\s+median ([0-9.]+) ms", out)
+    m = re.search(r"--can inproc: cycle \(CanChannel.tick \+ feedback\)\s+median ([0-9.]+) ms", out)
     assert m, out
     return float(m.group(1)), out, json.loads(out_json.read_text())
 
 
 def test_bench_can_prints_the_cycle_cost(capsys, tmp_path):
-    """The per-cycle median and its stages, and the JSON."""
+    """The per-cycle median and its stages on both in-process buses, their ratio, and the JSON."""
     median, out, data = _bench_can(tmp_path, capsys)
     assert 0.0 < median, out
-    assert "encode commands (finite check, strict DBC ranges, E2E)" in out and "target: median <= 0.2 ms" in out
-    assert data["cycle"]["cycle"]["n"] == 200 and data["cycle"]["frames_per_cycle"] == pytest.approx(4.2)
+    assert "encode commands (strict DBC ranges, E2E)" in out and "target: median <= 0.2 ms" in out
+    assert "--can virtual: cycle" in out and "virtual / inproc" in out
+    c = data["cycle"]
+    assert c["buses"]["inproc"]["cycle"]["n"] == c["buses"]["virtual"]["cycle"]["n"] == 200
+    assert c["frames_per_cycle"] == pytest.approx(4.2) and c["virtual_over_inproc"] > 0.0
 
 
 @pytest.mark.bench

@@ -1,12 +1,12 @@
-"""`ecas bench can`: the CAN layer's cost per 10 ms cycle, and the default scenario's real-time
-factor with `--can virtual` against `--can none` (tools/bench/cli.py dispatches here).
+"""`ecas bench can`: the CAN layer's cost per 10 ms cycle on each in-process bus (ECAS's `inproc` and
+python-can's `virtual`, interleaved round by round, with their ratio), and the default scenario's real-time
+factor with `--can inproc`, `--can virtual` and `--can none` (tools/bench/cli.py dispatches here).
 
-One cycle = what bridge/can/channel.CanChannel does every 10 ms on python-can's virtual bus:
-the steering and wheel-torque commands encoded (finiteness + strict DBC ranges, as cantools strict=True) and E2E
-protected, sent, received by the ECU side, CRC- and counter-checked, decoded, the ECU's cycle;
-then the wheel-speed and vehicle-dynamics feedback encoded, sent, received and decoded by the
-controller side; every 10th cycle also the planner status and the ECU diagnostics. The inputs
-are realistic (a plant at 80 km/h, a steering sine, four different torques).
+One cycle = what bridge/can/channel.CanChannel does every 10 ms: the steering and wheel-torque commands
+encoded (strict DBC ranges, as cantools strict=True) and E2E protected, sent, received by the ECU side,
+CRC- and counter-checked, decoded, the ECU's cycle; then the wheel-speed and vehicle-dynamics feedback
+encoded, sent, received and decoded by the controller side; every 10th cycle also the planner status and
+the ECU diagnostics. The inputs are realistic (a plant at 80 km/h, a steering sine, four different torques).
 """
 
 from __future__ import annotations
@@ -25,14 +25,18 @@ from ecas.tools.bench.samples import ms_stats
 TARGET_CYCLE_MS = 0.2
 TARGET_RTF_VIRTUAL = 30.0
 TARGET_RTF_NONE = 50.0
+BUSES = ("inproc", "virtual")  # the in-process buses compared per cycle
+RUN_MODES = ("inproc", "virtual", "none")  # the scenario runs, interleaved
 
 
-def _stages(n: int) -> dict:
-    """Median cost of each stage of one cycle, timed separately (ms)."""
+def _stages(n: int, kind: str) -> dict:
+    """Median cost of each stage of one cycle on bus `kind`, timed separately (ms)."""
+    from ecas.bridge.can import messages as M
     from ecas.bridge.can.bus import BusSpec, Frame
     from ecas.bridge.can.channel import CommandSender, FeedbackSender
     from ecas.bridge.can.codec import default_codec
     from ecas.bridge.can.ecu import EcuParams, TargetEcu
+    from ecas.bridge.can.fused_codec import TupleDecoder
     from ecas.ego_controller.plant import Plant
 
     codec = default_codec()
@@ -40,9 +44,17 @@ def _stages(n: int) -> dict:
     sender = CommandSender(codec)
     fb = FeedbackSender(codec)
     ecu = TargetEcu(EcuParams(), codec)
-    spec = BusSpec.parse("virtual")
+    decoders = {
+        d.frame_id: d
+        for d in (
+            TupleDecoder(codec[M.WHEEL_SPEEDS], M.WHEEL_SPEED_SIGNALS),
+            TupleDecoder(codec[M.VEHICLE_DYNAMICS], M.VEHICLE_DYNAMICS_SIGNALS),
+        )
+    }
+    spec = BusSpec.parse(kind)
     a, b = spec.open(), spec.open()
     pc = time.perf_counter
+    make = Frame.make
     out: dict[str, list[float]] = {
         "encode_commands": [],
         "bus_commands": [],
@@ -57,10 +69,7 @@ def _stages(n: int) -> dict:
             frames = sender.command_frames(0.02 * math.sin(k / 40.0), (120.0, 135.0, -40.0, 60.0))
             t1 = pc()
             for fid, data in frames:
-                a.send(
-                    Frame(timestamp=k * 0.01, arbitration_id=fid, data=data, is_extended_id=False, check=True),
-                    timeout=0.05,
-                )
+                a.send(make(k * 0.01, fid, data), timeout=0.05)
             rx = []
             while (m := b.recv(0.0)) is not None:
                 rx.append(m)
@@ -72,16 +81,17 @@ def _stages(n: int) -> dict:
             ff = fb.frames(meas, eo)
             t4 = pc()
             for fid, data in ff:
-                b.send(
-                    Frame(timestamp=k * 0.01, arbitration_id=fid, data=data, is_extended_id=False, check=True),
-                    timeout=0.05,
-                )
+                b.send(make(k * 0.01, fid, data), timeout=0.05)
             rx = []
             while (m := a.recv(0.0)) is not None:
                 rx.append(m)
             t5 = pc()
             for m in rx:
-                codec.by_id[m.arbitration_id].decode(m.data)
+                d = decoders.get(m.arbitration_id)
+                if d is not None:
+                    d.decode(m.data)
+                else:
+                    codec.by_id[m.arbitration_id].decode(m.data)
             t6 = pc()
             for key, dt in zip(out, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5), strict=True):
                 out[key].append(dt)
@@ -91,8 +101,9 @@ def _stages(n: int) -> dict:
     return {k: float(np.median(v)) * 1e3 for k, v in out.items()}
 
 
-def bench_cycle(cycles: int = 3000, rounds: int = 3) -> dict:
-    """Per-cycle cost of CanChannel (tick + feedback) on the virtual bus, `rounds` x `cycles` cycles."""
+def bench_cycle(cycles: int = 3000, rounds: int = 3, buses: tuple[str, ...] = BUSES) -> dict:
+    """Per-cycle cost of CanChannel (tick + feedback) on each bus, `rounds` x `cycles` cycles, the buses
+    alternating round by round (a loaded machine's drift hits both alike); the ratio of the medians."""
     import gc
 
     from ecas.bridge.can.bus import BusSpec
@@ -101,42 +112,48 @@ def bench_cycle(cycles: int = 3000, rounds: int = 3) -> dict:
 
     meas = Plant(vx=22.2).measure()
     plan = SimpleNamespace(status="solved", fallback=None, info={"engaged": True}, iterations=30)
-    samples: list[float] = []
-    round_medians = []
+    samples: dict[str, list[float]] = {k: [] for k in buses}
+    round_medians: dict[str, list[float]] = {k: [] for k in buses}
+    frames = 0.0
     for _ in range(rounds):
-        ch = CanChannel(BusSpec.parse("virtual"))
-        gc.collect()
-        try:
-            for k in range(cycles):
-                ch.tick(k * 0.01, k % 10, 0.02 * math.sin(k / 40.0), (120.0, 135.0, -40.0, 60.0), plan, 0.0012)
-                ch.feedback((k + 1) * 0.01, meas)
-            s = ch.summary()
-        finally:
-            ch.close()
-        if s["crc_errors"] or s["counter_errors"] or s["timeouts"] or s["frames_received"] != s["frames_sent"]:
-            raise RuntimeError(f"bench can: the channel misbehaved: {s}")  # pragma: no cover
-        samples.extend(ch.cost_s)
-        round_medians.append(float(np.median(ch.cost_s)) * 1e3)
-    frames = s["frames_sent"] + s["feedback_sent"]
-    return {
-        "cycles": cycles,
-        "rounds": rounds,
-        "frames_per_cycle": frames / cycles,
-        "cycle": ms_stats(samples),
-        "round_medians_ms": round_medians,
-        "stages_median_ms": _stages(min(cycles, 2000)),
+        for kind in buses:
+            ch = CanChannel(BusSpec.parse(kind))
+            gc.collect()
+            try:
+                for k in range(cycles):
+                    ch.tick(k * 0.01, k % 10, 0.02 * math.sin(k / 40.0), (120.0, 135.0, -40.0, 60.0), plan, 0.0012)
+                    ch.feedback((k + 1) * 0.01, meas)
+                s = ch.summary()
+            finally:
+                ch.close()
+            if s["crc_errors"] or s["counter_errors"] or s["timeouts"] or s["frames_received"] != s["frames_sent"]:
+                raise RuntimeError(f"bench can: the channel misbehaved on {kind}: {s}")  # pragma: no cover
+            samples[kind].extend(ch.cost_s)
+            round_medians[kind].append(float(np.median(ch.cost_s)) * 1e3)
+            frames = (s["frames_sent"] + s["feedback_sent"]) / cycles
+    per_bus = {
+        kind: {
+            "cycle": ms_stats(samples[kind]),
+            "round_medians_ms": round_medians[kind],
+            "stages_median_ms": _stages(min(cycles, 2000), kind),
+        }
+        for kind in buses
     }
+    out = {"cycles": cycles, "rounds": rounds, "frames_per_cycle": frames, "buses": per_bus}
+    if "inproc" in per_bus and "virtual" in per_bus:
+        out["virtual_over_inproc"] = per_bus["virtual"]["cycle"]["median_ms"] / per_bus["inproc"]["cycle"]["median_ms"]
+    return out
 
 
 def bench_rtf(repeat: int = 1, scenario: Path | None = None) -> dict:
-    """run_scenario on the default scenario with --can virtual and --can none, alternating."""
+    """run_scenario on the default scenario with each of RUN_MODES, interleaved."""
     from ecas.tools.run import run_scenario
     from ecas.tools.scenario import DEFAULT_SCENARIO, load_scenario
 
     sc = load_scenario(scenario or DEFAULT_SCENARIO)
-    res: dict[str, list[dict]] = {"virtual": [], "none": []}
+    res: dict[str, list[dict]] = {m: [] for m in RUN_MODES}
     for _ in range(repeat):
-        for mode in ("virtual", "none"):
+        for mode in RUN_MODES:
             with tempfile.TemporaryDirectory(prefix="ecas_bench_can_") as tmp:
                 s = run_scenario(sc, Path(tmp) / "out", plots=False, quiet=True, can=mode)
             res[mode].append(
@@ -158,7 +175,7 @@ def bench_rtf(repeat: int = 1, scenario: Path | None = None) -> dict:
         "repeat": repeat,
         "runs": res,
         "median_realtime_factor": med,
-        "targets": {"virtual": TARGET_RTF_VIRTUAL, "none": TARGET_RTF_NONE},
+        "targets": {"inproc": TARGET_RTF_VIRTUAL, "virtual": TARGET_RTF_VIRTUAL, "none": TARGET_RTF_NONE},
     }
 
 
@@ -179,48 +196,55 @@ def bench_can(cycles: int = 3000, rounds: int = 3, repeat: int = 1, with_runs: b
 def format_can(res: dict) -> str:
     """The text report of bench_can's result."""
     c = res["cycle"]
-    st = c["cycle"]
-    ok = st["median_ms"] <= res["target_cycle_ms"]
     L = [
-        f"ecas bench can: CAN layer per 10 ms cycle on python-can's virtual bus "
-        f"({c['rounds']} x {c['cycles']} cycles, {c['frames_per_cycle']:.1f} frames per cycle)",
-        "",
-        f"  cycle (CanChannel.tick + feedback)   median {st['median_ms']:.3f} ms   p99 {st['p99_ms']:.3f} ms   "
-        f"max {st['max_ms']:.3f} ms   rounds {', '.join(f'{m:.3f}' for m in c['round_medians_ms'])} ms",
-        "  stages (medians, timed separately):",
+        f"ecas bench can: CAN layer per 10 ms cycle on the in-process buses, interleaved "
+        f"({c['rounds']} x {c['cycles']} cycles each, {c['frames_per_cycle']:.1f} frames per cycle)",
     ]
     labels = {
-        "encode_commands": "encode commands (finite check, strict DBC ranges, E2E)",
-        "bus_commands": "commands: Message(check=True), send, receive",
+        "encode_commands": "encode commands (strict DBC ranges, E2E)",
+        "bus_commands": "commands: Frame.make, send, receive",
         "ecu_check_decode_cycle": "ECU: CRC + counter check, decode, limits, cycle",
         "feedback_encode": "feedback encode (saturating)",
-        "bus_feedback": "feedback: Message(check=True), send, receive",
+        "bus_feedback": "feedback: Frame.make, send, receive",
         "feedback_decode": "feedback decode",
     }
-    for k, v in c["stages_median_ms"].items():
-        L.append(f"    {labels.get(k, k):<58} {v:.4f} ms")
+    for kind, b in c["buses"].items():
+        st = b["cycle"]
+        L += [
+            "",
+            f"  --can {kind}: cycle (CanChannel.tick + feedback)   median {st['median_ms']:.3f} ms   "
+            f"p99 {st['p99_ms']:.3f} ms   max {st['max_ms']:.3f} ms   "
+            f"rounds {', '.join(f'{m:.3f}' for m in b['round_medians_ms'])} ms",
+            "    stages (medians, timed separately):",
+        ]
+        for k, v in b["stages_median_ms"].items():
+            L.append(f"      {labels.get(k, k):<56} {v:.4f} ms")
+    L.append("")
+    if "virtual_over_inproc" in c:
+        L.append(f"  virtual / inproc (cycle medians, side by side): {c['virtual_over_inproc']:.2f}x")
     la = res.get("load_average")
+    best = min(b["cycle"]["median_ms"] for b in c["buses"].values())
     L.append(
-        f"  target: median <= {res['target_cycle_ms']} ms   {'PASS' if ok else 'FAIL'}"
+        f"  target: median <= {res['target_cycle_ms']} ms   {'PASS' if best <= res['target_cycle_ms'] else 'FAIL'}"
         + (f"   (load average {la[0]:.2f} on {__import__('os').cpu_count()} CPUs)" if la else "")
     )
     if "runs" in res:
         r = res["runs"]
         L.append("")
         L.append(f"  default scenario ({Path(r['scenario']).name}), real-time factor (median of {r['repeat']}):")
-        for mode in ("virtual", "none"):
+        for mode in r["runs"]:
             v = r["median_realtime_factor"][mode]
             tgt = r["targets"][mode]
             one = r["runs"][mode][0]
-            extra = f", CAN {one['can_s']:.2f} s of {one['wall_time_s']:.2f} s" if mode == "virtual" else ""
+            extra = f", CAN {one['can_s']:.2f} s of {one['wall_time_s']:.2f} s" if mode != "none" else ""
             L.append(
                 f"    --can {mode:<8} {v:6.1f}x   target >= {tgt:.0f}   {'PASS' if v >= tgt else 'FAIL'}"
                 f"   (wall {one['wall_time_s']:.2f} s{extra})"
             )
-        a, b = r["runs"]["virtual"][0], r["runs"]["none"][0]
-        L.append(
-            f"    KPIs virtual vs none: min gap {a['min_gap_m']:.3f} / {b['min_gap_m']:.3f} m, max |e_y| "
-            f"{a['max_abs_ey_m']:.3f} / {b['max_abs_ey_m']:.3f} m, IACA_delta {a['iaca_delta_rad']:.5f} / "
-            f"{b['iaca_delta_rad']:.5f} rad"
+        kp = "  /  ".join(
+            f"{m}: min gap {x[0]['min_gap_m']:.3f} m, max |e_y| {x[0]['max_abs_ey_m']:.3f} m, "
+            f"IACA_delta {x[0]['iaca_delta_rad']:.5f} rad"
+            for m, x in r["runs"].items()
         )
+        L.append(f"    KPIs {kp}")
     return "\n".join(L)

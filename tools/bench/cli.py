@@ -64,11 +64,13 @@ def main(argv: list[str] | None = None) -> int:
     pr = sub.add_parser("run", help="real-time factor of the default SUMO scenario and its time breakdown")
     pr.add_argument("--repeat", type=int, default=3, help="runs (default 3)")
     pr.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
-    pc = sub.add_parser("can", help="CAN layer cost per 10 ms cycle; real-time factor --can virtual vs none")
+    pc = sub.add_parser(
+        "can", help="CAN layer cost per 10 ms cycle; inproc vs virtual; real-time factor --can inproc, virtual, none"
+    )
     pc.add_argument("--cycles", type=int, default=3000, help="cycles per round (default 3000)")
     pc.add_argument("--rounds", type=int, default=3, help="rounds (default 3)")
     pc.add_argument("--repeat", type=int, default=1, help="scenario runs per mode (default 1)")
-    pc.add_argument("--no-runs", action="store_true", help="skip the two scenario runs")
+    pc.add_argument("--no-runs", action="store_true", help="skip the scenario runs")
     pc.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
     args = ap.parse_args(argv)
 
