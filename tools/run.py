@@ -5,9 +5,10 @@ ego's lane, nominal MPC + torque vectoring. Exit code 0 when the run finished (a
 result, in the summary), 2 for bad input, 1 for an internal error.
 
 CAN: the actuator commands travel as E2E-protected frames to the target-ECU emulator in front of
-the plant (bridge/can/). `--can virtual` (the default of `ecas run`: python-can's in-process bus),
-`--can socketcan:vcan0`, `--can udp_multicast[:GROUP][,port=N]`, `--can none` (direct call, the
-fastest; also what `run_scenario` does unless told otherwise). `--ecu remote`: the ECU and the plant
+the plant (bridge/can/). `--can inproc` (the default of `ecas run`: ECAS's in-process bus, docs/can.md),
+`--can virtual` (python-can's in-process bus), `--can socketcan:vcan0`,
+`--can udp_multicast[:GROUP][,port=N]`, `--can none` (direct call, the fastest; also what
+`run_scenario` does unless told otherwise). `--ecu remote`: the ECU and the plant
 run in another process (`ecas ecu --can SAME_BUS`). `--can-log FILE` (.asc/.blf/.log),
 `--can-fault drop=0.05,corrupt=0.01,delay_ms=20,repeat=0.01,seed=1`, `--realtime` (1x wall clock).
 `run_scenario(..., probes=)`: observation and fault-injection hooks (bridge/probes.py), for `ecas check`.
@@ -373,9 +374,9 @@ def main(argv=None) -> int:
     ap.add_argument("--screenshot-at", type=float, default=10.0, metavar="S", help="when (default 10 s)")
     ap.add_argument(
         "--can",
-        default="virtual",
+        default="inproc",
         metavar="BUS",
-        help="virtual[:NAME] (default) | socketcan:IFACE | udp_multicast[:GROUP][,port=N] | none",
+        help="inproc[:NAME] (default) | virtual[:NAME] | socketcan:IFACE | udp_multicast[:GROUP][,port=N] | none",
     )
     ap.add_argument(
         "--ecu",

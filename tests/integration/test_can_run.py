@@ -370,7 +370,7 @@ BAD_CAN_OPTIONS = [
         ["--can-fault", "drop=0.5,dealy_ms=3"],
         'error: --can-fault: dealy_ms: unknown key (did you mean "delay_ms"?)',
     ),
-    (["--ecu", "remote"], "error: --ecu remote: the virtual bus"),
+    (["--ecu", "remote"], "error: --ecu remote: the inproc bus"),  # the default bus exists in one process
     (["--can", "none", "--can-fault", "drop=0.1"], "error: --can-fault needs a bus"),
 ]
 
