@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+import sys
 
 import pytest
 
@@ -16,7 +17,7 @@ def test_bench_planner_prints_osqp_and_piqp_rows(capsys, tmp_path):
     """20 recorded steps, no cvxpy: exit code 0, a row per solver with finite median and p99,
     the targets block, and the JSON file with both contenders."""
     out_json = tmp_path / "planner.json"
-    rc = cli.main(["planner", "--steps", "20", "--rounds", "1", "--no-cvxpy", "--json", str(out_json)])
+    rc = cli.main(["planner", "--steps", "20", "--rounds", "1", "--no-cvxpy", "--out", str(out_json)])
     out = capsys.readouterr().out
     assert rc == 0
     for solver in ("osqp", "piqp"):
@@ -86,7 +87,7 @@ def _bench_can(tmp_path, capsys) -> tuple[float, str, dict]:
     """`ecas bench can` on a short sequence (no scenario runs): (the per-cycle median [ms], the report,
     the JSON)."""
     out_json = tmp_path / "can.json"
-    assert cli.main(["can", "--cycles", "200", "--rounds", "1", "--no-runs", "--json", str(out_json)]) == 0
+    assert cli.main(["can", "--cycles", "200", "--rounds", "1", "--no-runs", "--out", str(out_json)]) == 0
     out = capsys.readouterr().out
     m = re.search(r"--can inproc: cycle \(CanChannel.tick \+ feedback\)\s+median ([0-9.]+) ms", out)
     assert m, out
@@ -108,3 +109,51 @@ def test_bench_can_prints_the_cycle_cost(capsys, tmp_path):
 def test_bench_can_cycle_costs_less_than_50_ms(capsys, tmp_path):
     median, out, _ = _bench_can(tmp_path, capsys)
     assert median < 50.0, out
+
+
+def test_bench_run_against_refuses_what_is_not_a_python(tmp_path, capsys):
+    """A missing --against interpreter is a one-line error and exit 2; --modes without --against too."""
+    from ecas.tools import cli as top
+
+    assert top.main(["bench", "run", "--against", str(tmp_path / "nope")]) == 2
+    err = capsys.readouterr().err
+    assert (
+        err.startswith(f"error: --against {tmp_path / 'nope'}: not an executable file") and len(err.splitlines()) == 1
+    )
+    assert top.main(["bench", "run", "--modes", "none"]) == 2
+    assert "go with --against" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_bench_run_against_itself_runs_both_sides_as_processes(tmp_path, capsys):
+    """This checkout against itself (the same venv python as the other side), one 0.3 s run per side:
+    both sides ran (a summary each, the same KPIs: the same code on the same scenario), the ratios are
+    formed, and the JSON holds the medians per mode."""
+    out_json = tmp_path / "against.json"
+    rc = cli.main(
+        [
+            "run",
+            "--against",
+            sys.executable,
+            "--repeat",
+            "1",
+            "--modes",
+            "none",
+            "--duration",
+            "0.3",
+            "--out",
+            str(out_json),
+        ]
+    )
+    assert rc == 0
+    out = capsys.readouterr().out
+    assert "--can none" in out and "this / against" in out
+    data = json.loads(out_json.read_text())
+    this, other = data["contenders"]["this"], data["contenders"]["against"]
+    assert len(this["runs"]["none"]) == len(other["runs"]["none"]) == 1
+    a, b = this["runs"]["none"][0], other["runs"]["none"][0]
+    assert {k: a[k] for k in ("collision", "min_gap_m", "max_abs_ey_m")} == {
+        k: b[k] for k in ("collision", "min_gap_m", "max_abs_ey_m")
+    }
+    assert a["process_wall_s"] > a["loop_wall_s"] > 0.0 and a["realtime_factor"] > 0.0
+    assert data["ratios"]["none"]["realtime_factor_this_over_against"] > 0.0

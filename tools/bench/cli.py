@@ -1,6 +1,6 @@
 """`ecas bench planner | run`: timing benchmarks.
 
-`ecas bench planner [--steps N] [--rounds R] [--solvers osqp,piqp] [--no-cvxpy] [--json FILE]`
+`ecas bench planner [--steps N] [--rounds R] [--solvers osqp,piqp] [--no-cvxpy] [--out FILE.json]`
   The nominal MPC (N = 14) on a realistic sequence of planner steps: a closed-loop run on the
   demo road (R = 750 m, 80 km/h) with three obstacles (a stopped car in the ego's lane, a slower
   car ahead in the adjacent lane, a faster car behind in the adjacent lane) is recorded once as
@@ -10,8 +10,17 @@
   (DPP parameters for everything that changes per step, compiled once, OSQP with the project's tolerances and
   warm start), fed with exactly the arguments the project's TrackingQP.update receives.
 
-`ecas bench run [--repeat K] [--json FILE]`
+`ecas bench run [--repeat K] [--out FILE.json]`
   The default SUMO scenario K times: real-time factor and where the wall time goes.
+
+`ecas bench run --against PYTHON [--repeat K] [--modes none,virtual] [--scenario FILE] [--duration S]
+[--out FILE.json]`
+  Whole-process runs of this checkout and of the one whose venv python is PYTHON, alternating, per
+  `--can` mode: real-time factors, process and loop wall times, the components, and the ratios
+  (tools/bench/against.py says what the other checkout needs).
+
+`ecas bench can [--cycles N] [--rounds R] [--repeat K] [--no-runs] [--out FILE.json]`
+  The CAN layer per 10 ms cycle on both in-process buses, side by side.
 """
 
 from __future__ import annotations
@@ -60,10 +69,19 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="obstacle row slots of the QP (default: MPCParams.max_obstacles)",
     )
-    pp.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pp.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the results as JSON")
     pr = sub.add_parser("run", help="real-time factor of the default SUMO scenario and its time breakdown")
-    pr.add_argument("--repeat", type=int, default=3, help="runs (default 3)")
-    pr.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pr.add_argument("--repeat", type=int, default=None, help="runs (default 3; 5 per mode and side with --against)")
+    pr.add_argument(
+        "--against",
+        default=None,
+        metavar="PYTHON",
+        help="another checkout's venv python: whole-process runs of both, alternating, with ratios",
+    )
+    pr.add_argument("--modes", default=None, help="with --against: --can modes, comma-separated (default none,virtual)")
+    pr.add_argument("--scenario", type=Path, default=None, help="with --against: the scenario file for both sides")
+    pr.add_argument("--duration", type=float, default=None, help="with --against: simulated seconds per run")
+    pr.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the results as JSON")
     pc = sub.add_parser(
         "can", help="CAN layer cost per 10 ms cycle; inproc vs virtual; real-time factor --can inproc, virtual, none"
     )
@@ -71,7 +89,7 @@ def main(argv: list[str] | None = None) -> int:
     pc.add_argument("--rounds", type=int, default=3, help="rounds (default 3)")
     pc.add_argument("--repeat", type=int, default=1, help="scenario runs per mode (default 1)")
     pc.add_argument("--no-runs", action="store_true", help="skip the scenario runs")
-    pc.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pc.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the results as JSON")
     args = ap.parse_args(argv)
 
     if args.what == "planner":
@@ -89,12 +107,26 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError("--cycles, --rounds and --repeat must be >= 1")
         res = bench_can(args.cycles, args.rounds, args.repeat, not args.no_runs)
         print(format_can(res))
+    elif args.against is not None:
+        from ecas.tools.bench.against import DEFAULT_MODES, bench_against, format_against
+
+        repeat = 5 if args.repeat is None else args.repeat
+        modes = tuple(m.strip() for m in args.modes.split(",") if m.strip()) if args.modes else DEFAULT_MODES
+        if repeat < 1 or not modes:
+            raise ConfigError("--repeat must be >= 1 and --modes name at least one --can mode")
+        if args.duration is not None and not args.duration > 0:
+            raise ConfigError(f"--duration: must be > 0, got {args.duration:g}")
+        res = bench_against(args.against, repeat, modes, args.scenario, args.duration)
+        print(format_against(res))
     else:
-        if args.repeat < 1:
+        if args.modes or args.scenario or args.duration is not None:
+            raise ConfigError("--modes, --scenario and --duration go with --against")
+        repeat = 3 if args.repeat is None else args.repeat
+        if repeat < 1:
             raise ConfigError("--repeat must be >= 1")
-        res = bench_run(args.repeat)
+        res = bench_run(repeat)
         print(format_run(res))
-    if args.json:
-        _write_json(args.json, res)
-        print(f"  json: {args.json}")
+    if args.out:
+        _write_json(args.out, res)
+        print(f"  json: {args.out}")
     return 0
