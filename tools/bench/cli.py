@@ -21,6 +21,10 @@
 
 `ecas bench can [--cycles N] [--rounds R] [--repeat K] [--no-runs] [--out FILE.json]`
   The CAN layer per 10 ms cycle on both in-process buses, side by side.
+
+`ecas bench road [--repeat K] [--seconds S] [--out FILE.json]`
+  The lane-level road model: building it for routes of the road networks, and the road driver's cost
+  per planner period at a signalised and a priority junction with traffic (tools/bench/road.py).
 """
 
 from __future__ import annotations
@@ -90,6 +94,10 @@ def main(argv: list[str] | None = None) -> int:
     pc.add_argument("--repeat", type=int, default=1, help="scenario runs per mode (default 1)")
     pc.add_argument("--no-runs", action="store_true", help="skip the scenario runs")
     pc.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the results as JSON")
+    pd = sub.add_parser("road", help="the lane-level road model: build time per route, cost per planner period")
+    pd.add_argument("--repeat", type=int, default=5, help="builds per route (default 5)")
+    pd.add_argument("--seconds", type=float, default=30.0, help="simulated seconds per junction (default 30)")
+    pd.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the results as JSON")
     args = ap.parse_args(argv)
 
     if args.what == "planner":
@@ -102,6 +110,13 @@ def main(argv: list[str] | None = None) -> int:
             use_cvxpy = False
         res = bench_planner(args.steps, args.rounds, solvers, use_cvxpy, args.max_obstacles)
         print(format_planner(res))
+    elif args.what == "road":
+        if args.repeat < 1 or not args.seconds > 0:
+            raise ConfigError("--repeat must be >= 1 and --seconds > 0")
+        from ecas.tools.bench.road import bench_road, format_road
+
+        res = bench_road(args.repeat, args.seconds)
+        print(format_road(res))
     elif args.what == "can":
         if args.cycles < 1 or args.rounds < 1 or args.repeat < 1:
             raise ConfigError("--cycles, --rounds and --repeat must be >= 1")
