@@ -222,6 +222,8 @@ def _along_lane(ref: Reference, ob: Obstacle, n: int, ts: float) -> tuple[list[f
     xs = d["x"] - pr.e_y * np.sin(psi)
     ys = d["y"] + pr.e_y * np.cos(psi)
     return xs.tolist(), ys.tolist(), (psi + pr.e_psi).tolist()
+
+
 def overlapping(
     x: float, y: float, psi: float, vehicle: VehicleParams, obstacles: list[Obstacle]
 ) -> list[tuple[str, float]]:

@@ -5,9 +5,10 @@ ego's lane, nominal MPC + torque vectoring. Exit code 0 when the run finished (a
 result, in the summary), 2 for bad input, 1 for an internal error.
 
 CAN: the actuator commands travel as E2E-protected frames to the target-ECU emulator in front of
-the plant (bridge/can/). `--can virtual` (the default of `ecas run`: python-can's in-process bus),
-`--can socketcan:vcan0`, `--can udp_multicast[:GROUP][,port=N]`, `--can none` (direct call, the
-fastest; also what `run_scenario` does unless told otherwise). `--ecu remote`: the ECU and the plant
+the plant (bridge/can/). `--can inproc` (the default of `ecas run`: ECAS's in-process bus, docs/can.md),
+`--can virtual` (python-can's in-process bus), `--can socketcan:vcan0`,
+`--can udp_multicast[:GROUP][,port=N]`, `--can none` (direct call, the fastest; also what
+`run_scenario` does unless told otherwise). `--ecu remote`: the ECU and the plant
 run in another process (`ecas ecu --can SAME_BUS`). `--can-log FILE` (.asc/.blf/.log),
 `--can-fault drop=0.05,corrupt=0.01,delay_ms=20,repeat=0.01,seed=1`, `--realtime` (1x wall clock).
 `run_scenario(..., probes=)`: observation and fault-injection hooks (bridge/probes.py), for `ecas check`.
@@ -19,24 +20,20 @@ import argparse
 import math
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from ecas.bridge.failures import overlapping
 from ecas.bridge.interrupt import StopRequest
-from ecas.bridge.loop import CoSim
-from ecas.bridge.probes import Probes
-from ecas.bridge.road.driver import RoadDriver
-from ecas.bridge.stack import StackConfig, build_stack
-from ecas.bridge.sumo import SumoWorld
-from ecas.bridge.sumo.junctions import JunctionQueries
-from ecas.bridge.world import SumoAdapter
 from ecas.ego_controller.errors import ConfigError
-from ecas.ego_controller.params import KMH, EstimationParams, VehicleParams
-from ecas.ego_controller.room import RoomMargins
-from ecas.ego_controller.types import Obstacle
+from ecas.ego_controller.params import KMH, EstimationParams
 from ecas.tools.outdir import check_out_dir
-from ecas.tools.output import format_summary, write_run
-from ecas.tools.progress import Progress
 from ecas.tools.scenario import DEFAULT_SCENARIO, Scenario, load_scenario
+
+if TYPE_CHECKING:  # the stack, SUMO and the output writers load when a run starts, not for --help
+    from ecas.bridge.probes import Probes
+    from ecas.bridge.stack import StackConfig
+    from ecas.bridge.sumo import SumoWorld
+    from ecas.ego_controller.params import VehicleParams
+    from ecas.ego_controller.types import Obstacle
 
 PLUGIN_OPEN_END_S = 86400.0  # s, a study with neither [run] duration nor a sumocfg end runs until every
 #                             ego's route ends (or SUMO has no vehicles left), at most this long
@@ -44,6 +41,8 @@ PLUGIN_OPEN_END_S = 86400.0  # s, a study with neither [run] duration nor a sumo
 
 def stack_config(sc: Scenario) -> StackConfig:
     """The ego stack's settings of a scenario."""
+    from ecas.bridge.stack import StackConfig
+
     return StackConfig(
         planner=sc.planner,
         solver=sc.solver,
@@ -57,6 +56,8 @@ def start_footprints(sc: Scenario, sw: SumoWorld, vehicle: VehicleParams) -> lis
     """(scenario key, footprint) of every road user ECAS puts on the road at the start (the obstacles
     without appear_at_s, the egos it inserts), from the lane geometry, before SUMO's first step: SUMO
     positions are front bumpers, the footprints' centres half a length behind."""
+    from ecas.ego_controller.types import Obstacle
+
     out = []
 
     def add(key: str, vid: str, edge: str, lane: int, pos: float, length: float, width: float) -> None:
@@ -78,6 +79,8 @@ def check_clear_start(sc: Scenario, sw: SumoWorld, vehicle: VehicleParams) -> No
     """A road user overlapping an ego's footprint at the start is bad input (the run would begin with a
     collision): ConfigError naming its scenario key, checked from the lane geometry before SUMO steps
     (so SUMO reports no collision either)."""
+    from ecas.bridge.failures import overlapping
+
     fps = start_footprints(sc, sw, vehicle)
     egos = {e.id for e in sc.egos if not e.take_over}
     for key_a, a in fps:
@@ -126,6 +129,16 @@ def run_scenario(
     stop: a bridge.interrupt.StopRequest (SIGINT / SIGTERM): the run ends after the planner period it is
     in, with end_reason "interrupted", and everything simulated until then is written (summary, trace,
     plots; the CAN log closed)."""
+    from ecas.bridge.loop import CoSim
+    from ecas.bridge.road.driver import RoadDriver
+    from ecas.bridge.stack import build_stack
+    from ecas.bridge.sumo import SumoWorld
+    from ecas.bridge.sumo.junctions import JunctionQueries
+    from ecas.bridge.world import SumoAdapter
+    from ecas.ego_controller.room import RoomMargins
+    from ecas.tools.output import write_run
+    from ecas.tools.progress import Progress
+
     cfg = stack_config(sc)
     check_out_dir(out)
     if screenshot is not None and not gui:
@@ -148,7 +161,7 @@ def run_scenario(
         return _run_plugins(sc, cfg, out, plots, progress, quiet, can, gui, screenshot, screenshot_at_s, stop)
     v = cfg.vehicle
     channel = None
-    if can is not None or realtime or can_log or can_fault or ecu != "local":
+    if can not in (None, "none") or realtime or can_log or can_fault or ecu != "local":
         from ecas.bridge.can.channel import RemotePlant, make_channel  # python-can only when a bus is used
 
         # before SUMO starts, so that a bad --can/--can-fault/--can-log is refused at once;
@@ -296,6 +309,9 @@ def _run_plugins(
     each ego runs as an EgoPlugin (the same path as a user's own loop). One ego: DIR/summary.json etc.;
     several: DIR/<ego id>/... and DIR/summary.json with every ego's summary under "egos"."""
     from ecas.bridge.plugin import EgoPlugin
+    from ecas.bridge.sumo import SumoWorld
+    from ecas.tools.output import write_run
+    from ecas.tools.progress import Progress
 
     v = cfg.vehicle
     try:
@@ -332,8 +348,9 @@ def _run_plugins(
                 if not e.take_over:
                     sw.add_ego(e.id, list(e.route), e.lane, e.depart_pos, e.speed_kmh * KMH, v.length_m, v.width_m)
                 bus = can
-                if bus is not None and bus.startswith("virtual") and multi:
-                    bus = f"virtual:ecas_{sc.path.stem}_{e.id}"  # each ego its own channel
+                kind = bus.partition(":")[0] if bus is not None else None
+                if kind in ("inproc", "virtual") and multi:
+                    bus = f"{kind}:ecas_{sc.path.stem}_{e.id}"  # each ego its own channel
                 plugins.append(
                     EgoPlugin(
                         sw.api,
@@ -439,9 +456,9 @@ def main(argv=None) -> int:
     ap.add_argument("--screenshot-at", type=float, default=10.0, metavar="S", help="when (default 10 s)")
     ap.add_argument(
         "--can",
-        default="virtual",
+        default="inproc",
         metavar="BUS",
-        help="virtual[:NAME] (default) | socketcan:IFACE | udp_multicast[:GROUP][,port=N] | none",
+        help="inproc[:NAME] (default) | virtual[:NAME] | socketcan:IFACE | udp_multicast[:GROUP][,port=N] | none",
     )
     ap.add_argument(
         "--ecu",
@@ -470,6 +487,8 @@ def main(argv=None) -> int:
         overrides["run.duration"] = args.duration
     sc = load_scenario(path, overrides)
     out = check_out_dir(args.out or Path("runs") / sc.path.stem)
+    from ecas.tools.output import format_summary
+
     with StopRequest() as stop:  # SIGINT / SIGTERM: the run stops, what was simulated is written
         s = run_scenario(
             sc,

@@ -196,6 +196,7 @@ class RobustMPC(NominalMPC):
     def _row_tightening(self, ax: np.ndarray, ay: np.ndarray) -> np.ndarray | float:
         """h_Z(a) of half-planes a = (ax, ay) with this step's tube (as `_customise` tightened the others)."""
         return self._step.sets.tighten_xy(np.ravel(ax), np.ravel(ay)).reshape(np.shape(ax))
+
     def _road_tightening(self, ts: TubeSets, normals: np.ndarray) -> np.ndarray:
         """(N, 2) h_Z of the road rows' normals (N, 2, 2) with the footprint's heading sensitivity +-reach
         [m/rad] on psi: the larger of the two supports (the extent grows with |heading|)."""

@@ -1,11 +1,11 @@
 """`ecas bench planner | run`: timing benchmarks.
 
-`ecas bench versus TREE [--steps N] [--rounds R] [--json FILE]`
+`ecas bench versus TREE [--steps N] [--rounds R] [--out FILE.json]`
   This version's nominal planner against the one of another checkout (e.g. main), both in this process
   on `ecas bench planner`'s recorded sequence, alternating per step: the ratio of the medians
   (tools/bench/versus.py).
 
-`ecas bench planner [--steps N] [--rounds R] [--solvers osqp,piqp] [--no-cvxpy] [--json FILE]`
+`ecas bench planner [--steps N] [--rounds R] [--solvers osqp,piqp] [--no-cvxpy] [--out FILE.json]`
   The nominal MPC (N = 14) on a realistic sequence of planner steps: a closed-loop run on the
   demo road (R = 750 m, 80 km/h) with three obstacles (a stopped car in the ego's lane, a slower
   car ahead in the adjacent lane, a faster car behind in the adjacent lane) is recorded once as
@@ -15,10 +15,19 @@
   (DPP parameters for everything that changes per step, compiled once, OSQP with the project's tolerances and
   warm start), fed with exactly the arguments the project's TrackingQP.update receives.
 
-`ecas bench run [--repeat K] [--json FILE]`
+`ecas bench run [--repeat K] [--out FILE.json]`
   The default SUMO scenario K times: real-time factor and where the wall time goes.
 
-`ecas bench road [--repeat K] [--seconds S] [--json FILE]`
+`ecas bench run --against PYTHON [--repeat K] [--modes none,virtual] [--scenario FILE] [--duration S]
+[--out FILE.json]`
+  Whole-process runs of this checkout and of the one whose venv python is PYTHON, alternating, per
+  `--can` mode: real-time factors, process and loop wall times, the components, and the ratios
+  (tools/bench/against.py says what the other checkout needs).
+
+`ecas bench can [--cycles N] [--rounds R] [--repeat K] [--no-runs] [--out FILE.json]`
+  The CAN layer per 10 ms cycle on both in-process buses, side by side.
+
+`ecas bench road [--repeat K] [--seconds S] [--out FILE.json]`
   The lane-level road model: building it for routes of the road networks, and the road driver's cost
   per planner period at a signalised and a priority junction with traffic (tools/bench/road.py).
 """
@@ -69,25 +78,36 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="obstacle row slots of the QP (default: MPCParams.max_obstacles)",
     )
-    pp.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pp.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the results as JSON")
     pr = sub.add_parser("run", help="real-time factor of the default SUMO scenario and its time breakdown")
-    pr.add_argument("--repeat", type=int, default=3, help="runs (default 3)")
-    pr.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
-    pc = sub.add_parser("can", help="CAN layer cost per 10 ms cycle; real-time factor --can virtual vs none")
+    pr.add_argument("--repeat", type=int, default=None, help="runs (default 3; 5 per mode and side with --against)")
+    pr.add_argument(
+        "--against",
+        default=None,
+        metavar="PYTHON",
+        help="another checkout's venv python: whole-process runs of both, alternating, with ratios",
+    )
+    pr.add_argument("--modes", default=None, help="with --against: --can modes, comma-separated (default none,virtual)")
+    pr.add_argument("--scenario", type=Path, default=None, help="with --against: the scenario file for both sides")
+    pr.add_argument("--duration", type=float, default=None, help="with --against: simulated seconds per run")
+    pr.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the results as JSON")
+    pc = sub.add_parser(
+        "can", help="CAN layer cost per 10 ms cycle; inproc vs virtual; real-time factor --can inproc, virtual, none"
+    )
     pc.add_argument("--cycles", type=int, default=3000, help="cycles per round (default 3000)")
     pc.add_argument("--rounds", type=int, default=3, help="rounds (default 3)")
     pc.add_argument("--repeat", type=int, default=1, help="scenario runs per mode (default 1)")
-    pc.add_argument("--no-runs", action="store_true", help="skip the two scenario runs")
-    pc.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pc.add_argument("--no-runs", action="store_true", help="skip the scenario runs")
+    pc.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the results as JSON")
     pv = sub.add_parser("versus", help="this version's planner step against another checkout's, side by side")
     pv.add_argument("tree", type=Path, help="an ECAS checkout (its ego_controller/ is loaded as the baseline)")
     pv.add_argument("--steps", type=int, default=150, help="recorded closed-loop steps (default 150 = 15 s)")
     pv.add_argument("--rounds", type=int, default=5, help="timed replays of the recorded sequence (default 5)")
-    pv.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pv.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the results as JSON")
     pd = sub.add_parser("road", help="the lane-level road model: build time per route, cost per planner period")
     pd.add_argument("--repeat", type=int, default=5, help="builds per route (default 5)")
     pd.add_argument("--seconds", type=float, default=30.0, help="simulated seconds per junction (default 30)")
-    pd.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the results as JSON")
+    pd.add_argument("--out", type=Path, default=None, metavar="FILE.json", help="also write the results as JSON")
     args = ap.parse_args(argv)
 
     if args.what == "planner":
@@ -119,12 +139,26 @@ def main(argv: list[str] | None = None) -> int:
             raise ConfigError("--cycles, --rounds and --repeat must be >= 1")
         res = bench_can(args.cycles, args.rounds, args.repeat, not args.no_runs)
         print(format_can(res))
+    elif args.against is not None:
+        from ecas.tools.bench.against import DEFAULT_MODES, bench_against, format_against
+
+        repeat = 5 if args.repeat is None else args.repeat
+        modes = tuple(m.strip() for m in args.modes.split(",") if m.strip()) if args.modes else DEFAULT_MODES
+        if repeat < 1 or not modes:
+            raise ConfigError("--repeat must be >= 1 and --modes name at least one --can mode")
+        if args.duration is not None and not args.duration > 0:
+            raise ConfigError(f"--duration: must be > 0, got {args.duration:g}")
+        res = bench_against(args.against, repeat, modes, args.scenario, args.duration)
+        print(format_against(res))
     else:
-        if args.repeat < 1:
+        if args.modes or args.scenario or args.duration is not None:
+            raise ConfigError("--modes, --scenario and --duration go with --against")
+        repeat = 3 if args.repeat is None else args.repeat
+        if repeat < 1:
             raise ConfigError("--repeat must be >= 1")
-        res = bench_run(args.repeat)
+        res = bench_run(repeat)
         print(format_run(res))
-    if args.json:
-        _write_json(args.json, res)
-        print(f"  json: {args.json}")
+    if args.out:
+        _write_json(args.out, res)
+        print(f"  json: {args.out}")
     return 0
