@@ -148,6 +148,8 @@ def test_the_checker_sees_the_imports_of_the_real_tree():
 DYNAMIC_IMPORTS = {
     "tools/cli.py": "the subcommand modules of SUBCOMMANDS (checked below: all inside ecas.tools)",
     "tools/bench/can.py": "__import__('os'), the standard library",
+    "tools/bench/versus.py": "another checkout's ego_controller loaded as the benchmark's baseline package "
+    "(BASELINE_PACKAGE), not a module of this tree",
 }
 
 
