@@ -149,6 +149,8 @@ DYNAMIC_IMPORTS = {
     "tools/cli.py": "the subcommand modules of SUBCOMMANDS (checked below: all inside ecas.tools)",
     "tools/bench/can.py": "__import__('os'), the standard library",
     "ego_controller/__init__.py": "the package's own submodules, loaded on first use (checked below: relative)",
+    "tools/bench/versus.py": "another checkout's ego_controller loaded as the benchmark's baseline package "
+    "(BASELINE_PACKAGE), not a module of this tree",
 }
 
 
