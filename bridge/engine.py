@@ -48,7 +48,7 @@ from .failures import (
     straight_line_steer,
 )
 from .guard import CommandGuard
-from .loss_of_control import LocEvent, LossOfControlMonitor, collision_check_note
+from .loss_of_control import LOC_MIN_SPEED_MPS, LocEvent, LossOfControlMonitor, collision_check_note
 from .probes import Probes
 from .road.driver import RoadDriver, RoadStep
 from .summary import RunSummary
@@ -583,7 +583,10 @@ class EgoEngine:
             ox, oy = ob.at(dt_ob)
             ahead = (ox - meas.X) * math.cos(meas.psi) + (oy - meas.Y) * math.sin(meas.psi) > 0.0
             self.impact = Impact(t, meas.vx * 3.6, oid, ahead, pr.e_y)
-        self.kpi.update(t, steer, cmd.ax_mps2, mz, pr.e_y, pr.e_psi, meas.beta, gaps, w.active)
+        # the side slip's peak while the car moves: at standstill beta = atan(v_y / v_x) is the angle of
+        # millimetres per second (+-0.2 rad after a stop); a non-finite beta still reaches the KPI
+        beta = meas.beta if abs(meas.vx) >= LOC_MIN_SPEED_MPS or not math.isfinite(meas.beta) else 0.0
+        self.kpi.update(t, steer, cmd.ax_mps2, mz, pr.e_y, pr.e_psi, beta, gaps, w.active)
         self.ticks += 1
         if self.ticks % self.trace_every == 0:
             self._trace.append(

@@ -46,7 +46,7 @@ class RunSummary:
     # tracking
     max_abs_ey_m: float = _f("m", "peak |lateral error| to the reference (lane centre) over the run")
     max_abs_epsi_rad: float = _f("rad", "peak |heading error| to the reference over the run")
-    max_abs_beta_rad: float = _f("rad", "peak |sideslip angle| over the run")
+    max_abs_beta_rad: float = _f("rad", "peak |sideslip angle| while |v_x| >= 1 m/s (undefined at standstill)")
     max_abs_plan_ey_m: float = _f("m", "peak |lateral error| of the actual path to the planned one (its own frame)")
     max_abs_plan_epsi_rad: float = _f("rad", "peak |heading error| of the actual path to the planned one")
     max_abs_track_ey_m: float = _f(

@@ -78,6 +78,9 @@ def _common(s, tr, cause):
     assert s["commands_nonfinite"] == 0
     t, vx = tr[:, COL["t"]], tr[:, COL["vx"]]
     assert np.all(np.abs(vx[t > s["mrm_standstill_t_s"] + 0.2]) < 0.1)  # held at standstill
+    # the side slip's KPI is the peak while moving (a trace row per tick: exact), not the standstill's jitter
+    moving = np.abs(vx) >= 1.0
+    assert s["max_abs_beta_rad"] == np.max(np.abs(tr[moving, COL["beta"]]))
 
 
 def test_weaving_planner_ends_in_an_mrm_in_the_lane():
