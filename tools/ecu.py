@@ -18,7 +18,7 @@ import sys
 from pathlib import Path
 
 from ecas.bridge.can.bus import IN_PROCESS, BusSpec
-from ecas.bridge.can.channel import open_log
+from ecas.bridge.can.canlog import open_log
 from ecas.bridge.can.vehicle import VehicleNode
 from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.params import FRICTION, KMH

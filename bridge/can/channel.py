@@ -37,7 +37,6 @@ import time
 from pathlib import Path
 
 import can
-import numpy as np
 
 from ecas.bridge.probes import Probes
 from ecas.ego_controller.errors import ConfigError, EcasError
@@ -46,49 +45,19 @@ from ecas.ego_controller.types import VehicleMeasurement
 
 from . import messages as M
 from .bus import IN_PROCESS, BusSpec, Frame
+from .canlog import CanLog, open_log
 from .codec import Codec, EncodeRefused, default_codec
 from .e2e import E2ESender, e2e_crc
 from .ecu import EcuOutput, EcuParams, TargetEcu
 from .faults import KEYS as FAULT_KEYS
 from .faults import FaultInjector, FaultSpec
 from .fused_codec import ProtectedEncoder, SaturatedEncoder, TupleDecoder
-from .pacing import Pacer
+from .pacing import Pacer, stats_ms
 
 CYCLE_S = 0.01  # s, command and feedback frames (the torque-vectoring rate)
 SEND_TIMEOUT_S = 0.05  # s, a send that cannot complete in this time is a counted send error
 RX_WAIT_S = 0.05  # s, asynchronous buses: how long a side waits for the frames of one cycle
 REMOTE_TIMEOUT_S = 5.0  # s, lock-step: how long the controller waits for the vehicle side's cycle
-LOG_WRITERS = {".asc": can.ASCWriter, ".blf": can.BLFWriter, ".log": can.CanutilsLogWriter}
-
-
-class CanLog:
-    """A python-can log file (.asc, .blf or .log by extension) with simulation-time stamps."""
-
-    def __init__(self, path: str | Path):
-        self.path = Path(path)
-        writer = LOG_WRITERS.get(self.path.suffix.lower())
-        if writer is None:
-            raise ConfigError(
-                f"--can-log {self.path}: unknown log format {self.path.suffix!r}; allowed: {', '.join(LOG_WRITERS)}"
-            )
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._w = writer(str(self.path))
-        self.frames = 0
-
-    def write(self, t: float, frame_id: int, data, is_rx: bool) -> None:
-        self._w.on_message_received(
-            can.Message(
-                timestamp=t, arbitration_id=frame_id, data=bytes(data), is_extended_id=False, is_rx=is_rx, channel=0
-            )
-        )
-        self.frames += 1
-
-    def close(self) -> None:
-        self._w.stop()
-
-
-def open_log(path) -> CanLog | None:
-    return CanLog(path) if path else None
 
 
 class CommandSender:
@@ -235,13 +204,6 @@ class FeedbackSender:
         return self.dg.frame_id, self.dg.encode_saturated(
             M.diag(c["crc_errors"], c["counter_errors"], c["rejected_commands"], c["safe_state_entries"], c["timeouts"])
         )
-
-
-def _stats_ms(samples_s) -> dict:
-    a = np.asarray(samples_s, dtype=float) * 1e3
-    if a.size == 0:
-        return {"n": 0, "median": None, "p99": None, "max": None}
-    return {"n": int(a.size), "median": float(np.median(a)), "p99": float(np.percentile(a, 99)), "max": float(a.max())}
 
 
 class _BusSide:
@@ -491,7 +453,7 @@ class CanChannel:
             "feedback_missing": self.feedback_missing,
             "injected": inj,
             "faults": None if self.faults is None else {k: getattr(self.faults, k) for k in FAULT_KEYS},
-            "cost_ms_per_cycle": _stats_ms(self.cost_s),
+            "cost_ms_per_cycle": stats_ms(self.cost_s),
             "log": str(self.log.path) if self.log else None,
         }
 

@@ -52,3 +52,11 @@ class Pacer:
             "jitter_ms_median": float(np.median(a)),
             "jitter_ms_max": float(a.max()),
         }
+
+
+def stats_ms(samples_s) -> dict:
+    """n, median, p99 and max [ms] of per-cycle costs in seconds (None for no samples): summary["can"]."""
+    a = np.asarray(samples_s, dtype=float) * 1e3
+    if a.size == 0:
+        return {"n": 0, "median": None, "p99": None, "max": None}
+    return {"n": int(a.size), "median": float(np.median(a)), "p99": float(np.percentile(a, 99)), "max": float(a.max())}

@@ -25,7 +25,8 @@ from ecas.ego_controller.plant import Plant
 
 from . import messages as M
 from .bus import BusSpec, Frame
-from .channel import CYCLE_S, CanLog, FeedbackSender
+from .canlog import CanLog
+from .channel import CYCLE_S, FeedbackSender
 from .codec import Codec, default_codec
 from .ecu import EcuParams, TargetEcu
 

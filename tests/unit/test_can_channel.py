@@ -14,7 +14,8 @@ import pytest
 
 from ecas.bridge.can import messages as M
 from ecas.bridge.can.bus import BusSpec
-from ecas.bridge.can.channel import CanChannel, CanLog, DirectChannel, RemoteCanChannel, RemotePlant, make_channel
+from ecas.bridge.can.canlog import CanLog
+from ecas.bridge.can.channel import CanChannel, DirectChannel, RemoteCanChannel, RemotePlant, make_channel
 from ecas.bridge.can.codec import default_codec
 from ecas.bridge.can.e2e import E2EStatus
 from ecas.bridge.can.ecu import TargetEcu
