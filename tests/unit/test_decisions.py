@@ -90,17 +90,26 @@ def test_boxed_in_brakes_at_the_limit_and_touches_no_car_alongside(name, solver,
 @pytest.mark.parametrize("kmh", [60.0, 80.0, 100.0])
 def test_car_alongside_on_the_left_passes_on_the_right(solver, kmh):
     """A car alongside on the left at the ego's speed, the right lane free, a stopped car 25 m ahead: the
-    left is rejected for the car alongside, the plan passes on the right (its e_y falls below -1 m by the
-    end of the horizon) and overlaps neither car at any step."""
+    left is rejected for the car alongside, and the plan never overlaps the car alongside. At 60 and 80 km/h
+    it passes on the right (its e_y falls below -1 m by the end of the horizon) and overlaps neither car.
+    At 100 km/h the stopped car is 0.9 s ahead: with the plant's steering lag and tyres in the prediction
+    (the default) no pass clears it, so the plan is the least-harm braking in lane (rejected right:
+    "collides"), which the boxed-in case checks in detail."""
     v = kmh * KMH
     pl = make_planner("nominal", solver=solver)
     left = on_road(THREE, 100.0, LANE, v, "left")
     stopped = on_road(THREE, stopped_ahead(100.0, 25.0), 0.0, 0.0, "stopped")
     plan = pl.plan(ego_on(THREE, 100.0, 0.0, v), THREE, [left, stopped])
     d = plan.info["decision"]
-    assert d["chosen"] == "right" and d["rejected"]["left"] == "no_room_alongside" and d["blockers"]["left"] == "left"
-    assert THREE.project(*plan.states[-1, :2]).e_y < -1.0
-    assert overlap_steps(THREE, plan, left) == 0 and overlap_steps(THREE, plan, stopped) == 0
+    assert d["rejected"]["left"] == "no_room_alongside" and d["blockers"]["left"] == "left"
+    assert overlap_steps(THREE, plan, left) == 0
+    if kmh < 100.0:
+        assert d["chosen"] == "right"
+        assert THREE.project(*plan.states[-1, :2]).e_y < -1.0
+        assert overlap_steps(THREE, plan, stopped) == 0
+    else:
+        assert d["chosen"] == "behind" and d["least_harm"] and d["rejected"]["right"] == "collides"
+        assert np.all(plan.u[:, 1] <= 1e-9)
 
 
 @pytest.mark.parametrize("solver", SOLVERS)
