@@ -47,6 +47,7 @@ from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.kpi import footprint, rect_gap
 from ecas.ego_controller.lane_keeping import LANE_HOLD_TAU_S
 from ecas.ego_controller.mpc.base import Plan
+from ecas.ego_controller.mpc.obstacle_rows import follows_road
 from ecas.ego_controller.params import VehicleParams
 from ecas.ego_controller.reference import Projection, Reference
 from ecas.ego_controller.types import Obstacle, VehicleMeasurement
@@ -183,7 +184,8 @@ def first_collision(
     """The first obstacle whose footprint the states (N+1, 4) [x, y, v, psi] overlap at some step of the
     horizon, or None: the obstacles at constant speed along the reference (their lane, keeping their offset
     and heading to it) when ref is given, else at constant velocity. centre_offset_m: the ego's geometric
-    centre ahead of its CG."""
+    centre ahead of its CG. A road user crossing the road (obstacle_rows.follows_road) moves at its own
+    velocity."""
     if not obstacles:
         return None
     v = vehicle
@@ -195,7 +197,11 @@ def first_collision(
         r = ego_r + 0.5 * math.hypot(ob.length, ob.width)
         if math.hypot(ob.x - st[0, 0], ob.y - st[0, 1]) > reach + abs(ob.v) * n * ts + r + co:
             continue
-        path = _along_lane(ref, ob, n, ts) if ref is not None else None
+        path = None
+        if ref is not None:
+            pr = ref.project(ob.x, ob.y, ob.psi)
+            if follows_road(pr.e_psi):  # a crossing road user keeps its own velocity
+                path = _along_lane(ref, ob, pr, n, ts)
         for k in range(1, n + 1):
             if path is None:
                 ox, oy = ob.at(k * ts)
@@ -212,10 +218,11 @@ def first_collision(
     return None
 
 
-def _along_lane(ref: Reference, ob: Obstacle, n: int, ts: float) -> tuple[list[float], list[float], list[float]]:
-    """(x, y, psi) of the obstacle at steps 1..n moving at its speed along the reference, keeping its e_y and
-    e_psi (as the planner's obstacle rows predict it)."""
-    pr = ref.project(ob.x, ob.y, ob.psi)
+def _along_lane(
+    ref: Reference, ob: Obstacle, pr: Projection, n: int, ts: float
+) -> tuple[list[float], list[float], list[float]]:
+    """(x, y, psi) of the obstacle (projected: pr) at steps 1..n moving at its speed along the reference,
+    keeping its e_y and e_psi (as the planner's obstacle rows predict it)."""
     v_along = ob.v * math.cos(pr.e_psi)
     d = ref.sample(np.minimum(pr.s + v_along * ts * np.arange(1, n + 1), float(ref.s[-1])))
     psi = d["psi"]

@@ -33,6 +33,7 @@ from typing import Protocol
 
 import numpy as np
 
+from ecas.ego_controller.mpc.obstacle_rows import along_road_speed
 from ecas.ego_controller.mpc.road_targets import STOP_MARGIN_M
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.room import (
@@ -300,7 +301,7 @@ class RoadDriver:
         users = []
         for ob in obstacles:
             pr = ref.project(ob.x, ob.y, ob.psi, s_hint=s_cg, window_m=80.0)
-            users.append(RoadUser(ob.id, pr.s, pr.e_y, ob.v * math.cos(pr.e_psi), ob.length, ob.width))
+            users.append(RoadUser(ob.id, pr.s, pr.e_y, along_road_speed(ob.v, pr.e_psi), ob.length, ob.width))
         ego = EgoOnRoad(s_cg, 0.0, v, self.ego_length_m, self.ego_width_m, self.cg_to_front_m)
         return lane_change_room(lane_offset_m, lane_width_m, users, ego, self.margins).free
 

@@ -45,7 +45,7 @@ from ..params import G_MPS2
 from ..room import EgoOnRoad, LateralBand, RoomMargins, RoomWindow, room_in_band
 from .footprints import overlaps
 from .frame import Frame, Step
-from .obstacle_rows import MOVING_MPS, Selected, StepObstacles
+from .obstacle_rows import MOVING_MPS, Selected, StepObstacles, along_road_speed
 from .qp import TrackingQP
 from .solvers import QPResult
 
@@ -203,7 +203,7 @@ class Decider:
         half_w = 0.5 * veh.width_m
         ha0, hc0 = inflated_extents(0.5 * ob.length, 0.5 * ob.width, reach, half_w, p.lateral_margin_m)
         ds = pr.s - s0
-        v_ob = ob.v * math.cos(pr.e_psi)
+        v_ob = along_road_speed(ob.v, pr.e_psi)
         gap = ds - 0.5 * ob.length - veh.cg_to_front_bumper_m  # bumper gap along the road [m]
         closing = max(vx - v_ob, 0.0)
         d_brake = closing * closing / (2.0 * -st.a_min) if st.a_min < 0.0 else math.inf
@@ -512,7 +512,7 @@ class Decider:
                 s = obs.sel[j]
                 e.hits[s.obstacle.id] = int(ks[0]) + 1
                 if any(obs.sel[i].obstacle.id == s.obstacle.id for i, _ in m.modes) or j in obs.decide:
-                    v_along = s.obstacle.v * math.cos(s.proj.e_psi)
+                    v_along = along_road_speed(s.obstacle.v, s.proj.e_psi)
                     e.impact_mps = max(e.impact_mps, float(xi[ks[0], 2]) - v_along)
         # after the horizon: an obstacle the candidate stays behind that the ego can no longer stop for from
         # its terminal state at the braking bound (the horizon can end before the contact)
@@ -524,7 +524,7 @@ class Decider:
                 continue
             ahead = (poses[0][i, -1] - xi[-1, 0]) * c + (poses[1][i, -1] - xi[-1, 1]) * sn
             gap_n = ahead - 0.5 * s.obstacle.length - veh.cg_to_front_bumper_m
-            v_rel = float(xi[-1, 2]) - s.obstacle.v * math.cos(s.proj.e_psi)
+            v_rel = float(xi[-1, 2]) - along_road_speed(s.obstacle.v, s.proj.e_psi)
             if v_rel > 0.0 and gap_n < v_rel * v_rel / (2.0 * a_brake):
                 e.hits[s.obstacle.id] = pl.horizon + 1
                 e.impact_mps = max(e.impact_mps, math.sqrt(max(v_rel * v_rel - 2.0 * a_brake * max(gap_n, 0.0), 0.0)))

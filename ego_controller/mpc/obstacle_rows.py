@@ -52,6 +52,23 @@ CROSSING_HEADING_RAD = math.radians(60.0)  # rad, a road user this far off the r
 #                                            comes the other way: no passing side, "behind" while it is in
 #                                            the ego's path (junctions: the road model's yielding keeps the ego
 #                                            out of a crossing's way), no row while it is not
+ONCOMING_HEADING_RAD = math.radians(150.0)  # rad, one this far off it comes the other way along the road
+
+
+def follows_road(e_psi_rad: float) -> bool:
+    """True for a road user that drives along the road (|e_psi| <= CROSSING_HEADING_RAD) or against it
+    (|e_psi| >= ONCOMING_HEADING_RAD), False for one that crosses it. On a turning reference (a junction) a
+    crossing car's projection sits on the bend at ~90-150 deg to it: moving it along the reference would
+    move it along the ego's path."""
+    a = abs(e_psi_rad)
+    return a <= CROSSING_HEADING_RAD or a >= ONCOMING_HEADING_RAD
+
+
+def along_road_speed(v_mps: float, e_psi_rad: float) -> float:
+    """Speed [m/s] along the road of a road user at speed v_mps and heading e_psi_rad to the road: v cos(e_psi)
+    when it follows the road (either way), 0 when it crosses it (held where it is while it is in the ego's
+    path; the next period sees where it went)."""
+    return v_mps * math.cos(e_psi_rad) if follows_road(e_psi_rad) else 0.0
 
 
 class Nearby(NamedTuple):
@@ -228,7 +245,7 @@ class ObstacleRows:
                 c.proj.e_y - 0.5 * c.obstacle.width,
                 c.proj.e_y + 0.5 * c.obstacle.width,
                 c.obstacle.id,
-                c.obstacle.v * math.cos(c.proj.e_psi),
+                along_road_speed(c.obstacle.v, c.proj.e_psi),
                 c.obstacle.length,
             )
             for c in cand
@@ -343,7 +360,7 @@ class ObstacleRows:
                     c.radius_m,
                     c.decision.side,
                     c.proj.s,
-                    c.obstacle.v * math.cos(c.proj.e_psi),
+                    along_road_speed(c.obstacle.v, c.proj.e_psi),
                     0.5 * c.obstacle.length,
                     0.5 * c.obstacle.width,
                     c.stop_extra_m,
