@@ -43,7 +43,7 @@ ObstaclePath = list[tuple[float, float, float, float, float, float]]  # (t, x, y
 @dataclass
 class LoopResult:
     summary: dict  # summary.json (bridge/summary.py: RunSummary.to_dict())
-    trace: np.ndarray  # (n, len(TRACE_COLUMNS)), ecas.bridge.engine.TRACE_COLUMNS
+    trace: np.ndarray  # (n, len(TRACE_COLUMNS)), ecas.bridge.engine_records.TRACE_COLUMNS
     obstacle_paths: dict[str, ObstaclePath]  # obstacle id -> its path
     plans: list[tuple[float, np.ndarray]] = field(default_factory=list)  # (t, planned states) every few periods
     labels: dict[str, tuple[str, ...]] = field(default_factory=dict)  # texts of the trace's *_code columns

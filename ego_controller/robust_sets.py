@@ -48,7 +48,8 @@ import numpy.typing as npt
 
 from .errors import InfeasibleError
 from .models import lti_discrete
-from .params import MPCParams, RobustParams, VehicleParams
+from .params import MPCParams, VehicleParams
+from .planner_params import RobustParams
 
 STATE_NAMES = ("x", "y", "v_x", "psi")
 STATE_UNITS = ("m", "m", "m/s", "rad")

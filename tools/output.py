@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ecas.bridge.engine import TRACE_COLUMNS
+from ecas.bridge.engine_records import TRACE_COLUMNS
 from ecas.bridge.loop import LoopResult
 from ecas.tools.outdir import check_out_dir
 

@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 
-from ecas.bridge.engine import TRACE_COLUMNS  # noqa: E402
+from ecas.bridge.engine_records import TRACE_COLUMNS  # noqa: E402
 from ecas.ego_controller.kpi import footprint  # noqa: E402
 
 

@@ -21,7 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ecas.ego_controller.params import KMH, MPCParams, RobustParams, VehicleParams
+from ecas.ego_controller.params import KMH, MPCParams, VehicleParams
+from ecas.ego_controller.planner_params import RobustParams
 from ecas.ego_controller.robust_sets import STATE_NAMES, STATE_UNITS, TubeKey, band_centres, tube_sets
 from ecas.tools.outdir import check_out_dir
 

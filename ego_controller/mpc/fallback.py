@@ -17,7 +17,7 @@ from ..params import MPCParams, VehicleParams
 from ..reference import Reference
 from ..types import EgoState
 from .base import Plan
-from .input_bounds import input_bounds
+from .input_bounds import input_bounds, steer_rate_bound
 
 SHIFT_MAX_OFFSET_M = 1.0  # m, the shifted plan is valid while its first state is this close to the ego
 
@@ -72,7 +72,7 @@ def brake_plan(
         pr = ref.project(x, y, psi, s_hint=s_hint)
         s_hint = pr.s
         kap = float(np.interp(pr.s, ref.s, ref.kappa))
-        step = mpc.max_steer_rate_radps * ts
+        step = steer_rate_bound(v, mpc) * ts
         delta = limit_steer(lane_keeping_steer(kap, pr.e_y, pr.e_psi, L), delta_prev, step, d_max)
         delta_prev = delta
         a = a_min if v > 0.0 else 0.0

@@ -28,6 +28,19 @@ def steer_bound(vx_mps: float, mu: float, mpc: MPCParams, vehicle: VehicleParams
     return min(mpc.max_steer_rad, mpc.max_lat_accel_frac * mu * G_MPS2 * vehicle.wheelbase_m / (v * v))
 
 
+def steer_rate_bound(vx_mps: float, mpc: MPCParams) -> float:
+    """Planned steering rate bound [rad/s] at speed vx_mps: max_steer_rate_radps at and above
+    steer_rate_speed_mps (v_r); below it the rate whose lateral jerk v^2 delta' / L (steady state) equals the
+    bound's at v_r, max_steer_rate_radps (v_r / v)^2, up to low_speed_steer_rate_radps. A 90 deg urban turn
+    (R ~ 6 m, ~0.45 rad of road-wheel angle) needs the wheels turned within ~1 s; at motorway speed the
+    nominal bound is unchanged."""
+    base = mpc.max_steer_rate_radps
+    v = max(vx_mps, 0.1)
+    if v >= mpc.steer_rate_speed_mps:
+        return base
+    return max(base, min(mpc.low_speed_steer_rate_radps, base * (mpc.steer_rate_speed_mps / v) ** 2))
+
+
 def input_bounds(vx_mps: float, mu: float, mpc: MPCParams, vehicle: VehicleParams) -> InputBounds:
     """The planner's input bounds at speed vx_mps on friction mu: `steer_bound`; braking down to
     MPCParams.min_ax_mps2 but not beyond 0.9 mu g; traction up to max_ax_mps2."""

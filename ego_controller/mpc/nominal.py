@@ -34,7 +34,7 @@ from .base import Plan
 from .candidates import ROUGH_OSQP, Decider
 from .fallback import brake_plan, shifted_plan
 from .frame import Frame, Horizon, Step
-from .input_bounds import bound_rows, input_bounds, steer_bound
+from .input_bounds import bound_rows, input_bounds, steer_bound, steer_rate_bound
 from .obstacle_rows import ObstacleRows
 from .prediction import PredictionModel, resolve_model
 from .qp import TrackingQP
@@ -294,7 +294,7 @@ class NominalMPC:
             d_hold = limit_steer(
                 lane_keeping_steer(kappa, st.proj.e_y, st.proj.e_psi, self.vehicle.wheelbase_m),
                 float(u_prev[0]),
-                p.max_steer_rate_radps * ts,
+                steer_rate_bound(st.ego.vx, p) * ts,
                 st.d_max,
             )
             u_lo[held, 0] = u_hi[held, 0] = d_hold
@@ -310,7 +310,7 @@ class NominalMPC:
             hp_active=st.active,
             u_lo=u_lo,
             u_hi=u_hi,
-            rate_max=p.max_steer_rate_radps * ts,
+            rate_max=steer_rate_bound(st.ego.vx, p) * ts,
             u_prev=u_prev,
             v_max=v_max,
             q_w=self._qw,

@@ -61,7 +61,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..angles import wrap_angle
-from ..params import OffsetFreeParams
+from ..planner_params import OffsetFreeParams
 from ..reference import Projection, Reference
 from ..types import EgoState
 from .base import Plan

@@ -37,7 +37,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from ..angles import wrap_angle
-from ..params import RobustParams
+from ..planner_params import RobustParams
 from ..reference import Projection, Reference
 from ..robust_sets import TubeKey, TubeSets, band_centres, tube_sets
 from ..types import EgoState

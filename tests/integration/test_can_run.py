@@ -25,7 +25,7 @@ from ecas.bridge.can.bus import msgpack_available, vcan_available
 from ecas.bridge.can.codec import DBC_PATH
 from ecas.bridge.can.ecu import TargetEcu
 from ecas.bridge.can.faults import FaultInjector
-from ecas.bridge.engine import TRACE_COLUMNS
+from ecas.bridge.engine_records import TRACE_COLUMNS
 from ecas.ego_controller.plant import Plant
 from ecas.tools import cli
 from ecas.tools.can_cmd import decode_log

@@ -44,7 +44,7 @@ def test_decision_scenario(name, planner, tmp_path):
     if name == "stop_then_go":
         import numpy as np
 
-        from ecas.bridge.engine import TRACE_COLUMNS
+        from ecas.bridge.engine_records import TRACE_COLUMNS
 
         trace = np.genfromtxt(tmp_path / "trace.csv", delimiter=",", skip_header=1)
         v, s_ego = trace[:, TRACE_COLUMNS.index("vx")], trace[:, TRACE_COLUMNS.index("s")]

@@ -11,7 +11,7 @@ import json
 import numpy as np
 import pytest
 
-from ecas.bridge.engine import TRACE_COLUMNS
+from ecas.bridge.engine_records import TRACE_COLUMNS
 from ecas.tools.demo import run_demo
 from ecas.tools.output import read_trace, trace_columns
 

@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from ecas.bridge.engine import TRACE_COLUMNS
+from ecas.bridge.engine_records import TRACE_COLUMNS
 from ecas.bridge.failures import MRM_AFTER_FAILURES
 from ecas.bridge.loop import CoSim
 from ecas.bridge.stack import StackConfig, build_stack

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from ecas.bridge.can.channel import make_channel
-from ecas.bridge.engine import TRACE_COLUMNS
+from ecas.bridge.engine_records import TRACE_COLUMNS
 from ecas.bridge.loop import CoSim
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticWorld

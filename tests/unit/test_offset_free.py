@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from scipy.linalg import solve_discrete_are
 
-from ecas.bridge.engine import TRACE_COLUMNS
+from ecas.bridge.engine_records import TRACE_COLUMNS
 from ecas.bridge.loop import CoSim
 from ecas.bridge.stack import StackConfig, build_stack
 from ecas.bridge.world import AnalyticWorld
@@ -20,7 +20,8 @@ from ecas.ego_controller.errors import ConfigError
 from ecas.ego_controller.models import kinematic_bicycle_exact, lti_discrete, lti_matrices, zoh
 from ecas.ego_controller.mpc.offset_free import OffsetFreeMPC, disturbance_matrix, observer_gain, observer_poles
 from ecas.ego_controller.mpc.registry import make_planner
-from ecas.ego_controller.params import MPCParams, OffsetFreeParams, VehicleParams
+from ecas.ego_controller.params import MPCParams, VehicleParams
+from ecas.ego_controller.planner_params import OffsetFreeParams
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.types import EgoState
 

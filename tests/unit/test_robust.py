@@ -11,7 +11,8 @@ import pytest
 from ecas.ego_controller.mpc.input_bounds import input_bounds
 from ecas.ego_controller.mpc.registry import make_planner
 from ecas.ego_controller.mpc.robust import RobustMPC
-from ecas.ego_controller.params import MPCParams, RobustParams, VehicleParams
+from ecas.ego_controller.params import MPCParams, VehicleParams
+from ecas.ego_controller.planner_params import RobustParams
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.robust_sets import TubeKey, tube_sets
 from ecas.ego_controller.types import EgoState, Obstacle

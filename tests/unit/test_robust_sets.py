@@ -13,7 +13,8 @@ from scipy.linalg import solve_discrete_are
 
 from ecas.ego_controller.errors import ConfigError, InfeasibleError
 from ecas.ego_controller.models import lti_discrete
-from ecas.ego_controller.params import MPCParams, RobustParams, VehicleParams
+from ecas.ego_controller.params import MPCParams, VehicleParams
+from ecas.ego_controller.planner_params import RobustParams
 from ecas.ego_controller.robust_sets import (
     TubeKey,
     band_centres,

@@ -116,7 +116,7 @@ def iso3888_2(
     speed, see best_line) beside mu g. with_path: also "path" (the ego's x, y, psi over the course, every
     10 ms), "line" (the planner's line x, y), "cone_xy" and "touched" (indices into cone_xy), for
     `plots.iso3888_2_plot`."""
-    from ecas.bridge.engine import TRACE_COLUMNS
+    from ecas.bridge.engine_records import TRACE_COLUMNS
     from ecas.bridge.loop import CoSim
     from ecas.bridge.stack import StackConfig, build_stack
     from ecas.bridge.world import AnalyticWorld
