@@ -361,8 +361,11 @@ def write_claims(out: Path, planners, speeds, radii, rows_s, rows_r) -> list[dic
         out_claims.append({"claim": cid, "holds": ok, "ours": ours})
     lines += [
         "",
-        "Where a claim does not hold, the likely reasons: our plant is neutral-steer (one tyre set on "
-        "both axles) where CarMaker's car understeers; our planner weights and time gap (t_gap 1.8 s) are "
+        "Where a claim does not hold, the likely reasons: our plant (Magic Formula tyres per axle, "
+        "understeering) is not CarMaker's car, whose parameters the paper does not publish; the nominal "
+        "planner predicts with the dynamic single-track model (MPCParams.slip_model auto) while the "
+        "offset-free and robust planners keep the paper's kinematic one, so a comparison between the "
+        "planners also compares their prediction models; our planner weights and time gap (t_gap 1.8 s) are "
         "chosen for this plant, not the paper's (unpublished) ones; the steering values of the paper "
         "(IACA_delta ~0.1 rad at 80 km/h) are far above what a 2.64 m wheelbase car can use at 80 km/h "
         "(0.05 rad already gives ~9 m/s^2), so they are compared as steering-wheel angles "
