@@ -44,6 +44,9 @@ DEFAULT_OPTIONS: tuple[tuple[str, str], ...] = (
     # the one lane SUMO maps it to (docs/hardening.md: the measured cost and what it changes)
     ("--lateral-resolution", "0.8"),
 )
+# A default left out when the user's options name one of these: SUMO takes only one of the two lane-change
+# models (the sublane model, or lanechange.duration's continuous lane change without sublanes).
+DEFAULT_EXCLUDED_BY: dict[str, tuple[str, ...]] = {"--lateral-resolution": ("--lanechange.duration",)}
 
 
 def option_name(token: str) -> str:

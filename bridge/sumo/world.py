@@ -28,6 +28,7 @@ from .boundary import SUMO_ERRORS, Boundary
 from .network import PASSENGER, SumoNetwork
 from .options import (
     COLLISION_ACTIONS,
+    DEFAULT_EXCLUDED_BY,
     DEFAULT_OPTIONS,
     OWNED_OPTIONS,
     check_finite,
@@ -144,7 +145,7 @@ class SumoWorld:
                 collision_action,
             ]
             for name, value in DEFAULT_OPTIONS:
-                if name not in user_names:
+                if name not in user_names and not any(o in user_names for o in DEFAULT_EXCLUDED_BY.get(name, ())):
                     cmd += [name, value]
         if "--error-log" not in user_names:
             cmd += ["--error-log", self._error_log]

@@ -442,6 +442,12 @@ def test_missing_files_bad_route_files_and_options_are_config_errors(curve_net, 
             SumoWorld(curve_net, gui=True)
     with SumoWorld(curve_net, extra_options=("--time-to-teleport", "100")) as w:
         assert "100" in w.command and w.command.count("--time-to-teleport") == 1
+    # SUMO takes either the sublane model or lanechange.duration: the default sublane model gives way
+    with SumoWorld(curve_net) as w:
+        assert "--lateral-resolution" in w.command
+    with SumoWorld(curve_net, extra_options=("--lanechange.duration", "2.0")) as w:
+        assert "--lateral-resolution" not in w.command
+        w.step()
 
 
 # --------------------------------------------------------------------------- validation
