@@ -40,9 +40,17 @@ KINEMATIC_MODEL_FAILURES = {
 }
 
 
+# CI runs every scenario with the default (nominal) planner; the other planners' runs are the field tier
+# (`pytest -m field`: 18 SUMO runs of ~30 s each).
+CASES = [
+    pytest.param(name, planner, marks=() if planner == "nominal" else (pytest.mark.field,), id=f"{name}-{planner}")
+    for name in NAMES
+    for planner in PLANNERS
+]
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("planner", list(PLANNERS))
-@pytest.mark.parametrize("name", NAMES)
+@pytest.mark.parametrize(("name", "planner"), CASES)
 def test_decision_scenario(name, planner, tmp_path, request):
     """No collision by the project's footprint check (the primary one, ARCHITECTURE), with at least 0.3 m of
     gap; no road departure; completed; the run records its decisions (at least one period with a decision).
