@@ -39,7 +39,6 @@ from ecas.ego_controller.mpc.registry import PLANNERS
 from ecas.ego_controller.mpc.solvers import SOLVERS
 from ecas.ego_controller.params import FRICTION, KMH, MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
-from ecas.ego_controller.room import RoomMargins
 
 from .engine import EgoEngine
 from .interrupt import Interrupted
@@ -217,15 +216,7 @@ class EgoPlugin:
             from .can.channel import make_channel  # python-can only when a bus is used
 
             self.channel = make_channel(self.can_spec, self.cfg.plant)
-        driver = RoadDriver(
-            road,
-            JunctionQueries(self.api, w.network),
-            self.ego_id,
-            v.length_m,
-            v.cg_to_front_bumper_m,
-            v.width_m,
-            RoomMargins.of(planner.p),
-        )
+        driver = RoadDriver.for_vehicle(road, JunctionQueries(self.api, w.network), self.ego_id, v, planner.p)
         self.engine = EgoEngine(
             self.ref, planner, tv, plant, v, self.cfg.plant, self.friction, channel=self.channel, t0_s=t, road=driver
         )

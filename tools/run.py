@@ -135,7 +135,6 @@ def run_scenario(
     from ecas.bridge.sumo import SumoWorld
     from ecas.bridge.sumo.junctions import JunctionQueries
     from ecas.bridge.world import SumoAdapter
-    from ecas.ego_controller.room import RoomMargins
     from ecas.tools.output import write_run
     from ecas.tools.progress import Progress
 
@@ -251,15 +250,7 @@ def run_scenario(
             plant = RemotePlant(
                 channel, channel.connect(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
             )
-        driver = RoadDriver(
-            road,
-            JunctionQueries(sw.api, sw.network),
-            sc.ego_id,
-            v.length_m,
-            v.cg_to_front_bumper_m,
-            v.width_m,
-            RoomMargins.of(planner.p),
-        )
+        driver = RoadDriver.for_vehicle(road, JunctionQueries(sw.api, sw.network), sc.ego_id, v, planner.p)
         sim = CoSim(
             world,
             ref,

@@ -35,6 +35,7 @@ import numpy as np
 
 from ecas.ego_controller.mpc.obstacle_rows import along_road_speed
 from ecas.ego_controller.mpc.road_targets import STOP_MARGIN_M
+from ecas.ego_controller.params import MPCParams, VehicleParams
 from ecas.ego_controller.reference import Reference
 from ecas.ego_controller.room import (
     EgoOnRoad,
@@ -144,6 +145,21 @@ class RoadDriver:
     _standing_since: float | None = None
     _foe_standing: dict[str, float] = field(default_factory=dict)  # foe id -> since when it stands at its line
     _junctions: list[Junction] = field(default_factory=list)
+
+    @classmethod
+    def for_vehicle(
+        cls, road: RoadModel, junctions: JunctionView | None, ego_id: str, vehicle: VehicleParams, mpc: MPCParams
+    ) -> RoadDriver:
+        """The driver of an ego of these dimensions, its lane changes judged with the planner's clearances."""
+        return cls(
+            road,
+            junctions,
+            ego_id,
+            vehicle.length_m,
+            vehicle.cg_to_front_bumper_m,
+            vehicle.width_m,
+            RoomMargins.of(mpc),
+        )
 
     def __post_init__(self) -> None:
         self._junctions = self._find_junctions()

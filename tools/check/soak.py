@@ -52,7 +52,6 @@ def run_soak(minutes: float, out: Path, scenario: Path = SOAK) -> dict[str, Any]
     from ecas.bridge.sumo.junctions import JunctionQueries
     from ecas.bridge.world import SumoAdapter
     from ecas.ego_controller.params import KMH
-    from ecas.ego_controller.room import RoomMargins
     from ecas.tools.output import write_run
     from ecas.tools.run import stack_config
     from ecas.tools.scenario import load_scenario
@@ -79,15 +78,7 @@ def run_soak(minutes: float, out: Path, scenario: Path = SOAK) -> dict[str, Any]
         world = SumoAdapter(sw, sc.ego_id, v.length_m, v.cg_to_front_bumper_m, sc.perception_range_m)
         world.push_ego(float(d["x"]), float(d["y"]), float(d["psi"]), sc.ego_speed_kmh * KMH)
         world.step()
-        driver = RoadDriver(
-            road,
-            JunctionQueries(sw.api, sw.network),
-            sc.ego_id,
-            v.length_m,
-            v.cg_to_front_bumper_m,
-            v.width_m,
-            RoomMargins.of(planner.p),
-        )
+        driver = RoadDriver.for_vehicle(road, JunctionQueries(sw.api, sw.network), sc.ego_id, v, planner.p)
         sim = CoSim(
             world,
             ref,
