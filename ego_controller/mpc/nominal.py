@@ -285,6 +285,7 @@ class NominalMPC:
             u_lo[:, 0], u_hi[:, 0] = -d_k, d_k
         u_prev = self._u_applied.copy()
         u_prev[0] = min(max(float(u_prev[0]), -st.d_max), st.d_max)  # np.clip on a scalar
+        rate_step = steer_rate_bound(st.ego.vx, p) * ts  # rad per step
         held = st.pred[:N, 2] < STANDSTILL_STEER_MPS
         if held.any():
             # (near) standstill: steering has no lateral authority, and the linearised model's floor speed
@@ -294,7 +295,7 @@ class NominalMPC:
             d_hold = limit_steer(
                 lane_keeping_steer(kappa, st.proj.e_y, st.proj.e_psi, self.vehicle.wheelbase_m),
                 float(u_prev[0]),
-                steer_rate_bound(st.ego.vx, p) * ts,
+                rate_step,
                 st.d_max,
             )
             u_lo[held, 0] = u_hi[held, 0] = d_hold
@@ -310,7 +311,7 @@ class NominalMPC:
             hp_active=st.active,
             u_lo=u_lo,
             u_hi=u_hi,
-            rate_max=steer_rate_bound(st.ego.vx, p) * ts,
+            rate_max=rate_step,
             u_prev=u_prev,
             v_max=v_max,
             q_w=self._qw,
